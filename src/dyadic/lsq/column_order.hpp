@@ -1,0 +1,20 @@
+// Fill-reducing orders of the unknowns (columns of A) for dyadic reduction. U is the unit upper
+// factor of D0 + A^T D1 A (DESIGN.md 4), so the orderings of sparse Cholesky/QR apply: COLAMD on A
+// and AMD on the pattern of A^T A, both from SuiteSparse.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dyadic/lsq/problem.hpp"
+
+namespace dyadic::lsq {
+
+enum class ColumnOrder { natural, colamd, amd };
+
+const char* to_string(ColumnOrder o);
+
+/// perm[k] = original unknown placed at column k.
+std::vector<int> column_order(const Pattern& pattern, ColumnOrder order);
+
+}  // namespace dyadic::lsq

@@ -1,0 +1,237 @@
+#include "dyadic/lsq/plan.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "dyadic/lsq/step_sequence.hpp"
+
+namespace dyadic::lsq {
+
+const char* to_string(Strategy s) {
+  switch (s) {
+    case Strategy::natural: return "natural";
+    case Strategy::thesis: return "thesis";
+    case Strategy::best: return "best";
+  }
+  return "?";
+}
+
+const char* to_string(SequenceRule s) {
+  switch (s) {
+    case SequenceRule::natural: return "natural";
+    case SequenceRule::cost_index: return "cost-index";
+    case SequenceRule::least_fill: return "least-fill";
+  }
+  return "?";
+}
+
+Strategy parse_strategy(const std::string& name) {
+  if (name == "natural" || name == "normal") return Strategy::natural;
+  if (name == "thesis" || name == "optimized") return Strategy::thesis;
+  if (name == "best") return Strategy::best;
+  throw std::invalid_argument("unknown order '" + name + "' (expected natural, thesis or best)");
+}
+
+namespace {
+
+std::vector<Step> make_sequence(const Pattern& pattern, const std::vector<int>& perm, SequenceRule rule) {
+  switch (rule) {
+    case SequenceRule::natural: return natural_sequence(pattern, perm);
+    case SequenceRule::cost_index: return cost_index_sequence(pattern, perm);
+    case SequenceRule::least_fill: return least_fill_sequence(pattern, perm);
+  }
+  return {};
+}
+
+// Slot of column c in row i of the layout (binary search over the row's sorted slot columns).
+int slot_of(const Plan& plan, int i, int c) {
+  auto first = plan.slot_col.begin() + plan.row_start[i], last = plan.slot_col.begin() + plan.row_start[i + 1];
+  auto it = std::lower_bound(first, last, c);
+  if (it == last || *it != c) throw std::logic_error("plan: missing slot");
+  return static_cast<int>(it - plan.slot_col.begin());
+}
+
+// Appends (p_slot, r_slot) pairs as runs of consecutive slots ((4.63)-(4.64)).
+void push_pair(std::vector<Group>& groups, int first_group, int ps, int rs) {
+  if (static_cast<int>(groups.size()) > first_group) {
+    Group& g = groups.back();
+    if (g.p_slot + g.len == ps && g.r_slot + g.len == rs) {
+      ++g.len;
+      return;
+    }
+  }
+  groups.push_back({ps, rs, 1});
+}
+
+// Table 4.1 cost of the reduction plus the back substitution over the resulting U: what a
+// candidate (column order, sequence) costs per solve.
+std::int64_t candidate_cost(const Pattern& pattern, const std::vector<int>& perm, const std::vector<Step>& steps) {
+  ReductionStructure s(pattern, perm);
+  std::int64_t cost = 0;
+  for (const Step& st : steps) cost += s.apply(st).total();
+  for (int k = 0; k < s.n(); ++k) cost += 2 * (static_cast<std::int64_t>(s.row(k).size()) - 1 - (s.row(k).back() == s.n()));
+  return cost;
+}
+
+}  // namespace
+
+std::vector<int> parallel_stages(int n, const std::vector<Step>& steps) {
+  std::vector<int> ready;  // per row of B: stage after its last step
+  std::vector<int> stage(steps.size());
+  int rows = n;
+  for (const Step& s : steps) rows = std::max(rows, n + s.r + 1);
+  ready.assign(rows, 0);
+  for (size_t k = 0; k < steps.size(); ++k) {
+    const int p = steps[k].p, r = n + steps[k].r;
+    stage[k] = std::max(ready[p], ready[r]);
+    ready[p] = ready[r] = stage[k] + 1;
+  }
+  return stage;
+}
+
+FlopCount sequence_cost(const Pattern& pattern, const std::vector<int>& perm, const std::vector<Step>& steps) {
+  ReductionStructure s(pattern, perm);
+  FlopCount f;
+  for (const Step& st : steps) f += s.apply(st);
+  return f;
+}
+
+Plan plan_from_sequence(const Pattern& pattern, std::vector<int> perm, std::vector<Step> steps) {
+  Plan plan;
+  const int n = pattern.cols(), m = pattern.rows();
+  plan.n = n;
+  plan.m = m;
+  if (perm.empty())
+    for (int k = 0; k < n; ++k) perm.push_back(k);
+  plan.perm = std::move(perm);
+  plan.steps = std::move(steps);
+  plan.nnz_a = pattern.nnz();
+
+  // Pass 1: the union over all steps of every row's structure gives the value layout.
+  std::vector<std::vector<int>> ever(n + m);
+  ReductionStructure s(pattern, plan.perm);
+  for (int i = 0; i < n + m; ++i) ever[i] = s.row(i);
+  FlopCount red;
+  for (const Step& st : plan.steps) {
+    if (st.r < 0 || st.r >= m || st.p < 0 || st.p >= n || s.lead(st.r) != st.p)
+      throw std::invalid_argument("step (" + std::to_string(st.p + 1) + ", " + std::to_string(n + st.r + 1) +
+                                  ") is not admissible: the r row does not lead in column p");
+    red += s.apply(st);
+    for (int i : {st.p, n + st.r}) {
+      std::vector<int> merged;
+      std::set_union(ever[i].begin(), ever[i].end(), s.row(i).begin(), s.row(i).end(), std::back_inserter(merged));
+      ever[i] = std::move(merged);
+    }
+  }
+  if (!s.done()) throw std::invalid_argument("step sequence leaves non-zeros below the diagonal");
+  plan.reduction = red;
+
+  plan.row_start.assign(n + m + 1, 0);
+  int initial = 0;
+  {
+    ReductionStructure s0(pattern, plan.perm);
+    for (int i = 0; i < n + m; ++i) initial += static_cast<int>(s0.row(i).size()) - (i < n ? 1 : 0);
+  }
+  for (int i = 0; i < n + m; ++i) {
+    auto& cols = ever[i];
+    if (i < n) cols.erase(std::find(cols.begin(), cols.end(), i));  // unit diagonal not stored
+    plan.row_start[i + 1] = plan.row_start[i] + static_cast<int>(cols.size());
+    plan.slot_col.insert(plan.slot_col.end(), cols.begin(), cols.end());
+  }
+  plan.num_slots = plan.row_start.back();
+  plan.fill = plan.num_slots - initial;
+
+  std::vector<int> inv(n);
+  for (int k = 0; k < n; ++k) inv[plan.perm[k]] = k;
+  plan.a_slot.resize(pattern.nnz());
+  for (int i = 0; i < m; ++i)
+    for (int e = pattern.row_start()[i]; e < pattern.row_start()[i + 1]; ++e)
+      plan.a_slot[e] = slot_of(plan, n + i, inv[pattern.col_index()[e]]);
+  plan.last_slot.assign(n + m, -1);
+  for (int i = 0; i < n + m; ++i)
+    if (plan.row_start[i + 1] > plan.row_start[i] && plan.slot_col[plan.row_start[i + 1] - 1] == n)
+      plan.last_slot[i] = plan.row_start[i + 1] - 1;
+  plan.b_slot.assign(m, -1);
+  for (int i = 0; i < m; ++i)
+    if (pattern.b_nonzero()[i]) plan.b_slot[i] = plan.last_slot[n + i];
+  plan.zd_slot.assign(n, -1);
+  for (int k = 0; k < n; ++k)
+    if (pattern.zd_nonzero()[plan.perm[k]]) plan.zd_slot[k] = plan.last_slot[k];
+
+  // Pass 2: replay and emit the index arrays of each step.
+  ReductionStructure r2(pattern, plan.perm);
+  plan.group_start.push_back(0);
+  for (const Step& st : plan.steps) {
+    const int p = st.p, r = n + st.r;
+    plan.step_rp.push_back(slot_of(plan, r, p));
+    const int g37 = static_cast<int>(plan.groups.size());
+    for (int c : r2.row(p))
+      if (c > p) push_pair(plan.groups, g37, slot_of(plan, p, c), slot_of(plan, r, c));  // (4.37)
+    plan.group_start.push_back(static_cast<int>(plan.groups.size()));
+    r2.apply(st);
+    const int g38 = static_cast<int>(plan.groups.size());
+    for (int c : r2.row(r)) push_pair(plan.groups, g38, slot_of(plan, p, c), slot_of(plan, r, c));  // (4.38)
+    plan.group_start.push_back(static_cast<int>(plan.groups.size()));
+  }
+
+  for (int k = 0; k < n; ++k)
+    for (int e = plan.row_start[k]; e < plan.row_start[k + 1]; ++e)
+      if (plan.slot_col[e] < n) ++plan.u_nnz;
+  plan.back_substitution = {0, plan.u_nnz, plan.u_nnz, 0};
+  int with_residual = 0;
+  for (int i = n; i < n + m; ++i) with_residual += plan.last_slot[i] >= 0;
+  plan.objective = {std::max(with_residual - 1, 0), 0, 2 * with_residual + 1, 0};
+  plan.dense = dense_reduction_cost(n, m);
+  plan.gauss = gauss_cost(n);
+
+  plan.step_stage = parallel_stages(n, plan.steps);
+  plan.stages = plan.steps.empty() ? 0 : *std::max_element(plan.step_stage.begin(), plan.step_stage.end()) + 1;
+  {  // costliest chain: the same recursion as the stages, weighted by each step's Table 4.1 cost
+    ReductionStructure r3(pattern, plan.perm);
+    std::vector<FlopCount> chain(n + m);
+    for (const Step& st : plan.steps) {
+      const int p = st.p, r = n + st.r;
+      const FlopCount c = r3.apply(st);
+      const FlopCount& before = chain[p].total() >= chain[r].total() ? chain[p] : chain[r];
+      chain[p] = chain[r] = before + c;
+    }
+    for (const FlopCount& c : chain)
+      if (c.total() > plan.critical_path.total()) plan.critical_path = c;
+  }
+  return plan;
+}
+
+Plan analyze(const Pattern& pattern, const AnalyzeOptions& options) {
+  std::vector<std::pair<ColumnOrder, SequenceRule>> candidates;
+  switch (options.strategy) {
+    case Strategy::natural: candidates = {{ColumnOrder::natural, SequenceRule::natural}}; break;
+    case Strategy::thesis: candidates = {{ColumnOrder::natural, SequenceRule::cost_index}}; break;
+    case Strategy::best:
+      for (ColumnOrder o : {ColumnOrder::natural, ColumnOrder::colamd, ColumnOrder::amd})
+        for (SequenceRule r : {SequenceRule::natural, SequenceRule::cost_index, SequenceRule::least_fill})
+          candidates.emplace_back(o, r);
+      break;
+  }
+  std::int64_t best_cost = -1;
+  std::vector<int> best_perm;
+  std::vector<Step> best_steps;
+  std::pair<ColumnOrder, SequenceRule> best_choice{};
+  for (auto [order, rule] : candidates) {
+    std::vector<int> perm = column_order(pattern, order);
+    std::vector<Step> steps = make_sequence(pattern, perm, rule);
+    const std::int64_t cost = candidate_cost(pattern, perm, steps);
+    if (best_cost < 0 || cost < best_cost) {
+      best_cost = cost;
+      best_perm = std::move(perm);
+      best_steps = std::move(steps);
+      best_choice = {order, rule};
+    }
+  }
+  Plan plan = plan_from_sequence(pattern, std::move(best_perm), std::move(best_steps));
+  plan.strategy = options.strategy;
+  plan.order = best_choice.first;
+  plan.rule = best_choice.second;
+  return plan;
+}
+
+}  // namespace dyadic::lsq

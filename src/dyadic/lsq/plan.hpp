@@ -1,0 +1,91 @@
+// Symbolic analysis of a Pattern -> Plan: column order, step sequence, the sparse program of
+// 4.3.4 (value layout, step and group index arrays, back substitution), flop counts by kind and
+// parallel stages. A Plan is immutable and depends on the pattern only; values come per solve.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dyadic/lsq/column_order.hpp"
+#include "dyadic/lsq/flops.hpp"
+#include "dyadic/lsq/problem.hpp"
+#include "dyadic/lsq/reduction_structure.hpp"
+
+namespace dyadic::lsq {
+
+/// Step-sequence strategies. natural = the thesis' "normal", thesis = its "optimized" (greedy on
+/// the cost index (4.55)), best = ours: the cheapest of several column orders (natural, COLAMD,
+/// AMD) combined with several sequence rules (natural, cost index, least fill).
+enum class Strategy { natural, thesis, best };
+enum class SequenceRule { natural, cost_index, least_fill };
+
+const char* to_string(Strategy s);
+const char* to_string(SequenceRule s);
+/// Parses "natural" | "normal" | "thesis" | "optimized" | "best"; throws std::invalid_argument.
+Strategy parse_strategy(const std::string& name);
+
+/// A run of consecutive slots updated together: p_slot + k, r_slot + k for k < len ((4.63), (4.64)).
+struct Group {
+  int p_slot, r_slot, len;
+};
+
+struct Plan {
+  int n = 0, m = 0;
+  Strategy strategy = Strategy::best;
+  ColumnOrder order = ColumnOrder::natural;
+  SequenceRule rule = SequenceRule::natural;
+  std::vector<int> perm;    ///< perm[k] = original unknown at column k (n)
+  std::vector<Step> steps;  ///< reduction steps in execution order; p in permuted columns
+
+  // Value array B~* (4.61): every entry of B that is non-zero at some step, row-wise; the unit
+  // diagonal of U is not stored (Remark 4.6). Rows 0..n-1 are the p rows (permuted order),
+  // rows n..n+m-1 the rows of A.
+  int num_slots = 0;
+  std::vector<int> row_start;  ///< n + m + 1 offsets into the value array
+  std::vector<int> slot_col;   ///< column of every slot (n = last column)
+  std::vector<int> a_slot;     ///< slot of each pattern entry of A (nnz)
+  std::vector<int> b_slot;     ///< slot of b_i (m), -1 if structurally zero
+  std::vector<int> zd_slot;    ///< slot of -z_d of p row k (n, permuted), -1 if none
+  std::vector<int> last_slot;  ///< slot of the last column of every row (n + m), -1 if none
+
+  // Program: per step the slot of b_rp (the i_rp of 4.3.4) and its groups; groups of (4.37) of step
+  // s are groups[group_start[2s] .. group_start[2s+1]), of (4.38) up to group_start[2s+2].
+  std::vector<int> step_rp;
+  std::vector<int> group_start;
+  std::vector<Group> groups;
+
+  // Cost. `reduction` sums Table 4.1 over the steps; `back_substitution` is one x and one - per
+  // off-diagonal entry of U (4.30); `objective` the evaluation of (4.29).
+  FlopCount reduction, back_substitution, objective;
+  FlopCount total() const { return reduction + back_substitution; }  ///< as Tables 6.17/6.18 count
+  FlopCount dense;  ///< dense dyadic reduction + back substitution (Remark 4.4)
+  FlopCount gauss;  ///< Gaussian elimination as counted in Tables 6.17/6.18 (n^3)
+
+  // Structure.
+  int nnz_a = 0;        ///< entries of A in the pattern
+  int u_nnz = 0;        ///< off-diagonal entries of U (last column excluded)
+  int fill = 0;         ///< slots that are structural zeros of B initially
+  std::vector<int> step_stage;  ///< parallel stage of each step (0-based), Example 4.8
+  int stages = 0;               ///< critical path length in steps
+  FlopCount critical_path;      ///< Table 4.1 cost along the costliest chain of dependent steps
+};
+
+struct AnalyzeOptions {
+  Strategy strategy = Strategy::best;
+};
+
+/// Symbolic analysis: pattern only, no values.
+Plan analyze(const Pattern& pattern, const AnalyzeOptions& options = {});
+
+/// Builds the plan for a given column order and step sequence (for tests and worked examples).
+/// Throws std::invalid_argument if the sequence is not a complete, admissible reduction.
+Plan plan_from_sequence(const Pattern& pattern, std::vector<int> perm, std::vector<Step> steps);
+
+/// Table 4.1 cost of a step sequence without building its program.
+FlopCount sequence_cost(const Pattern& pattern, const std::vector<int>& perm, const std::vector<Step>& steps);
+
+/// Parallel stages of a sequence: a step waits for the previous steps on its p row and its r row.
+/// Returns the stage (0-based) of each step.
+std::vector<int> parallel_stages(int n, const std::vector<Step>& steps);
+
+}  // namespace dyadic::lsq

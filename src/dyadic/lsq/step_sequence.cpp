@@ -1,0 +1,70 @@
+#include "dyadic/lsq/step_sequence.hpp"
+
+#include <cstdint>
+#include <limits>
+#include <tuple>
+
+namespace dyadic::lsq {
+
+std::vector<Step> natural_sequence(const Pattern& pattern, std::span<const int> perm) {
+  ReductionStructure s(pattern, perm);
+  std::vector<Step> steps;
+  for (int p = 0; p < s.n(); ++p)
+    for (int r = 0; r < s.m(); ++r)
+      if (s.lead(r) == p) steps.push_back({p, r}), s.apply(steps.back());
+  return steps;
+}
+
+namespace {
+
+// Greedy driver: `score(s, p, r)` rates an admissible step; the lowest score is taken. Scores are
+// cached and recomputed only for candidates whose inputs a step changed: a score of (p, r) reads
+// rows p and r and the r rows in column p, so after step (p0, r0) the candidates in column p0 and
+// in every column row r0 occupies (before or after) are stale.
+template <class Score>
+std::vector<Step> greedy_sequence(const Pattern& pattern, std::span<const int> perm, Score score) {
+  ReductionStructure s(pattern, perm);
+  const int n = s.n(), m = s.m();
+  std::vector<std::int64_t> cached(m, 0);
+  std::vector<char> stale(m, 1);
+  std::vector<Step> steps;
+  auto mark_column = [&](int c) {
+    if (c < n)  // no step pivots on the last column
+      for (int i : s.rows_in_column(c)) stale[i] = 1;
+  };
+  while (!s.done()) {
+    std::tuple<std::int64_t, int, int> best{std::numeric_limits<std::int64_t>::max(), n, m};
+    for (int r = 0; r < m; ++r) {
+      const int p = s.lead(r);
+      if (p >= n) continue;
+      if (stale[r]) cached[r] = score(s, p, r), stale[r] = 0;
+      best = std::min(best, std::tuple<std::int64_t, int, int>{cached[r], p, r});
+    }
+    const Step st{std::get<1>(best), std::get<2>(best)};
+    for (int c : s.row(n + st.r)) mark_column(c);
+    mark_column(st.p);
+    s.apply(st);
+    for (int c : s.row(n + st.r)) mark_column(c);
+    stale[st.r] = 1;
+    steps.push_back(st);
+  }
+  return steps;
+}
+
+}  // namespace
+
+std::vector<Step> cost_index_sequence(const Pattern& pattern, std::span<const int> perm) {
+  return greedy_sequence(pattern, perm,
+                         [](const ReductionStructure& s, int p, int r) { return s.cost_index(p, r); });
+}
+
+std::vector<Step> least_fill_sequence(const Pattern& pattern, std::span<const int> perm) {
+  return greedy_sequence(pattern, perm, [](const ReductionStructure& s, int p, int r) {
+    const FlopCount c = s.cost(p, r);
+    // Fill of the p row = (r row after) - (p row before); every later step on row p pays it.
+    const std::int64_t vp = c.sub, vr_after = c.add - 1, fill = vr_after - vp;
+    return c.total() + 2 * fill * static_cast<std::int64_t>(s.rows_in_column(p).size() - 1);
+  });
+}
+
+}  // namespace dyadic::lsq
