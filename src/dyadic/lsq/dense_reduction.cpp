@@ -1,5 +1,8 @@
 #include "dyadic/lsq/dense_reduction.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "dyadic/lsq/flops.hpp"
 
 namespace dyadic::lsq {
@@ -16,11 +19,11 @@ FlopCount dense_reduction_cost(std::int64_t n, std::int64_t m) {
   return f;
 }
 
-void dense_reduction_step(int p, std::span<double> bp, std::span<double> br, double& dp, double& dr) {
+void dense_reduction_step(int p, std::span<double> bp, std::span<double> br, double& dp, double& dr, double eps_r) {
   const double brp = br[p];
   const double dp_new = dp + dr * brp * brp;  // (4.36)
   double kr = 0.0;
-  if (dp_new > kEpsilon) {
+  if (dp_new > eps_r) {
     kr = dr / dp_new * brp;
     dr = dp / dp_new * dr;
   }
@@ -46,9 +49,15 @@ DenseSolution solve_dense(const Pattern& pattern, const ProblemValues& v) {
     row(n + i)[n] = pattern.b_nonzero()[i] ? v.b[i] : 0.0;
     d[n + i] = v.d1[i];
   }
+  std::vector<double> eps(n + m);
+  for (int r = n; r < n + m; ++r) {
+    double big = 0.0;
+    for (double x : row(r)) big = std::max(big, std::abs(x));
+    eps[r] = pivot_threshold(d[r], big);
+  }
   for (int p = 0; p < n; ++p)
     for (int r = n; r < n + m; ++r)
-      if (row(r)[p] != 0.0) dense_reduction_step(p, row(p), row(r), d[p], d[r]);  // Remark 4.2
+      if (row(r)[p] != 0.0) dense_reduction_step(p, row(p), row(r), d[p], d[r], eps[r]);  // Remark 4.2
   DenseSolution s{std::vector<double>(n), 0.0};
   for (int k = n - 1; k >= 0; --k) {  // (4.30): U z = z~_d
     double zk = -row(k)[n];

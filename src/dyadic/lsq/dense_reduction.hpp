@@ -9,12 +9,27 @@
 
 namespace dyadic::lsq {
 
-/// Threshold of the epsilon rule in (4.36). d~_p = d_p + d_r b_rp^2 is a sum of non-negative
-/// weights, and both quotients of (4.36) are bounded by it (d_p/d~_p <= 1, d_r b_rp/d~_p <=
-/// 1/|b_rp|), so any positive normal d~_p is safe to divide by; weights that matter span 1e-19..1e8
-/// and must not be cut off by a relative test. The rule therefore only catches d~_p that is exactly
-/// zero or subnormal (a row pair with no weight at all), where the step keeps d_r and sets k_r = 0.
-inline constexpr double kEpsilon = 2.2250738585072014e-308;  // DBL_MIN
+/// The epsilon rule of (4.36). The thesis leaves epsilon to "the accuracy of the computing
+/// device"; an absolute threshold cannot be right when weights span 1e-19..1e8 (Table G.3), so the
+/// threshold is per r row and relative to that row's own weighted scale as loaded:
+///
+///   eps_r = kPivotTolerance * d_r * max_j |b_rj|^2,  floored at DBL_MIN,
+///
+/// and step (p, r) takes the first branch iff d~_p = d_p + d_r b_rp^2 > eps_r. With d_p = 0 (an
+/// unknown with no explicit equation) this refuses to pivot on a b_rp that is only round-off left
+/// after cancellation — |b_rp| below 64 units of round-off of the row — which would otherwise
+/// scale noise by 1/b_rp into the p row (the "misfits close to singularities" of 4.3). Such a
+/// row is dependent on the ones already reduced and keeps its weight; the unknown, if nothing else
+/// determines it, takes z_d. Any other positive d~_p is safe: (4.36)'s quotients are bounded,
+/// d_p/d~_p <= 1 and |k_r| <= 1/|b_rp|.
+inline constexpr double kPivotTolerance = 5.0e-29;  // (64 * 2^-53)^2
+inline constexpr double kEpsilonFloor = 2.2250738585072014e-308;  // DBL_MIN
+
+/// eps_r of one r row: weight d_r, largest magnitude in the row (A entries and b).
+inline double pivot_threshold(double d_r, double row_max_abs) {
+  const double t = kPivotTolerance * d_r * row_max_abs * row_max_abs;
+  return t > kEpsilonFloor ? t : kEpsilonFloor;
+}
 
 struct DenseSolution {
   std::vector<double> z;  ///< n unknowns
@@ -26,7 +41,7 @@ struct DenseSolution {
 DenseSolution solve_dense(const Pattern& pattern, const ProblemValues& values);
 
 /// One reduction step (p, r) on dense rows bp, br (length n+1, both zero left of p, bp[p] = 1) with
-/// weights dp, dr: (4.36), (4.37), (4.38).
-void dense_reduction_step(int p, std::span<double> bp, std::span<double> br, double& dp, double& dr);
+/// weights dp, dr and the r row's threshold eps_r: (4.36), (4.37), (4.38).
+void dense_reduction_step(int p, std::span<double> bp, std::span<double> br, double& dp, double& dr, double eps_r);
 
 }  // namespace dyadic::lsq

@@ -144,6 +144,7 @@ Plan plan_from_sequence(const Pattern& pattern, std::vector<int> perm, std::vect
   std::vector<int> inv(n);
   for (int k = 0; k < n; ++k) inv[plan.perm[k]] = k;
   plan.a_slot.resize(pattern.nnz());
+  plan.a_row_start.assign(pattern.row_start().begin(), pattern.row_start().end());
   for (int i = 0; i < m; ++i)
     for (int e = pattern.row_start()[i]; e < pattern.row_start()[i + 1]; ++e)
       plan.a_slot[e] = slot_of(plan, n + i, inv[pattern.col_index()[e]]);

@@ -44,6 +44,7 @@ struct Plan {
   std::vector<int> row_start;  ///< n + m + 1 offsets into the value array
   std::vector<int> slot_col;   ///< column of every slot (n = last column)
   std::vector<int> a_slot;     ///< slot of each pattern entry of A (nnz)
+  std::vector<int> a_row_start;  ///< CSR row starts of A's values (m + 1), for the epsilon rule
   std::vector<int> b_slot;     ///< slot of b_i (m), -1 if structurally zero
   std::vector<int> zd_slot;    ///< slot of -z_d of p row k (n, permuted), -1 if none
   std::vector<int> last_slot;  ///< slot of the last column of every row (n + m), -1 if none

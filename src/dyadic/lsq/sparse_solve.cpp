@@ -1,6 +1,7 @@
 #include "dyadic/lsq/sparse_solve.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "dyadic/lsq/dense_reduction.hpp"
 
@@ -13,9 +14,13 @@ double solve(const Plan& plan, const ProblemValues& v, Workspace& ws, std::span<
   // Load B = [[E, -z_d], [A, b]] and D = diag(D0, D1) into the layout (4.61).
   std::fill(ws.values.begin(), ws.values.end(), 0.0);
   for (size_t e = 0; e < plan.a_slot.size(); ++e) B[plan.a_slot[e]] = v.a[e];
+  double* eps = ws.threshold.data();
   for (int i = 0; i < m; ++i) {
-    if (plan.b_slot[i] >= 0) B[plan.b_slot[i]] = v.b[i];
+    double big = 0.0;
+    if (plan.b_slot[i] >= 0) B[plan.b_slot[i]] = v.b[i], big = std::abs(v.b[i]);
+    for (int e = plan.a_row_start[i]; e < plan.a_row_start[i + 1]; ++e) big = std::max(big, std::abs(v.a[e]));
     d[n + i] = v.d1[i];
+    eps[i] = pivot_threshold(v.d1[i], big);
   }
   for (int k = 0; k < n; ++k) {
     const int orig = plan.perm[k];
@@ -33,7 +38,7 @@ double solve(const Plan& plan, const ProblemValues& v, Workspace& ws, std::span<
     const double t = dr * brp;
     const double dp_new = dp + t * brp;  // (4.36)
     double kr = 0.0;
-    if (dp_new > kEpsilon) {
+    if (dp_new > eps[plan.steps[s].r]) {
       kr = t / dp_new;
       d[r] = dp / dp_new * dr;
     }

@@ -12,9 +12,11 @@ namespace dyadic::lsq {
 
 /// Per-solve scratch of a Plan: the value array B~*, the weights d~ and the permuted solution.
 struct Workspace {
-  explicit Workspace(const Plan& plan) : values(plan.num_slots), weights(plan.n + plan.m), z(plan.n) {}
+  explicit Workspace(const Plan& plan)
+      : values(plan.num_slots), weights(plan.n + plan.m), threshold(plan.m), z(plan.n) {}
   std::vector<double> values;   ///< B~* (num_slots)
   std::vector<double> weights;  ///< d~ of the p rows (n) then the r rows (m)
+  std::vector<double> threshold;  ///< eps_r of the epsilon rule per r row (m), see pivot_threshold
   std::vector<double> z;        ///< solution in permuted order (n)
 };
 
