@@ -1,1 +1,1 @@
-
+# Owned by the CLI work: the `dyadic` command-line program.

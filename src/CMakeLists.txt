@@ -11,3 +11,9 @@ add_library(dyadic_lsq
 add_library(dyadic::lsq ALIAS dyadic_lsq)
 target_include_directories(dyadic_lsq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dyadic_lsq PRIVATE SuiteSparse::colamd SuiteSparse::amd SuiteSparse::suitesparseconfig)
+
+# dyadic::io — file formats at the edges (Matrix Market). Uses lsq types, nothing in lsq uses it.
+add_library(dyadic_io dyadic/io/matrix_market.cpp)
+add_library(dyadic::io ALIAS dyadic_io)
+target_include_directories(dyadic_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dyadic_io PUBLIC dyadic::lsq)

@@ -11,3 +11,5 @@ add_executable(lsq_tests
 )
 target_link_libraries(lsq_tests PRIVATE dyadic::lsq dyadic_testsupport GTest::gtest_main Eigen3::Eigen)
 gtest_discover_tests(lsq_tests DISCOVERY_TIMEOUT 60)
+
+add_subdirectory(cli)
