@@ -1,1 +1,12 @@
-# Owned by the CLI work: the `dyadic` command-line program.
+# The `dyadic` command-line program: one file per subcommand, problem loading shared.
+add_executable(dyadic
+  main.cpp
+  cmd_solve.cpp
+  cmd_analyze.cpp
+  lsq_input.cpp
+  plan_report.cpp
+)
+target_link_libraries(dyadic PRIVATE dyadic::io dyadic::lsq fmt::fmt nlohmann_json::nlohmann_json)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(dyadic PRIVATE CLI11::CLI11)
+endif()
