@@ -98,10 +98,10 @@ int run_analyze(const AnalyzeOptions& o) {
 
 Command add_analyze_command(CLI::App& app) {
   auto o = std::make_shared<AnalyzeOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "analyze",
-      "Symbolic analysis of the pattern of A (and of the structure of b and zd) for the strategies natural, "
-      "thesis and best: flop counts by kind, fill, stages, critical path, against Gauss and dense reduction.");
+  CLI::App* cmd = app.add_subcommand("analyze", "flop counts, fill and stages of the strategies natural, thesis, best");
+  cmd->footer(
+      "Symbolic analysis of the pattern of A and the structure of b and zd (entries exactly 0 are structural\n"
+      "zeros; absent = all zero), against Gaussian elimination (n^3) and dense dyadic reduction.");
   add_input_options(*cmd, o->files, {.weights = false});
   cmd->add_flag("--json", o->json, "print one JSON object on stdout instead of the table");
   return {cmd, [o] { return run_analyze(*o); }};

@@ -67,7 +67,7 @@ int run_solve(const SolveOptions& o) {
                           {"plan", plan_json(tp)}};
     fmt::print("{}\n", out.dump(2));
   } else {
-    for (double v : z) fmt::print("{:.17g}\n", v);
+    for (double v : z) fmt::print("{:.17g}\n", v + 0.0);  // + 0.0: print -0 as 0
     fmt::print("J {:.17g}\n", j);
   }
   return 0;
@@ -77,10 +77,10 @@ int run_solve(const SolveOptions& o) {
 
 Command add_solve_command(CLI::App& app) {
   auto o = std::make_shared<SolveOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "solve",
-      "Solve min_z 1/2 (z-zd)' D0 (z-zd) + 1/2 (A z+b)' D1 (A z+b), D0 = diag(w0), D1 = diag(w1), by sparse "
-      "dyadic reduction. Prints z (one value per line) and 'J <J(z)>'.");
+  CLI::App* cmd = app.add_subcommand("solve", "solve the weighted least-squares problem by sparse dyadic reduction");
+  cmd->footer(
+      "Minimizes J(z) = 1/2 (z-zd)' D0 (z-zd) + 1/2 (A z+b)' D1 (A z+b), D0 = diag(w0), D1 = diag(w1).\n"
+      "Prints z, one value per line (17 significant digits), then 'J <J(z)>'.");
   add_input_options(*cmd, o->files);
   cmd->add_option("--order", o->order, "step-sequence strategy: natural | thesis | best")
       ->check(CLI::IsMember({"natural", "thesis", "best", "normal", "optimized"}))
