@@ -7,6 +7,7 @@ add_library(dyadic_lsq
   dyadic/lsq/column_order.cpp
   dyadic/lsq/plan.cpp
   dyadic/lsq/sparse_solve.cpp
+  dyadic/lsq/codegen.cpp
 )
 add_library(dyadic::lsq ALIAS dyadic_lsq)
 target_include_directories(dyadic_lsq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -5,11 +5,35 @@ add_library(dyadic_testsupport STATIC support/problems.cpp support/fixtures.cpp)
 target_include_directories(dyadic_testsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(dyadic_testsupport PUBLIC dyadic::lsq)
 
+# Straight-line solvers generated at build time for the fixture patterns (tools/codegen_fixtures).
+# The list must name every fixture of codegen_fixtures(); generated_code_test checks it does.
+set(DYADIC_FIXTURES task_8x8 task_15x14 task_55x56 task_55x42 task_107x97
+    chain_10 chain_30 chain_100 random_12x12 random_10x25 random_30x12)
+add_executable(codegen_fixtures ${PROJECT_SOURCE_DIR}/tools/codegen_fixtures.cpp)
+target_link_libraries(codegen_fixtures PRIVATE dyadic::lsq dyadic_testsupport)
+set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(gen_sources ${gen_dir}/fixtures.cpp)
+add_custom_command(OUTPUT ${gen_dir}/fixtures.cpp ${gen_dir}/dyadic_generated/fixtures.hpp
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_dir}/dyadic_generated
+  COMMAND codegen_fixtures --registry ${gen_dir}/fixtures.cpp ${gen_dir}/dyadic_generated/fixtures.hpp
+  DEPENDS codegen_fixtures COMMENT "Generating solver registry")
+foreach(f ${DYADIC_FIXTURES})
+  add_custom_command(OUTPUT ${gen_dir}/solve_${f}.cpp
+    COMMAND codegen_fixtures --fixture ${f} ${gen_dir}/solve_${f}.cpp
+    DEPENDS codegen_fixtures COMMENT "Generating straight-line solver for ${f}")
+  list(APPEND gen_sources ${gen_dir}/solve_${f}.cpp)
+endforeach()
+add_library(dyadic_generated_fixtures STATIC ${gen_sources})
+target_include_directories(dyadic_generated_fixtures PUBLIC ${gen_dir})
+# Straight-line code gains nothing from sanitizer instrumentation but compile time.
+target_compile_options(dyadic_generated_fixtures PRIVATE -fno-sanitize=all)
+
 add_executable(lsq_tests
   lsq/worked_examples_test.cpp
   lsq/sparse_solve_test.cpp
+  lsq/generated_code_test.cpp
 )
-target_link_libraries(lsq_tests PRIVATE dyadic::lsq dyadic_testsupport GTest::gtest_main Eigen3::Eigen)
+target_link_libraries(lsq_tests PRIVATE dyadic::lsq dyadic_testsupport dyadic_generated_fixtures GTest::gtest_main Eigen3::Eigen)
 gtest_discover_tests(lsq_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(cli)

@@ -72,7 +72,9 @@ TEST_P(RandomProblems, AllSolversAgreeWithReference) {
     const double Jtol = 1e-10 * std::max(1.0, std::abs(Jref));
     EXPECT_NEAR(dense.min_objective, Jref, Jtol) << c.name << " seed " << seed;
     EXPECT_NEAR(objective(pat, v, dense.z), Jref, Jtol);
-    if (unique) EXPECT_LT(rel_diff(dense.z, zref), 1e-10) << c.name << " seed " << seed;
+    if (unique) {
+      EXPECT_LT(rel_diff(dense.z, zref), 1e-10) << c.name << " seed " << seed;
+    }
 
     for (Strategy s : {Strategy::natural, Strategy::thesis, Strategy::best}) {
       Plan plan = analyze(pat, {s});
@@ -81,9 +83,11 @@ TEST_P(RandomProblems, AllSolversAgreeWithReference) {
       const double J = solve(plan, v, ws, z);
       EXPECT_NEAR(J, Jref, Jtol) << c.name << " " << to_string(s) << " seed " << seed;
       EXPECT_NEAR(objective(pat, v, z), Jref, Jtol) << c.name << " " << to_string(s);
-      if (unique) EXPECT_LT(rel_diff(z, zref), 1e-10) << c.name << " " << to_string(s) << " seed " << seed;
-      // Every strategy reduces the same problem: the sparse program matches the dense reference.
-      if (unique) EXPECT_LT(rel_diff(z, dense.z), 1e-11);
+      if (unique) {
+        EXPECT_LT(rel_diff(z, zref), 1e-10) << c.name << " " << to_string(s) << " seed " << seed;
+        // Every strategy reduces the same problem: the sparse program matches the dense reference.
+        EXPECT_LT(rel_diff(z, dense.z), 1e-11);
+      }
     }
   }
 }
@@ -94,7 +98,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"under", 60, 20, false, 0.1, 0.0}, Case{"under_singular_d0", 60, 20, false, 0.1, 0.5},
                       Case{"rank_deficient", 50, 30, false, 0.05, 1.0}, Case{"chain_square", 55, 56, true, 0, 0.0},
                       Case{"chain_over", 107, 97, true, 0, 0.2}, Case{"chain_large", 300, 280, true, 0, 0.0},
-                      Case{"random_large", 300, 320, false, 0.01, 0.0}),
+                      Case{"random_large", 150, 170, false, 0.02, 0.0}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -26,10 +26,11 @@ std::vector<NamedPattern> random_fixtures() {
   return out;
 }
 
-std::vector<NamedPattern> all_fixtures() {
+std::vector<NamedPattern> codegen_fixtures() {
   std::vector<NamedPattern> out = task_fixtures();
-  for (auto* f : {chain_fixtures, random_fixtures})
-    for (auto& p : f()) out.push_back(std::move(p));
+  for (auto& p : chain_fixtures())
+    if (p.pattern.cols() <= 7 * 100) out.push_back(std::move(p));
+  for (auto& p : random_fixtures()) out.push_back(std::move(p));
   return out;
 }
 

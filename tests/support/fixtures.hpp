@@ -22,7 +22,9 @@ std::vector<NamedPattern> task_fixtures();
 std::vector<NamedPattern> chain_fixtures();
 /// Small random patterns (over-, under-, exactly determined) random_<n>x<m>.
 std::vector<NamedPattern> random_fixtures();
-/// All of the above, in that order.
-std::vector<NamedPattern> all_fixtures();
+/// The fixtures the build generates straight-line code for: all task and random fixtures and
+/// the chains of up to 100 bodies (a 100-body chain is already ~50k statements, about a minute of
+/// compile time; longer chains are benchmarked with the interpreter only).
+std::vector<NamedPattern> codegen_fixtures();
 
 }  // namespace dyadic::testing

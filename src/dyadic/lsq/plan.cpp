@@ -203,14 +203,19 @@ Plan plan_from_sequence(const Pattern& pattern, std::vector<int> perm, std::vect
 }
 
 Plan analyze(const Pattern& pattern, const AnalyzeOptions& options) {
+  constexpr int kCostIndexLimit = 200;
   std::vector<std::pair<ColumnOrder, SequenceRule>> candidates;
   switch (options.strategy) {
     case Strategy::natural: candidates = {{ColumnOrder::natural, SequenceRule::natural}}; break;
     case Strategy::thesis: candidates = {{ColumnOrder::natural, SequenceRule::cost_index}}; break;
     case Strategy::best:
-      for (ColumnOrder o : {ColumnOrder::natural, ColumnOrder::colamd, ColumnOrder::amd})
-        for (SequenceRule r : {SequenceRule::natural, SequenceRule::cost_index, SequenceRule::least_fill})
-          candidates.emplace_back(o, r);
+      // The cost-index greedy is quadratic in the problem size and rarely wins on large
+      // problems (docs/solver.md); it is tried on small ones only.
+      for (ColumnOrder o : {ColumnOrder::natural, ColumnOrder::colamd, ColumnOrder::amd}) {
+        candidates.emplace_back(o, SequenceRule::natural);
+        candidates.emplace_back(o, SequenceRule::least_fill);
+        if (pattern.cols() <= kCostIndexLimit) candidates.emplace_back(o, SequenceRule::cost_index);
+      }
       break;
   }
   std::int64_t best_cost = -1;

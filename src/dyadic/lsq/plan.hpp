@@ -15,7 +15,8 @@ namespace dyadic::lsq {
 
 /// Step-sequence strategies. natural = the thesis' "normal", thesis = its "optimized" (greedy on
 /// the cost index (4.55)), best = ours: the cheapest of several column orders (natural, COLAMD,
-/// AMD) combined with several sequence rules (natural, cost index, least fill).
+/// AMD) combined with several sequence rules (natural, least fill within columns, and the cost
+/// index for n <= 200).
 enum class Strategy { natural, thesis, best };
 enum class SequenceRule { natural, cost_index, least_fill };
 

@@ -1,5 +1,6 @@
 #include "dyadic/lsq/step_sequence.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <tuple>
@@ -59,12 +60,32 @@ std::vector<Step> cost_index_sequence(const Pattern& pattern, std::span<const in
 }
 
 std::vector<Step> least_fill_sequence(const Pattern& pattern, std::span<const int> perm) {
-  return greedy_sequence(pattern, perm, [](const ReductionStructure& s, int p, int r) {
-    const FlopCount c = s.cost(p, r);
-    // Fill of the p row = (r row after) - (p row before); every later step on row p pays it.
-    const std::int64_t vp = c.sub, vr_after = c.add - 1, fill = vr_after - vp;
-    return c.total() + 2 * fill * static_cast<std::int64_t>(s.rows_in_column(p).size() - 1);
-  });
+  // Columns in order as in the natural sequence; within column p the r rows are taken cheapest
+  // first. Every row reduced at p inherits the p row as it is then, so the score is the step's own
+  // Table 4.1 cost plus the growth of the p row times the rows still waiting in this column.
+  ReductionStructure s(pattern, perm);
+  std::vector<Step> steps;
+  std::vector<int> waiting;
+  for (int p = 0; p < s.n(); ++p) {
+    waiting.clear();
+    for (int r : s.rows_in_column(p))
+      if (s.lead(r) == p) waiting.push_back(r);
+    std::sort(waiting.begin(), waiting.end());
+    while (!waiting.empty()) {
+      size_t best = 0;
+      std::int64_t best_score = 0;
+      for (size_t k = 0; k < waiting.size(); ++k) {
+        const FlopCount c = s.cost(p, waiting[k]);
+        const std::int64_t growth = (c.add - 1) - c.sub;  // |r row after| - |p row before|
+        const std::int64_t score = c.total() + 2 * growth * static_cast<std::int64_t>(waiting.size() - 1);
+        if (k == 0 || score < best_score) best = k, best_score = score;
+      }
+      steps.push_back({p, waiting[best]});
+      s.apply(steps.back());
+      waiting.erase(waiting.begin() + static_cast<std::ptrdiff_t>(best));
+    }
+  }
+  return steps;
 }
 
 }  // namespace dyadic::lsq

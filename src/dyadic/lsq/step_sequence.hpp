@@ -16,8 +16,9 @@ std::vector<Step> natural_sequence(const Pattern& pattern, std::span<const int> 
 /// least cost index J(p, r) (4.55); ties go to the smaller p, then the smaller r.
 std::vector<Step> cost_index_sequence(const Pattern& pattern, std::span<const int> perm = {});
 
-/// Greedy on the exact Table 4.1 cost of the next step plus the fill it pushes into the p row
-/// (which every later step on that row pays again); ties as above.
+/// Ours: columns in order as in the natural sequence, but within a column the r rows are taken
+/// cheapest first (Table 4.1 cost of the step plus the p-row growth every later row in the column
+/// inherits); ties go to the smaller r.
 std::vector<Step> least_fill_sequence(const Pattern& pattern, std::span<const int> perm = {});
 
 }  // namespace dyadic::lsq
