@@ -1,1 +1,38 @@
+# Benchmarks (docs/benchmarks.md): the dyadic solvers against normal-equation and QR baselines.
+# Same compile flags as the rest of the project for every method (Release: -O3 -DNDEBUG).
 
+# Baselines shared by bench_lsq and bench_accuracy.
+add_library(dyadic_bench_baselines STATIC baselines.cpp)
+target_include_directories(dyadic_bench_baselines PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dyadic_bench_baselines PUBLIC dyadic::lsq Eigen3::Eigen
+  SuiteSparse::spqr SuiteSparse::cholmod SuiteSparse::suitesparseconfig)
+
+# Timing of one solve per fixture and method, with a summary table (and --summary_json=FILE).
+add_executable(bench_lsq bench_lsq.cpp)
+target_link_libraries(bench_lsq PRIVATE dyadic_bench_baselines dyadic_testsupport benchmark::benchmark
+  fmt::fmt nlohmann_json::nlohmann_json)
+
+# Correct digits under stiff weights against an exact rational (GMP) solve of the normal equations.
+find_path(GMPXX_INCLUDE_DIR gmpxx.h REQUIRED)
+find_library(GMPXX_LIBRARY gmpxx REQUIRED)
+find_library(GMP_LIBRARY gmp REQUIRED)
+add_executable(bench_accuracy bench_accuracy.cpp exact_solve.cpp)
+target_include_directories(bench_accuracy SYSTEM PRIVATE ${GMPXX_INCLUDE_DIR})
+target_link_libraries(bench_accuracy PRIVATE dyadic_bench_baselines dyadic_testsupport fmt::fmt
+  ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+
+# The generated straight-line solvers (target dyadic_generated_fixtures, made elsewhere in the
+# tree) are optional: checked at the end of the top-level configure, so the order of
+# add_subdirectory calls does not matter. Without them BM_generated_* is not registered.
+function(dyadic_bench_use_generated_fixtures)
+  if(TARGET dyadic_generated_fixtures)
+    foreach(t bench_lsq bench_accuracy)
+      target_link_libraries(${t} PRIVATE dyadic_generated_fixtures)
+      target_compile_definitions(${t} PRIVATE DYADIC_HAVE_GENERATED=1)
+    endforeach()
+    message(STATUS "bench: linking generated solvers (dyadic_generated_fixtures)")
+  else()
+    message(STATUS "bench: dyadic_generated_fixtures not defined, BM_generated_* disabled")
+  endif()
+endfunction()
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL dyadic_bench_use_generated_fixtures)
