@@ -12,14 +12,10 @@ add_executable(bench_lsq bench_lsq.cpp)
 target_link_libraries(bench_lsq PRIVATE dyadic_bench_baselines dyadic_testsupport benchmark::benchmark
   fmt::fmt nlohmann_json::nlohmann_json)
 
-# Correct digits under stiff weights against an exact rational (GMP) solve of the normal equations.
-find_path(GMPXX_INCLUDE_DIR gmpxx.h REQUIRED)
-find_library(GMPXX_LIBRARY gmpxx REQUIRED)
-find_library(GMP_LIBRARY gmp REQUIRED)
-add_executable(bench_accuracy bench_accuracy.cpp exact_solve.cpp)
-target_include_directories(bench_accuracy SYSTEM PRIVATE ${GMPXX_INCLUDE_DIR})
-target_link_libraries(bench_accuracy PRIVATE dyadic_bench_baselines dyadic_testsupport fmt::fmt
-  ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+# Correct digits under stiff weights against an exact rational (GMP) solve of the normal equations
+# (dyadic_exact, tests/support/exact_solve.hpp).
+add_executable(bench_accuracy bench_accuracy.cpp)
+target_link_libraries(bench_accuracy PRIVATE dyadic_bench_baselines dyadic_testsupport dyadic_exact fmt::fmt)
 
 # The generated straight-line solvers (target dyadic_generated_fixtures, made elsewhere in the
 # tree) are optional: checked at the end of the top-level configure, so the order of

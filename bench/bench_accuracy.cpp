@@ -97,13 +97,13 @@ int main(int argc, char** argv) {
     for (int seed = 1; seed <= seeds; ++seed) {
       const lsq::ProblemData data = testing::random_values(pattern, 7000 + seed, stiff);
       const auto t0 = std::chrono::steady_clock::now();
-      const std::vector<mpq_class> z_exact = bench::exact_solve(pattern, data.view());
+      const std::vector<mpq_class> z_exact = testing::exact_solve(pattern, data.view());
       exact_seconds[f.name] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::vector<double> z(pattern.cols());
       for (const auto& [name, fn] : solvers) {
         std::fill(z.begin(), z.end(), 0.0);
         fn(data.view(), z);
-        table[f.name][name].push_back(digits(bench::relative_error(z, z_exact)));
+        table[f.name][name].push_back(digits(testing::relative_error(z, z_exact)));
       }
     }
   }

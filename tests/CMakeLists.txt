@@ -28,12 +28,22 @@ target_include_directories(dyadic_generated_fixtures PUBLIC ${gen_dir})
 # Straight-line code gains nothing from sanitizer instrumentation but compile time.
 target_compile_options(dyadic_generated_fixtures PRIVATE -fno-sanitize=all)
 
+# Exact rational reference (GMP) for accuracy tests and bench_accuracy.
+find_path(GMPXX_INCLUDE_DIR gmpxx.h REQUIRED)
+find_library(GMPXX_LIBRARY gmpxx REQUIRED)
+find_library(GMP_LIBRARY gmp REQUIRED)
+add_library(dyadic_exact STATIC support/exact_solve.cpp)
+target_include_directories(dyadic_exact PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_include_directories(dyadic_exact SYSTEM PUBLIC ${GMPXX_INCLUDE_DIR})
+target_link_libraries(dyadic_exact PUBLIC dyadic::lsq ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+
 add_executable(lsq_tests
   lsq/worked_examples_test.cpp
   lsq/sparse_solve_test.cpp
   lsq/generated_code_test.cpp
+  lsq/stiff_weights_test.cpp
 )
-target_link_libraries(lsq_tests PRIVATE dyadic::lsq dyadic_testsupport dyadic_generated_fixtures GTest::gtest_main Eigen3::Eigen)
+target_link_libraries(lsq_tests PRIVATE dyadic::lsq dyadic_testsupport dyadic_exact dyadic_generated_fixtures GTest::gtest_main Eigen3::Eigen)
 gtest_discover_tests(lsq_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(cli)

@@ -10,7 +10,7 @@
 
 #include "dyadic/lsq/problem.hpp"
 
-namespace dyadic::bench {
+namespace dyadic::testing {
 
 /// Exact minimizer of J for these values. Requires D0 + A^T D1 A non-singular (throws otherwise).
 std::vector<mpq_class> exact_solve(const lsq::Pattern& pattern, const lsq::ProblemValues& v);
@@ -19,4 +19,4 @@ std::vector<mpq_class> exact_solve(const lsq::Pattern& pattern, const lsq::Probl
 /// rounding of the two norms to double.
 double relative_error(std::span<const double> z, const std::vector<mpq_class>& z_exact);
 
-}  // namespace dyadic::bench
+}  // namespace dyadic::testing

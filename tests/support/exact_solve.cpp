@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace dyadic::bench {
+namespace dyadic::testing {
 
 std::vector<mpq_class> exact_solve(const lsq::Pattern& pattern, const lsq::ProblemValues& v) {
   const int n = pattern.cols(), m = pattern.rows();
@@ -62,4 +62,4 @@ double relative_error(std::span<const double> z, const std::vector<mpq_class>& z
   return std::sqrt(err2) / std::sqrt(ref2);
 }
 
-}  // namespace dyadic::bench
+}  // namespace dyadic::testing
