@@ -25,8 +25,8 @@ foreach(f ${DYADIC_FIXTURES})
 endforeach()
 add_library(dyadic_generated_fixtures STATIC ${gen_sources})
 target_include_directories(dyadic_generated_fixtures PUBLIC ${gen_dir})
-# Straight-line code gains nothing from sanitizer instrumentation but compile time.
-target_compile_options(dyadic_generated_fixtures PRIVATE -fno-sanitize=all)
+# Straight-line code gains nothing from sanitizer instrumentation or debug info but compile time.
+target_compile_options(dyadic_generated_fixtures PRIVATE -fno-sanitize=all -g0)
 
 # Exact rational reference (GMP) for accuracy tests and bench_accuracy.
 find_path(GMPXX_INCLUDE_DIR gmpxx.h REQUIRED)
