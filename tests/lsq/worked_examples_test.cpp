@@ -74,5 +74,32 @@ TEST(WorkedExamples, Table4_3_CostIndex) {
   EXPECT_EQ(steps.front(), (Step{0, 1}));  // "step (1, 4) is by far the better choice"
 }
 
+TEST(WorkedExamples, Example4_11_RowWiseSparseFormat) {
+  // (4.59): a12; no entries in row 2; a31, a33, a34. (4.60): i_A = [0 1 1 4], j_A = [2 1 3 4].
+  std::vector<int> rows{2, 0, 2, 2}, cols{2, 1, 0, 3};  // given out of order on purpose
+  Pattern pat = Pattern::from_coordinates(3, 4, rows, cols);
+  EXPECT_EQ(std::vector<int>(pat.row_start().begin(), pat.row_start().end()), (std::vector<int>{0, 1, 1, 4}));
+  std::vector<int> one_based;
+  for (int c : pat.col_index()) one_based.push_back(c + 1);
+  EXPECT_EQ(one_based, (std::vector<int>{2, 1, 3, 4}));
+  EXPECT_EQ(pat.find(2, 2), 2);  // a33 is the 3rd stored element
+  EXPECT_EQ(pat.find(1, 0), -1);
+}
+
+TEST(WorkedExamples, SparseBackSubstitutionLayout) {
+  // Example 4.13 stores the off-diagonal entries of U row-wise with -z_d last in each row
+  // (4.72)-(4.74). Its U (u12, u14, u23, u24 but no u34) cannot come out of a reduction — U has
+  // the pattern of a Cholesky factor, and u23, u24 force u34 — so we check the same layout on the
+  // reachable neighbour: A rows [x x 0 x], [0 x x 0], all of z_d non-zero.
+  std::vector<int> rows{0, 0, 0, 1, 1}, cols{0, 1, 3, 1, 2};
+  Pattern pat = Pattern::from_coordinates(2, 4, rows, cols, {1, 1}, {1, 1, 1, 1});
+  Plan plan = analyze(pat, {Strategy::natural});
+  // p rows: 1: u12 u14 -zd1 | 2: u23 u24 -zd2 | 3: u34 -zd3 | 4: -zd4
+  EXPECT_EQ(std::vector<int>(plan.row_start.begin(), plan.row_start.begin() + 5), (std::vector<int>{0, 3, 6, 8, 9}));
+  EXPECT_EQ(std::vector<int>(plan.slot_col.begin(), plan.slot_col.begin() + 9), (std::vector<int>{1, 3, 4, 2, 3, 4, 3, 4, 4}));
+  EXPECT_EQ(plan.u_nnz, 5);
+  EXPECT_EQ(plan.back_substitution, (FlopCount{0, 5, 5, 0}));
+}
+
 }  // namespace
 }  // namespace dyadic::lsq
