@@ -110,7 +110,8 @@ Plan plan_from_sequence(const Pattern& pattern, std::vector<int> perm, std::vect
   // Pass 1: the union over all steps of every row's structure gives the value layout.
   std::vector<std::vector<int>> ever(n + m);
   ReductionStructure s(pattern, plan.perm);
-  for (int i = 0; i < n + m; ++i) ever[i] = s.row(i);
+  int initial = 0;  // entries of B off the unit diagonal before any step
+  for (int i = 0; i < n + m; ++i) ever[i] = s.row(i), initial += static_cast<int>(s.row(i).size()) - (i < n ? 1 : 0);
   FlopCount red;
   for (const Step& st : plan.steps) {
     if (st.r < 0 || st.r >= m || st.p < 0 || st.p >= n || s.lead(st.r) != st.p)
@@ -127,11 +128,6 @@ Plan plan_from_sequence(const Pattern& pattern, std::vector<int> perm, std::vect
   plan.reduction = red;
 
   plan.row_start.assign(n + m + 1, 0);
-  int initial = 0;
-  {
-    ReductionStructure s0(pattern, plan.perm);
-    for (int i = 0; i < n + m; ++i) initial += static_cast<int>(s0.row(i).size()) - (i < n ? 1 : 0);
-  }
   for (int i = 0; i < n + m; ++i) {
     auto& cols = ever[i];
     if (i < n) cols.erase(std::find(cols.begin(), cols.end(), i));  // unit diagonal not stored
@@ -159,8 +155,10 @@ Plan plan_from_sequence(const Pattern& pattern, std::vector<int> perm, std::vect
   for (int k = 0; k < n; ++k)
     if (pattern.zd_nonzero()[plan.perm[k]]) plan.zd_slot[k] = plan.last_slot[k];
 
-  // Pass 2: replay and emit the index arrays of each step.
+  // Pass 2: replay and emit the index arrays of each step; on the way, the costliest chain of
+  // dependent steps (the recursion of the stages, weighted by each step's Table 4.1 cost).
   ReductionStructure r2(pattern, plan.perm);
+  std::vector<FlopCount> chain(n + m);
   plan.group_start.push_back(0);
   for (const Step& st : plan.steps) {
     const int p = st.p, r = n + st.r;
@@ -169,7 +167,9 @@ Plan plan_from_sequence(const Pattern& pattern, std::vector<int> perm, std::vect
     for (int c : r2.row(p))
       if (c > p) push_pair(plan.groups, g37, slot_of(plan, p, c), slot_of(plan, r, c));  // (4.37)
     plan.group_start.push_back(static_cast<int>(plan.groups.size()));
-    r2.apply(st);
+    const FlopCount c = r2.apply(st);
+    const FlopCount& before = chain[p].total() >= chain[r].total() ? chain[p] : chain[r];
+    chain[p] = chain[r] = before + c;
     const int g38 = static_cast<int>(plan.groups.size());
     for (int c : r2.row(r)) push_pair(plan.groups, g38, slot_of(plan, p, c), slot_of(plan, r, c));  // (4.38)
     plan.group_start.push_back(static_cast<int>(plan.groups.size()));
@@ -187,18 +187,8 @@ Plan plan_from_sequence(const Pattern& pattern, std::vector<int> perm, std::vect
 
   plan.step_stage = parallel_stages(n, plan.steps);
   plan.stages = plan.steps.empty() ? 0 : *std::max_element(plan.step_stage.begin(), plan.step_stage.end()) + 1;
-  {  // costliest chain: the same recursion as the stages, weighted by each step's Table 4.1 cost
-    ReductionStructure r3(pattern, plan.perm);
-    std::vector<FlopCount> chain(n + m);
-    for (const Step& st : plan.steps) {
-      const int p = st.p, r = n + st.r;
-      const FlopCount c = r3.apply(st);
-      const FlopCount& before = chain[p].total() >= chain[r].total() ? chain[p] : chain[r];
-      chain[p] = chain[r] = before + c;
-    }
-    for (const FlopCount& c : chain)
-      if (c.total() > plan.critical_path.total()) plan.critical_path = c;
-  }
+  for (const FlopCount& c : chain)
+    if (c.total() > plan.critical_path.total()) plan.critical_path = c;
   return plan;
 }
 

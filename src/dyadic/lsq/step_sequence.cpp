@@ -16,14 +16,11 @@ std::vector<Step> natural_sequence(const Pattern& pattern, std::span<const int> 
   return steps;
 }
 
-namespace {
-
-// Greedy driver: `score(s, p, r)` rates an admissible step; the lowest score is taken. Scores are
-// cached and recomputed only for candidates whose inputs a step changed: a score of (p, r) reads
-// rows p and r and the r rows in column p, so after step (p0, r0) the candidates in column p0 and
-// in every column row r0 occupies (before or after) are stale.
-template <class Score>
-std::vector<Step> greedy_sequence(const Pattern& pattern, std::span<const int> perm, Score score) {
+// Greedy over all admissible steps on J(p, r). Indices are cached and recomputed only for
+// candidates whose inputs a step changed: J(p, r) reads rows p and r and the r rows in column p,
+// so after step (p0, r0) the candidates in column p0 and in every column row r0 occupies (before
+// or after) are stale.
+std::vector<Step> cost_index_sequence(const Pattern& pattern, std::span<const int> perm) {
   ReductionStructure s(pattern, perm);
   const int n = s.n(), m = s.m();
   std::vector<std::int64_t> cached(m, 0);
@@ -38,7 +35,7 @@ std::vector<Step> greedy_sequence(const Pattern& pattern, std::span<const int> p
     for (int r = 0; r < m; ++r) {
       const int p = s.lead(r);
       if (p >= n) continue;
-      if (stale[r]) cached[r] = score(s, p, r), stale[r] = 0;
+      if (stale[r]) cached[r] = s.cost_index(p, r), stale[r] = 0;
       best = std::min(best, std::tuple<std::int64_t, int, int>{cached[r], p, r});
     }
     const Step st{std::get<1>(best), std::get<2>(best)};
@@ -50,13 +47,6 @@ std::vector<Step> greedy_sequence(const Pattern& pattern, std::span<const int> p
     steps.push_back(st);
   }
   return steps;
-}
-
-}  // namespace
-
-std::vector<Step> cost_index_sequence(const Pattern& pattern, std::span<const int> perm) {
-  return greedy_sequence(pattern, perm,
-                         [](const ReductionStructure& s, int p, int r) { return s.cost_index(p, r); });
 }
 
 std::vector<Step> least_fill_sequence(const Pattern& pattern, std::span<const int> perm) {
