@@ -84,3 +84,10 @@ foreach(backend native mujoco)
   target_link_libraries(dyadic_sim PUBLIC $<TARGET_NAME_IF_EXISTS:dyadic_sim_${backend}>)
   target_compile_definitions(dyadic_sim PRIVATE $<$<TARGET_EXISTS:dyadic_sim_${backend}>:DYADIC_HAVE_${BACKEND}_PLANT>)
 endforeach()
+
+# dyadic::control — the hierarchical controller framework (nodes, levels, graph, weight
+# functions) and the controllers built with it. Uses mechanics and lsq; implements the
+# sim::Controller interface of the sampled-data loop (sim/controller.hpp) — sim never uses control.
+include(dyadic/control/control.cmake OPTIONAL)
+# The Åström–Furuta baseline for the cart-pole (energy swing-up + LQR catch).
+include(dyadic/control/baseline.cmake OPTIONAL)

@@ -101,3 +101,7 @@ add_executable(native_vs_mujoco_tests sim/native_vs_mujoco_test.cpp)
 target_link_libraries(native_vs_mujoco_tests PRIVATE dyadic::sim_native dyadic::sim_mujoco GTest::gtest_main)
 target_compile_definitions(native_vs_mujoco_tests PRIVATE DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 gtest_discover_tests(native_vs_mujoco_tests DISCOVERY_TIMEOUT 60)
+
+# control/: the controller framework and the cart-pole controllers.
+include(control/control_tests.cmake OPTIONAL)
+include(control/baseline_tests.cmake OPTIONAL)
