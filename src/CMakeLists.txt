@@ -88,6 +88,6 @@ endforeach()
 # dyadic::control — the hierarchical controller framework (nodes, levels, graph, weight
 # functions) and the controllers built with it. Uses mechanics and lsq; implements the
 # sim::Controller interface of the sampled-data loop (sim/controller.hpp) — sim never uses control.
-include(dyadic/control/control.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/control.cmake OPTIONAL)
 # The Åström–Furuta baseline for the cart-pole (energy swing-up + LQR catch).
-include(dyadic/control/baseline.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/baseline.cmake OPTIONAL)

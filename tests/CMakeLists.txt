@@ -103,5 +103,5 @@ target_compile_definitions(native_vs_mujoco_tests PRIVATE DYADIC_EXAMPLES_DIR="$
 gtest_discover_tests(native_vs_mujoco_tests DISCOVERY_TIMEOUT 60)
 
 # control/: the controller framework and the cart-pole controllers.
-include(control/control_tests.cmake OPTIONAL)
-include(control/baseline_tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/control/control_tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/control/baseline_tests.cmake OPTIONAL)
