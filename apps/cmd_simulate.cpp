@@ -18,6 +18,7 @@
 #include <fmt/core.h>
 
 #include "command.hpp"
+#include "dyadic/control/scenario_controllers.hpp"
 #include "dyadic/sim/run.hpp"
 #include "dyadic/sim/scenario.hpp"
 #include "dyadic/sim/sensors.hpp"
@@ -117,9 +118,9 @@ void plot(const std::string& dir) {
 }
 
 int run_simulate(const SimulateOptions& o) {
-  const sim::Scenario sc = sim::load_scenario_file(o.file);
+  const sim::Scenario sc = control::load_scenario_file(o.file);
   const std::unique_ptr<sim::Plant> plant = sim::make_plant(o.plant, sc);
-  const std::unique_ptr<sim::Controller> controller = sim::make_controller(sc);
+  const std::unique_ptr<sim::Controller> controller = control::make_controller(sc);
   sim::Sensors sensors(sc.model, sc.measurement);
 
   const fs::path dir(o.out);
@@ -143,7 +144,7 @@ int run_simulate(const SimulateOptions& o) {
 
   if (!o.quiet) {
     fmt::print("simulate {} ({}): {} plant, {} controller, {} samples of {} s to t = {} s\n", sc.name, o.file, r.plant,
-               sim::to_string(sc.controller.type), r.samples, sc.sampling_period, r.t_end);
+               sc.controller.type == sim::ControllerSpec::Type::external ? sc.controller.external_type : sim::to_string(sc.controller.type), r.samples, sc.sampling_period, r.t_end);
     fmt::print("wall {:.3f} s (real-time factor {:.3g}), energy {:.6g} -> {:.6g} J (max drift {:.3g} J), {} event{}, "
                "max |u| {:.6g} (applied {:.6g}, clipped at {} samples)\n",
                r.wall_seconds, r.real_time_factor, r.energy_start, r.energy_end, r.energy_max_drift, r.events,

@@ -46,6 +46,8 @@ add_library(dyadic_mechanics
   dyadic/mechanics/forward_kinematics.cpp
   dyadic/mechanics/bounds.cpp
   dyadic/mechanics/energy.cpp
+  dyadic/mechanics/state_vector.cpp
+  dyadic/mechanics/position_increment.cpp
 )
 add_library(dyadic::mechanics ALIAS dyadic_mechanics)
 target_include_directories(dyadic_mechanics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -38,6 +38,10 @@ RunSummary run(Plant& plant, Controller& controller, Sensors& sensors, const mod
   RunSummary sum;
   sum.plant = plant.name();
   std::vector<double> u_demanded(n_act), u_applied(n_act);
+  if (setup.delay < 0) throw std::invalid_argument("run: delay must be >= 0");
+  // Inputs computed but not yet in effect: a ring of `delay` vectors, zero at the start.
+  std::vector<std::vector<double>> pending(setup.delay, std::vector<double>(n_act, 0.0));
+  std::vector<double> u_effective(n_act);
 
   plant.reset(initial, 0.0);
   sensors.reset(plant.state(), setup.q_hint);
@@ -55,16 +59,24 @@ RunSummary run(Plant& plant, Controller& controller, Sensors& sensors, const mod
     const Measurement& y = sensors.measure(t, plant.state(), plant.dof_held());
     std::fill(u_demanded.begin(), u_demanded.end(), 0.0);
     controller.step(t, y, u_demanded);
+    for (std::size_t p = 0; p < n_act; ++p)
+      if (!std::isfinite(u_demanded[p]))
+        throw std::runtime_error(fmt::format("the controller returned {} = {} at t = {} s", m.actuators[p].name, u_demanded[p], t));
+    if (setup.delay > 0) {
+      std::vector<double>& slot = pending[static_cast<std::size_t>(k % setup.delay)];
+      u_effective.swap(slot);  // the input computed `delay` samples ago takes effect now
+      slot = u_demanded;
+    } else {
+      u_effective = u_demanded;
+    }
     bool clipped = false;
     for (std::size_t p = 0; p < n_act; ++p) {
-      const double u = u_demanded[p];
-      if (!std::isfinite(u))
-        throw std::runtime_error(fmt::format("the controller returned {} = {} at t = {} s", m.actuators[p].name, u, t));
+      const double u = u_effective[p];
       const double lo = setup.u_lower.empty() ? -model::kInf : setup.u_lower[p];
       const double hi = setup.u_upper.empty() ? model::kInf : setup.u_upper[p];
       u_applied[p] = std::clamp(u, lo, hi);
       clipped = clipped || u_applied[p] != u;
-      sum.max_abs_u_demanded = std::max(sum.max_abs_u_demanded, std::abs(u));
+      sum.max_abs_u_demanded = std::max(sum.max_abs_u_demanded, std::abs(u_demanded[p]));
       sum.max_abs_u_applied = std::max(sum.max_abs_u_applied, std::abs(u_applied[p]));
     }
     sum.clipped_samples += clipped;
@@ -214,6 +226,9 @@ std::unique_ptr<Controller> make_controller(const Scenario& sc) {
     case ControllerSpec::Type::constant: return std::make_unique<ConstantController>(sc.controller.u);
     case ControllerSpec::Type::pd:
       return std::make_unique<JointPdController>(sc.controller_model(), sc.measurement.dofs, sc.controller.gains);
+    case ControllerSpec::Type::external:
+      throw std::invalid_argument("make_controller: controller type '" + sc.controller.external_type +
+                                  "' is built by the library that registered it (control::make_controller)");
   }
   throw std::invalid_argument("make_controller: unknown controller type");
 }
@@ -261,6 +276,7 @@ RunSetup run_setup(const Scenario& sc) {
   s.u_lower = sc.u_lower;
   s.u_upper = sc.u_upper;
   s.q_hint = sc.initial_q;
+  s.delay = sc.controller.delay;
   return s;
 }
 
@@ -285,7 +301,8 @@ std::string summary_json(const Scenario& sc, const RunSummary& r) {
   j["name"] = sc.name;
   j["model"] = sc.model_file;
   j["controller_model"] = sc.controller_model_file.empty() ? json() : json(sc.controller_model_file);
-  j["controller"] = to_string(sc.controller.type);
+  j["controller"] = sc.controller.type == ControllerSpec::Type::external ? sc.controller.external_type : to_string(sc.controller.type);
+  j["controller_delay"] = sc.controller.delay;
   j["plant"] = r.plant;
   j["duration"] = r.t_end;
   j["sampling_period"] = sc.sampling_period;

@@ -4,7 +4,8 @@
 // At every sampling instant t_k = k T (k = 0..K, computed as k * T, never accumulated):
 //   1. y_k = sensors.measure(t_k, plant.state(), plant.dof_held())
 //   2. controller.step(t_k, y_k, u_demanded)
-//   3. u_applied = clip(u_demanded, [u_lower, u_upper]) per actuator
+//   3. u_applied = clip(u_demanded of sample k - delay, [u_lower, u_upper]) per actuator (zero
+//      before the first input computed with the delay has arrived)
 //   4. plant.set_input(u_applied)                 (held over [t_k, t_k+1): zero-order hold)
 //   5. the sample is handed to the observer: true state, y_k, both u, dof forces, held flags, energy
 //   6. k < K: plant.advance(t_k+1), its events handed to the observer
@@ -53,6 +54,7 @@ struct RunSetup {
   long long periods = 0;                 ///< K >= 0: the run ends at K T
   std::vector<double> u_lower, u_upper;  ///< per actuator (empty: no limits)
   std::vector<double> q_hint;            ///< per dof, or empty: where pin angles start (DofTracker::reset)
+  int delay = 0;                         ///< samples from a measurement to its input taking effect (>= 0)
   /// Called after every sample with (k, K); may be empty.
   std::function<void(long long k, long long periods)> progress;
 };
@@ -97,7 +99,8 @@ class CsvRecorder final : public RunObserver {
 
 // ---- assembling a run from a scenario --------------------------------------------------------
 
-/// The controller the scenario names, built for its controller model.
+/// The controller the scenario names, built for its controller model (zero, constant, pd; an
+/// external type throws std::invalid_argument: its library builds it, e.g. control::make_controller).
 std::unique_ptr<Controller> make_controller(const Scenario& scenario);
 
 /// Whether this build has the plant backend ("native", "mujoco").

@@ -22,7 +22,7 @@
 namespace dyadic::sim {
 
 const char* to_string(ControllerSpec::Type type) {
-  static constexpr const char* names[] = {"zero", "constant", "pd"};  // in the order of the enum
+  static constexpr const char* names[] = {"zero", "constant", "pd", "external"};  // in the order of the enum
   return names[static_cast<int>(type)];
 }
 
@@ -45,7 +45,7 @@ const std::vector<std::string> kPlantKeys = {"method",   "rtol",           "atol
 const std::vector<std::string> kMujocoKeys = {"timestep", "integrator", "drop_hinges", "contacts"};
 const std::vector<std::string> kMeasurementKeys = {"dofs", "noise", "seed", "contact_tolerance"};
 const std::vector<std::string> kNoiseKeys = {"q", "qdot"};
-const std::vector<std::string> kControllerKeys = {"type", "u", "gains"};
+const std::vector<std::string> kControllerKeys = {"type", "delay", "u", "gains"};
 const std::vector<std::string> kGainKeys = {"actuator", "dof", "kp", "kd", "q_ref"};
 const std::vector<std::string> kOutputKeys = {"csv_every"};
 
@@ -68,7 +68,8 @@ int index_of(const std::vector<std::string>& names, const std::string& name) {
 
 class ScenarioLoader : public model::yaml::Reader {
  public:
-  ScenarioLoader(std::string file, std::filesystem::path base) : Reader(std::move(file), "scenario"), base_(std::move(base)) {}
+  ScenarioLoader(std::string file, std::filesystem::path base, std::span<const ExternalControllerType> extra)
+      : Reader(std::move(file), "scenario"), base_(std::move(base)), extra_(extra) {}
 
   Scenario load(const YAML::Node& root);
 
@@ -93,6 +94,7 @@ class ScenarioLoader : public model::yaml::Reader {
   void read_output(const Field& f);
 
   std::filesystem::path base_;
+  std::span<const ExternalControllerType> extra_;
   Scenario sc_;
 };
 
@@ -327,16 +329,32 @@ void ScenarioLoader::read_measurement(const Field& f) {
 }
 
 void ScenarioLoader::read_controller(const Field& f) {
+  ControllerSpec& c = sc_.controller;
+  const Model& cm = sc_.controller_model();
+  const auto read_delay = [&](const Field& df) {
+    const unsigned long long d = whole(df);
+    if (d > 100) fail(df, fmt::format("must be between 0 and 100 samples, got {}", d));
+    c.delay = static_cast<int>(d);
+  };
+  // Registered types first: their readers check the map's keys themselves.
+  if (f.node.IsMap() && f.node["type"] && f.node["type"].IsScalar())
+    for (const ExternalControllerType& x : extra_)
+      if (x.name == f.node["type"].Scalar()) {
+        if (const YAML::Node dn = f.node["delay"]) read_delay(Field{dn, f.path + ".delay", model::yaml::line_of(dn, f.line)});
+        c.type = ControllerSpec::Type::external;
+        c.external_type = x.name;
+        c.external = x.read(*this, f, sc_);
+        return;
+      }
   const Map any(*this, f, "a controller", kControllerKeys);
   const Field tf = any.required("type");
   const std::string type = text(tf);
-  ControllerSpec& c = sc_.controller;
-  const Model& cm = sc_.controller_model();
+  if (auto df = any.optional("delay")) read_delay(*df);
   if (type == "zero") {
-    const Map m(*this, f, "a zero controller", {"type"});
+    const Map m(*this, f, "a zero controller", {"type", "delay"});
     c.type = ControllerSpec::Type::zero;
   } else if (type == "constant") {
-    const Map m(*this, f, "a constant controller", {"type", "u"});
+    const Map m(*this, f, "a constant controller", {"type", "delay", "u"});
     c.type = ControllerSpec::Type::constant;
     const Field uf = m.required("u");
     if (uf.node.IsSequence()) {
@@ -353,7 +371,7 @@ void ScenarioLoader::read_controller(const Field& f) {
       for (const std::string& key : um.keys()) c.u[index_of(actuator_names(sc_.model), key)] = number(*um.optional(key));
     }
   } else if (type == "pd") {
-    const Map m(*this, f, "a pd controller", {"type", "gains"});
+    const Map m(*this, f, "a pd controller", {"type", "delay", "gains"});
     c.type = ControllerSpec::Type::pd;
     const Field gf = m.required("gains");
     std::vector<int> lines(cm.actuators.size(), 0);
@@ -388,7 +406,9 @@ void ScenarioLoader::read_controller(const Field& f) {
       c.gains.push_back(gain);
     }
   } else {
-    fail(tf, fmt::format("unknown controller type {}; the types are: zero, constant, pd", quote(type)));
+    std::vector<std::string> types{"zero", "constant", "pd"};
+    for (const ExternalControllerType& x : extra_) types.push_back(x.name);
+    fail(tf, fmt::format("unknown controller type {}{}; the types are: {}", quote(type), model::yaml::suggestion(type, types), join(types)));
   }
 }
 
@@ -403,16 +423,17 @@ void ScenarioLoader::read_output(const Field& f) {
 
 }  // namespace
 
-Scenario load_scenario_string(const std::string& text, const std::string& filename, const std::string& base_dir) {
+Scenario load_scenario_string(const std::string& text, const std::string& filename, const std::string& base_dir,
+                              std::span<const ExternalControllerType> extra) {
   const YAML::Node root = model::yaml::parse_document(text, filename, "scenario");
   if (root.IsNull())
     throw model::ModelError(filename, 1, "scenario", "the file is empty (expected a map with model, duration, sampling_period)");
-  return model::yaml::with_errors(filename, "scenario", [&] { return ScenarioLoader(filename, base_dir).load(root); });
+  return model::yaml::with_errors(filename, "scenario", [&] { return ScenarioLoader(filename, base_dir, extra).load(root); });
 }
 
-Scenario load_scenario_file(const std::string& path) {
+Scenario load_scenario_file(const std::string& path, std::span<const ExternalControllerType> extra) {
   const std::string text = model::yaml::read_file(path);
-  return load_scenario_string(text, path, std::filesystem::path(path).parent_path().string());
+  return load_scenario_string(text, path, std::filesystem::path(path).parent_path().string(), extra);
 }
 
 model::State initial_state(const Scenario& sc) {

@@ -8,11 +8,15 @@
 // referenced model file name that file.
 #pragma once
 
+#include <any>
+#include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "dyadic/model/model.hpp"
+#include "dyadic/model/yaml_fields.hpp"
 #include "dyadic/sim/basic_controllers.hpp"
 #include "dyadic/sim/native_plant.hpp"
 #include "dyadic/sim/sensors.hpp"
@@ -21,8 +25,15 @@ namespace dyadic::sim {
 
 /// The controller a scenario names (`controller:`).
 struct ControllerSpec {
-  enum class Type { zero, constant, pd };
+  /// external: a type the caller of the loader registered (ExternalControllerType), e.g. the
+  /// hierarchical controllers of dyadic::control, which sim does not know.
+  enum class Type { zero, constant, pd, external };
   Type type = Type::zero;
+  std::string external_type;  ///< external: the type's name
+  std::any external;          ///< external: what its reader returned
+  /// `delay`: samples between a measurement and the input computed from it taking effect (0: at
+  /// once; 1: at the next sampling instant, as a controller whose computation takes one period).
+  int delay = 0;
   std::vector<double> u;      ///< constant: one value per actuator (Model::actuators order)
   std::vector<PdGain> gains;  ///< pd: one law per listed actuator (indices into the controller's model)
 };
@@ -36,6 +47,17 @@ struct MujocoSpec {
   std::optional<std::string> integrator;    ///< "Euler", "RK4" or "implicit"
   std::vector<std::string> drop_hinges;     ///< hinge names of the plant's model
   std::optional<bool> contacts;             ///< ground-contact hinges as MuJoCo contacts
+};
+
+struct Scenario;
+
+/// A controller type the scenario loader accepts besides zero, constant and pd. `read` gets the
+/// controller map (its keys: "type", "delay" and its own; check them with yaml::Map) and the
+/// scenario as loaded so far (models, timing, limits, measurement); it reports problems with
+/// reader.fail(...) and returns the parsed options (stored in ControllerSpec::external).
+struct ExternalControllerType {
+  std::string name;
+  std::function<std::any(const model::yaml::Reader& reader, const model::yaml::Field& f, const Scenario& scenario)> read;
 };
 
 struct Scenario {
@@ -68,12 +90,12 @@ struct Scenario {
 };
 
 /// Reads the scenario file at `path` and the model file(s) it names (relative to its directory).
-Scenario load_scenario_file(const std::string& path);
+Scenario load_scenario_file(const std::string& path, std::span<const ExternalControllerType> extra = {});
 
 /// A scenario given as YAML text; `filename` is the FILE of messages, model paths are relative to
 /// `base_dir`.
 Scenario load_scenario_string(const std::string& yaml, const std::string& filename = "<string>",
-                              const std::string& base_dir = ".");
+                              const std::string& base_dir = ".", std::span<const ExternalControllerType> extra = {});
 
 /// The initial state of the plant's model: link spinors and hinge rates from initial_q and
 /// initial_qdot, body poses and velocities along mechanics::spanning_tree (hinges closing loops

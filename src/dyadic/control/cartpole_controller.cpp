@@ -1,0 +1,87 @@
+#include "dyadic/control/cartpole_controller.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "dyadic/control/boundary_test.hpp"
+#include "dyadic/control/constraint_fits.hpp"
+#include "dyadic/control/dynamical_constraints.hpp"
+#include "dyadic/control/update_extrapolation.hpp"
+#include "dyadic/mechanics/task.hpp"
+
+namespace dyadic::control {
+
+CartpoleLaws CartpoleControllerOptions::default_laws() {
+  CartpoleLaws p;
+  // Weights of the demanded accelerations over the tip's height h / l (-1 hanging, 1 upright).
+  p.w_cart = {1e-3, {{-1.0, 1.0}, {1.0, 1.0}}};
+  p.w_rotation = {1e-3, {{-1.0, 1.0}, {-0.2, 1.0}, {0.0, 0.05}, {0.2, 1.0}, {1.0, 1.0}}};  // Example 5.5
+  p.w_tip_x = {1e-3, {{-1.0, 1.0}, {1.0, 1.0}}};
+  p.w_tip_y = {1e-3, {{-1.0, 0.01}, {0.0, 0.01}, {0.5, 1.0}, {1.0, 1.0}}};
+  return p;
+}
+
+namespace {
+int dof_index(const model::Model& m, const std::string& name) {
+  for (size_t d = 0; d < m.dofs.size(); ++d)
+    if (m.dofs[d].name == name) return static_cast<int>(d);
+  throw std::invalid_argument("cart-pole controller: the model has no dof '" + name + "'");
+}
+}  // namespace
+
+std::unique_ptr<Graph> build_cartpole_controller(const model::Model& m, const std::vector<int>& measured,
+                                                 const CartpoleControllerOptions& o) {
+  const int cart_dof = dof_index(m, o.cart_dof), pole_dof = dof_index(m, o.pole_dof);
+  for (int d : {cart_dof, pole_dof})
+    if (std::find(measured.begin(), measured.end(), d) == measured.end())
+      throw std::invalid_argument("cart-pole controller: dof '" + m.dofs[d].name + "' must be measured");
+  auto g = std::make_unique<Graph>();
+  const int nm = static_cast<int>(measured.size());
+  g->input("meas.q", nm, "measured coordinates");
+  g->input("meas.qdot", nm, "measured rates");
+
+  // Information processing.
+  UpdateExtrapolationOptions ue;
+  ue.measured = measured, ue.p_q = o.p_q, ue.p_qdot = o.p_qdot, ue.dt = o.period;
+  g->add(std::make_unique<UpdateExtrapolation>(m, ue));
+  auto coordination = std::make_unique<CartpoleCoordination>(m, cart_dof, pole_dof, o.laws);
+  const std::string cart = m.bodies[coordination->cart_body()].name, pole = m.bodies[coordination->pole_body()].name;
+  ConstraintFitOptions pos;  // (6.7): the cart's rotation and height are known, the bodies adjust
+  pos.d0 = {{"drot:" + cart + ".z", 1.0}, {"dX:" + cart + ".y", 1.0}};
+  g->add(std::make_unique<PositionFit>(m, pos));
+  ConstraintFitOptions vel;
+  vel.d0 = {{"rot:" + cart + ".z", 1.0}, {"X:" + cart + ".y", 1.0}};
+  g->add(std::make_unique<VelocityFit>(m, vel));
+
+  // Coordination.
+  g->add(std::move(coordination));
+
+  // Execution.
+  DynamicalConstraintsOptions dyn;
+  const mechanics::Task task(m, mechanics::TaskKind::dynamics);
+  const mechanics::Layout& L = task.layout();
+  const std::vector<std::string> demanded{"ddX:" + cart + ".x", "ddrot:" + pole + ".z", "ddX:" + pole + ".x", "ddX:" + pole + ".y"};
+  for (size_t i = 0; i < demanded.size(); ++i)
+    dyn.demands.push_back({demanded[i], CartpoleCoordination::demand_signals()[i], CartpoleCoordination::weight_signals()[i]});
+  dyn.d0["ddrot:" + cart + ".z"] = o.constraint_weight;
+  dyn.d0["ddX:" + cart + ".y"] = o.constraint_weight;
+  for (size_t p = 0; p < m.actuators.size(); ++p) dyn.d0[task.column_name(L.col_u(static_cast<int>(p)))] = o.u_weight;
+  for (int a = 0; a < m.num_hinges(); ++a) {
+    for (int k = 0; k < L.nr; ++k) dyn.d0[task.column_name(L.col_torque(a, k))] = o.passive_weight;
+    for (int k = 0; k < L.nt; ++k) dyn.d0[task.column_name(L.col_force(a, k))] = o.passive_weight;
+  }
+  dyn.d0[task.column_name(L.col_dof(m, pole_dof))] = o.passive_weight;
+  if (o.boundary_test) dyn.bounded = {cart_dof};
+  dyn.predict_with_limits = o.predict_with_limits;
+  g->add(std::make_unique<DynamicalConstraints>(m, dyn));
+  if (o.boundary_test) {
+    BoundaryTestOptions bt;
+    bt.dofs = {cart_dof};
+    bt.k = 1.0 / o.period;  // (6.16): -100 sdot' at 100 Hz
+    g->add(std::make_unique<BoundaryTest>(m, bt));
+  }
+  g->finalize();
+  return g;
+}
+
+}  // namespace dyadic::control

@@ -1,0 +1,19 @@
+# dyadic::control (src/CMakeLists.txt includes this file).
+add_library(dyadic_control
+  ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/signals.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/weights.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/node.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/graph.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/graph_controller.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/model_signals.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/update_extrapolation.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/constraint_fits.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/dynamical_constraints.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/boundary_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/cartpole_coordination.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/cartpole_controller.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/scenario_controllers.cpp
+)
+add_library(dyadic::control ALIAS dyadic_control)
+target_include_directories(dyadic_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dyadic_control PUBLIC dyadic::mechanics dyadic::lsq dyadic::sim yaml-cpp PRIVATE fmt::fmt)

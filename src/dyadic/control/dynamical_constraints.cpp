@@ -1,0 +1,144 @@
+#include "dyadic/control/dynamical_constraints.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "dyadic/control/model_signals.hpp"
+
+namespace dyadic::control {
+
+int DynamicalConstraints::column(const std::string& name) const {
+  for (int c = 0; c < task_.n(); ++c)
+    if (task_.column_name(c) == name) return c;
+  std::string known;
+  for (int c = 0; c < task_.n(); ++c) known += (c ? ", " : "") + task_.column_name(c);
+  throw std::invalid_argument(this->name() + ": no column '" + name + "' (columns: " + known + ")");
+}
+
+DynamicalConstraints::DynamicalConstraints(const model::Model& model, DynamicalConstraintsOptions o, std::string name)
+    : Node(std::move(name), Level::execution),
+      m_(model),
+      o_(std::move(o)),
+      task_(model, mechanics::TaskKind::dynamics),
+      lsq_(task_.pattern()),
+      sv_(model),
+      kin_(model),
+      s_(model),
+      z_fwd_(task_.n()) {
+  const int n = task_.n(), nd = static_cast<int>(model.dofs.size());
+  first_joint_row_ = task_.m() - nd;  // (3.73)/(3.74) come last (task.hpp)
+  d0_const_.assign(n, 0.0);
+  std::vector<char> used(n, 0);
+  auto claim = [&](int c, const std::string& what) {
+    if (used[c]) throw std::invalid_argument(this->name() + ": column '" + task_.column_name(c) + "' has two explicit rows (" + what + ")");
+    used[c] = 1;
+  };
+  for (const auto& [col, w] : o_.d0) {
+    if (!(w >= 0)) throw std::invalid_argument(this->name() + ": weight of '" + col + "' must be >= 0");
+    const int c = column(col);
+    claim(c, "d0");
+    d0_const_[c] = w;
+  }
+  for (const DemandRow& r : o_.demands) {
+    const int c = column(r.column);
+    claim(c, "demand");
+    demand_col_.push_back(c);
+    inputs_.push_back({r.value, 1, "demanded " + r.column});
+    inputs_.push_back({r.weight, 1, "weight of " + r.column});
+  }
+  for (int d : o_.bounded) {
+    if (d < 0 || d >= nd) throw std::invalid_argument(this->name() + ": bounded dof out of range");
+    const int c = task_.layout().col_dof(model, d);
+    claim(c, "boundary test");
+    bound_col_.push_back(c);
+  }
+  const int nb = static_cast<int>(o_.bounded.size());
+  inputs_.insert(inputs_.begin(), {o_.state, sv_.size(), "estimate"});
+  if (nb > 0) {
+    inputs_.push_back({o_.bound_weight, nb, "boundary test: weights"});
+    inputs_.push_back({o_.bound_demand, nb, "boundary test: demanded accelerations"});
+  }
+  outputs_ = {{o_.u, static_cast<int>(model.actuators.size()), "control vector (demanded)"},
+              {o_.accelerations, accelerations_width(model), "predicted accelerations"},
+              {o_.constraint_forces, nd, "per dof: force of its joint row left unexplained (bounds)"}};
+  fwd_ = lsq_.values();
+}
+
+void DynamicalConstraints::bind(const Signals& s) {
+  state_ = s.id(o_.state), u_ = s.id(o_.u), acc_ = s.id(o_.accelerations), cf_ = s.id(o_.constraint_forces);
+  demand_value_.clear(), demand_weight_.clear();
+  for (const DemandRow& r : o_.demands) demand_value_.push_back(s.id(r.value)), demand_weight_.push_back(s.id(r.weight));
+  if (!o_.bounded.empty()) bw_ = s.id(o_.bound_weight), bd_ = s.id(o_.bound_demand);
+}
+
+void DynamicalConstraints::outputs_from(std::span<const double> z, Signals& sig) {
+  const mechanics::Layout& L = task_.layout();
+  const int N = m_.num_bodies();
+  auto acc = sig[acc_];
+  for (int b = 1; b <= N; ++b) {
+    for (int k = 0; k < 3; ++k) acc[3 * (b - 1) + k] = 0.0, acc[3 * N + 3 * (b - 1) + k] = 0.0;
+    for (int k = 0; k < L.nr; ++k) acc[3 * (b - 1) + L.rot_comp[k]] = z[L.col_rot(b, k)];
+    for (int k = 0; k < L.nt; ++k) acc[3 * N + 3 * (b - 1) + L.trans_comp[k]] = z[L.col_trans(b, k)];
+  }
+  for (size_t d = 0; d < m_.dofs.size(); ++d) acc[6 * N + d] = z[L.col_dof(m_, static_cast<int>(d))];
+}
+
+void DynamicalConstraints::evaluate(Signals& sig) {
+  sv_.unpack(sig[state_], s_);
+  kin_.update(m_, s_);
+  lsq::ProblemData& v = lsq_.values();
+  task_.fill(s_, kin_, v.a, v.b);
+  std::copy(d0_const_.begin(), d0_const_.end(), v.d0.begin());
+  std::fill(v.zd.begin(), v.zd.end(), 0.0);
+  std::fill(v.d1.begin(), v.d1.end(), o_.d1);
+  for (size_t i = 0; i < demand_col_.size(); ++i) {
+    v.zd[demand_col_[i]] = sig.scalar(demand_value_[i]);
+    v.d0[demand_col_[i]] = std::max(0.0, sig.scalar(demand_weight_[i]));
+  }
+  if (!bound_col_.empty()) {
+    const auto w = sig[bw_], dem = sig[bd_];
+    for (size_t i = 0; i < bound_col_.size(); ++i) {
+      const double wi = std::clamp(w[i], 0.0, 1.0);
+      v.d0[bound_col_[i]] = wi * o_.bound_d0, v.zd[bound_col_[i]] = dem[i];
+      v.d1[first_joint_row_ + o_.bounded[i]] = (1.0 - wi) * o_.d1;
+    }
+  }
+  lsq_.solve();
+  const auto z = lsq_.z();
+  const mechanics::Layout& L = task_.layout();
+  auto u = sig[u_];
+  bool clipped = false;
+  for (size_t p = 0; p < m_.actuators.size(); ++p) {
+    u[p] = z[L.col_u(static_cast<int>(p))];
+    clipped = clipped || u[p] < m_.actuators[p].lower || u[p] > m_.actuators[p].upper;
+  }
+  // Constraint forces: residuals of the joint rows (Dynamics::constraint_force).
+  const lsq::Pattern& P = task_.pattern();
+  auto cf = sig[cf_];
+  for (size_t d = 0; d < m_.dofs.size(); ++d) {
+    const int row = first_joint_row_ + static_cast<int>(d);
+    double r = P.b_nonzero()[row] ? v.b[row] : 0.0;
+    for (int e = P.row_start()[row]; e < P.row_start()[row + 1]; ++e) r += v.a[e] * z[P.col_index()[e]];
+    cf[d] = r;
+  }
+  if (!(clipped && o_.predict_with_limits)) {
+    outputs_from(z, sig);
+    return;
+  }
+  // The plant gets the clipped u: predict with that (forward dynamics, Remark 5.4), the bounds as
+  // weighted above.
+  std::copy(v.a.begin(), v.a.end(), fwd_.a.begin());
+  std::copy(v.b.begin(), v.b.end(), fwd_.b.begin());
+  std::copy(v.d1.begin(), v.d1.end(), fwd_.d1.begin());
+  std::fill(fwd_.d0.begin(), fwd_.d0.end(), 0.0);
+  std::fill(fwd_.zd.begin(), fwd_.zd.end(), 0.0);
+  for (size_t p = 0; p < m_.actuators.size(); ++p) {
+    const int c = L.col_u(static_cast<int>(p));
+    fwd_.d0[c] = 1.0, fwd_.zd[c] = std::clamp(u[p], m_.actuators[p].lower, m_.actuators[p].upper);
+  }
+  for (size_t i = 0; i < bound_col_.size(); ++i) fwd_.d0[bound_col_[i]] = v.d0[bound_col_[i]], fwd_.zd[bound_col_[i]] = v.zd[bound_col_[i]];
+  lsq_.solve(fwd_.view(), z_fwd_);
+  outputs_from(z_fwd_, sig);
+}
+
+}  // namespace dyadic::control

@@ -1,0 +1,29 @@
+// A controller graph as the controller of the sampled-data loop (sim/controller.hpp): each
+// sampling instant writes the measurement into the graph's inputs, runs one cycle and reads u.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "dyadic/control/graph.hpp"
+#include "dyadic/sim/controller.hpp"
+
+namespace dyadic::control {
+
+class GraphController final : public sim::Controller {
+ public:
+  /// `graph` must have the inputs `q`, `qdot` (width = measured dofs) and produce `u` (actuators).
+  /// Finalizes it if needed. Throws std::invalid_argument if those signals are missing.
+  explicit GraphController(std::unique_ptr<Graph> graph, std::string q = "meas.q", std::string qdot = "meas.qdot",
+                           std::string u = "u");
+  void step(double t, const sim::Measurement& y, std::span<double> u) override;
+  void reset();
+  Graph& graph() { return *graph_; }
+  const Graph& graph() const { return *graph_; }
+
+ private:
+  std::unique_ptr<Graph> graph_;
+  SignalId q_, qdot_, u_;
+};
+
+}  // namespace dyadic::control

@@ -1,0 +1,21 @@
+// Signals that carry a model's state and accelerations between the standard nodes:
+//   state         mechanics::StateVector layout (coordinates, then rates)
+//   accelerations [omegadot_alpha (3) x N][Xddot_alpha (3) x N][qddot per dof (Model::dofs)]
+#pragma once
+
+#include <span>
+
+#include "dyadic/mechanics/dynamics.hpp"
+#include "dyadic/model/model.hpp"
+
+namespace dyadic::control {
+
+inline int accelerations_width(const model::Model& m) { return 6 * m.num_bodies() + static_cast<int>(m.dofs.size()); }
+
+/// Accelerations -> signal (accelerations_width). No allocation.
+void pack_accelerations(const model::Model& m, const mechanics::Accelerations& acc, std::span<double> v);
+
+/// Rate of dof d in a state: theta' (rotation) or sdot' (translation).
+double dof_rate(const model::Model& m, const model::State& s, int d);
+
+}  // namespace dyadic::control

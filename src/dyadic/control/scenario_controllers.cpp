@@ -1,0 +1,128 @@
+#include "dyadic/control/scenario_controllers.hpp"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+#include "dyadic/control/cartpole_controller.hpp"
+#include "dyadic/control/graph_controller.hpp"
+#include "dyadic/sim/run.hpp"
+
+namespace dyadic::control {
+
+namespace {
+
+using model::yaml::Field;
+using model::yaml::Map;
+using model::yaml::Reader;
+
+CartpoleLaws::Weight read_weight(const Reader& r, const Field& f, CartpoleLaws::Weight w) {
+  const Map m(r, f, "a weight", {"scale", "points"});
+  if (auto s = m.optional("scale")) w.scale = r.nonnegative(*s);
+  if (auto pf = m.optional("points")) {
+    w.points.clear();
+    for (const Field& item : r.list(*pf)) {
+      const auto xy = r.list(item);
+      if (xy.size() != 2) r.fail(item, fmt::format("expected [h/l, weight], got {} values", xy.size()));
+      w.points.emplace_back(r.number(xy[0]), r.nonnegative(xy[1]));
+    }
+    try {
+      Interp check(w.points);
+    } catch (const std::invalid_argument& e) {
+      r.fail(*pf, e.what());
+    }
+  }
+  return w;
+}
+
+std::any read_cartpole(const Reader& r, const Field& f, const sim::Scenario& sc) {
+  const Map m(r, f, "a cartpole_hierarchical controller",
+              {"type", "delay", "cart_dof", "pole_dof", "laws", "fusion", "weights", "u_weight", "passive_weight",
+               "constraint_weight", "boundary_test", "predict_with_limits"});
+  CartpoleControllerOptions o;
+  o.period = sc.sampling_period;
+  if (auto v = m.optional("cart_dof")) o.cart_dof = r.name(*v);
+  if (auto v = m.optional("pole_dof")) o.pole_dof = r.name(*v);
+  if (auto lf = m.optional("laws")) {
+    const Map lm(r, *lf, "the laws (6.10)-(6.13)", {"p11", "p12", "p13", "p21", "p22", "p31", "p32", "p41", "p42", "x_target"});
+    const std::pair<const char*, double*> keys[] = {{"p11", &o.laws.p11}, {"p12", &o.laws.p12}, {"p13", &o.laws.p13},
+                                                    {"p21", &o.laws.p21}, {"p22", &o.laws.p22}, {"p31", &o.laws.p31},
+                                                    {"p32", &o.laws.p32}, {"p41", &o.laws.p41}, {"p42", &o.laws.p42},
+                                                    {"x_target", &o.laws.x_target}};
+    for (const auto& [k, dst] : keys)
+      if (auto v = lm.optional(k)) *dst = r.number(*v);
+  }
+  if (auto ff = m.optional("fusion")) {
+    // p of (6.6): one number for every measured coordinate and rate, or {q: [...], qdot: [...]}.
+    const size_t nm = sc.measurement.dofs.size();
+    auto per_dof = [&](const Field& pf) {
+      std::vector<double> p;
+      if (pf.node.IsSequence()) {
+        for (const Field& x : r.list(pf)) p.push_back(r.number(x));
+        if (p.size() != nm) r.fail(pf, fmt::format("expected {} values (one per measured dof), got {}", nm, p.size()));
+      } else {
+        p.assign(nm, r.number(pf));
+      }
+      for (double x : p)
+        if (!(x >= 0 && x <= 1)) r.fail(pf, fmt::format("p of (6.6) must lie in [0, 1], got {}", x));
+      return p;
+    };
+    if (ff->node.IsMap()) {
+      const Map fm(r, *ff, "the sensor fusion", {"q", "qdot"});
+      if (auto v = fm.optional("q")) o.p_q = per_dof(*v);
+      if (auto v = fm.optional("qdot")) o.p_qdot = per_dof(*v);
+    } else {
+      o.p_q = o.p_qdot = per_dof(*ff);
+    }
+  }
+  if (auto wf = m.optional("weights")) {
+    const Map wm(r, *wf, "the weights of the demands", {"cart", "rotation", "tip_x", "tip_y"});
+    if (auto v = wm.optional("cart")) o.laws.w_cart = read_weight(r, *v, o.laws.w_cart);
+    if (auto v = wm.optional("rotation")) o.laws.w_rotation = read_weight(r, *v, o.laws.w_rotation);
+    if (auto v = wm.optional("tip_x")) o.laws.w_tip_x = read_weight(r, *v, o.laws.w_tip_x);
+    if (auto v = wm.optional("tip_y")) o.laws.w_tip_y = read_weight(r, *v, o.laws.w_tip_y);
+  }
+  if (auto v = m.optional("u_weight")) o.u_weight = r.nonnegative(*v);
+  if (auto v = m.optional("passive_weight")) o.passive_weight = r.nonnegative(*v);
+  if (auto v = m.optional("constraint_weight")) o.constraint_weight = r.nonnegative(*v);
+  if (auto v = m.optional("boundary_test")) o.boundary_test = r.boolean(*v);
+  if (auto v = m.optional("predict_with_limits")) o.predict_with_limits = r.boolean(*v);
+  // Build once here so that a model of the wrong shape is reported at the controller's line.
+  try {
+    build_cartpole_controller(sc.controller_model(), sc.measurement.dofs, o);
+  } catch (const std::invalid_argument& e) {
+    r.fail(f, e.what());
+  }
+  return o;
+}
+
+const std::vector<sim::ExternalControllerType>& types() {
+  static const std::vector<sim::ExternalControllerType> t{{"cartpole_hierarchical", read_cartpole}};
+  return t;
+}
+
+}  // namespace
+
+std::span<const sim::ExternalControllerType> controller_types() { return types(); }
+
+sim::Scenario load_scenario_file(const std::string& path) { return sim::load_scenario_file(path, types()); }
+
+sim::Scenario load_scenario_string(const std::string& yaml, const std::string& filename, const std::string& base_dir) {
+  return sim::load_scenario_string(yaml, filename, base_dir, types());
+}
+
+std::unique_ptr<Graph> make_graph(const sim::Scenario& sc) {
+  if (sc.controller.type != sim::ControllerSpec::Type::external) return nullptr;
+  if (sc.controller.external_type == "cartpole_hierarchical")
+    return build_cartpole_controller(sc.controller_model(), sc.measurement.dofs,
+                                     std::any_cast<const CartpoleControllerOptions&>(sc.controller.external));
+  return nullptr;
+}
+
+std::unique_ptr<sim::Controller> make_controller(const sim::Scenario& sc) {
+  if (sc.controller.type != sim::ControllerSpec::Type::external) return sim::make_controller(sc);
+  if (auto g = make_graph(sc)) return std::make_unique<GraphController>(std::move(g));
+  throw std::invalid_argument("make_controller: unknown controller type '" + sc.controller.external_type + "'");
+}
+
+}  // namespace dyadic::control

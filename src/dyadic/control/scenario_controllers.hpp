@@ -1,0 +1,31 @@
+// The controller types of dyadic::control in scenario files (docs/scenario-format.md):
+//   cartpole_hierarchical   the cart-pole controller of section 6.1.2 (cartpole_controller.hpp)
+// registered with the scenario loader of sim (which does not know them), and the factory that
+// builds any scenario's controller — these and sim's basic ones.
+#pragma once
+
+#include <memory>
+#include <span>
+#include <string>
+
+#include "dyadic/control/graph.hpp"
+#include "dyadic/sim/controller.hpp"
+#include "dyadic/sim/scenario.hpp"
+
+namespace dyadic::control {
+
+/// The types to pass to sim::load_scenario_file.
+std::span<const sim::ExternalControllerType> controller_types();
+
+/// sim::load_scenario_file with this library's controller types.
+sim::Scenario load_scenario_file(const std::string& path);
+sim::Scenario load_scenario_string(const std::string& yaml, const std::string& filename = "<string>",
+                                   const std::string& base_dir = ".");
+
+/// The scenario's controller, built for its controller model.
+std::unique_ptr<sim::Controller> make_controller(const sim::Scenario& scenario);
+
+/// The controller graph of a scenario with a graph controller (nullptr for other types).
+std::unique_ptr<Graph> make_graph(const sim::Scenario& scenario);
+
+}  // namespace dyadic::control

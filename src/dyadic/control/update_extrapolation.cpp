@@ -1,0 +1,118 @@
+#include "dyadic/control/update_extrapolation.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "dyadic/control/model_signals.hpp"
+
+namespace dyadic::control {
+
+namespace {
+// Angle of a pin's link spinor about its unit axis: S' = cos(phi/2) + i sin(phi/2) axis.
+double pin_angle(const ga::Spinor& S, const ga::Vec3& axis) { return 2.0 * std::atan2(ga::dot(S.b, axis), S.a); }
+ga::Spinor pin_spinor(double phi, const ga::Vec3& axis) { return {std::cos(0.5 * phi), std::sin(0.5 * phi) * axis}; }
+}  // namespace
+
+UpdateExtrapolation::UpdateExtrapolation(const model::Model& model, UpdateExtrapolationOptions o, std::string name)
+    : Node(std::move(name), Level::information),
+      m_(model),
+      o_(std::move(o)),
+      sv_(model),
+      tree_(mechanics::spanning_tree(model)),
+      kin_(model),
+      s_(model),
+      link_of_dof_(model.dofs.size(), -1) {
+  const size_t nm = o_.measured.size();
+  if (o_.p_q.empty()) o_.p_q.assign(nm, 1.0);
+  if (o_.p_qdot.empty()) o_.p_qdot.assign(nm, 1.0);
+  if (o_.p_q.size() != nm || o_.p_qdot.size() != nm)
+    throw std::invalid_argument(this->name() + ": p_q and p_qdot need one value per measured dof");
+  for (size_t i = 0; i < nm; ++i) {
+    if (!(o_.p_q[i] >= 0 && o_.p_q[i] <= 1 && o_.p_qdot[i] >= 0 && o_.p_qdot[i] <= 1))
+      throw std::invalid_argument(this->name() + ": p of (6.6) must lie in [0, 1]");
+    const int d = o_.measured[i];
+    if (d < 0 || d >= static_cast<int>(model.dofs.size())) throw std::invalid_argument(this->name() + ": measured dof out of range");
+  }
+  if (!(o_.dt > 0)) throw std::invalid_argument(this->name() + ": dt must be > 0");
+  for (const auto& h : model.hinges)
+    for (const auto& link : h.links)
+      if (link.rotation == model::RotationKind::pin) link_of_dof_[link.rotation_dofs[0]] = link.spinor;
+  for (int d : o_.measured)
+    if (model.dofs[d].kind == model::DofKind::rotation && link_of_dof_[d] < 0)
+      throw std::invalid_argument(this->name() + ": measured dof '" + model.dofs[d].name + "' is part of a ball joint (only pins and slides can be measured)");
+  const int nmi = static_cast<int>(nm);
+  inputs_ = {{o_.q, nmi, "measured coordinates"}, {o_.qdot, nmi, "measured rates"},
+             {o_.estimate, sv_.size(), "estimate at t"}, {o_.accelerations, accelerations_width(model), "predicted accelerations"}};
+  outputs_ = {{o_.output, sv_.size(), "state extrapolated to t + dt (6.6)"}};
+}
+
+void UpdateExtrapolation::bind(const Signals& s) {
+  q_ = s.id(o_.q), qdot_ = s.id(o_.qdot), est_ = s.id(o_.estimate), acc_ = s.id(o_.accelerations), out_ = s.id(o_.output);
+}
+
+void UpdateExtrapolation::initialize(std::span<const double> q, std::span<const double> qdot) {
+  s_ = model::State(m_);  // first cycle only
+  for (size_t i = 0; i < o_.measured.size(); ++i) {
+    const int d = o_.measured[i];
+    const model::Dof& dof = m_.dofs[d];
+    if (dof.kind == model::DofKind::rotation) {
+      s_.link_spinor[link_of_dof_[d]] = pin_spinor(q[i], dof.axis);
+      s_.theta[dof.index_in_kind] = qdot[i];
+    } else {
+      s_.s[dof.index_in_kind] = q[i], s_.sdot[dof.index_in_kind] = qdot[i];
+    }
+  }
+  mechanics::complete_state(m_, tree_, s_, kin_);
+  initialized_ = true;
+}
+
+void UpdateExtrapolation::evaluate(Signals& sig) {
+  const auto q = sig[q_], qdot = sig[qdot_];
+  if (!initialized_) {
+    initialize(q, qdot);
+  } else {
+    sv_.unpack(sig[est_], s_);
+    // Update: the measured variables move towards their measurements by p (6.6).
+    for (size_t i = 0; i < o_.measured.size(); ++i) {
+      const int d = o_.measured[i];
+      const model::Dof& dof = m_.dofs[d];
+      if (dof.kind == model::DofKind::rotation) {
+        ga::Spinor& S = s_.link_spinor[link_of_dof_[d]];
+        const double phi = pin_angle(S, dof.axis);
+        S = pin_spinor(phi + o_.p_q[i] * std::remainder(q[i] - phi, 2.0 * M_PI), dof.axis);
+        s_.theta[dof.index_in_kind] += o_.p_qdot[i] * (qdot[i] - s_.theta[dof.index_in_kind]);
+      } else {
+        s_.s[dof.index_in_kind] += o_.p_q[i] * (q[i] - s_.s[dof.index_in_kind]);
+        s_.sdot[dof.index_in_kind] += o_.p_qdot[i] * (qdot[i] - s_.sdot[dof.index_in_kind]);
+      }
+    }
+  }
+  // Extrapolation to t + dt: positions with the rates, rates with the predicted accelerations.
+  const double dt = o_.dt;
+  const auto acc = sig[acc_];
+  const int N = m_.num_bodies();
+  for (int b = 1; b <= N; ++b) {
+    s_.R[b] = ga::update(s_.R[b], dt * s_.omega[b]);  // (3.47), world increment omega dt
+    s_.X[b] += dt * s_.Xdot[b];
+    for (int k = 0; k < 3; ++k) s_.omega[b][k] += dt * acc[3 * (b - 1) + k], s_.Xdot[b][k] += dt * acc[3 * N + 3 * (b - 1) + k];
+  }
+  for (const auto& h : m_.hinges)
+    for (const auto& link : h.links) {
+      if (link.spinor < 0) continue;
+      ga::Vec3 w;
+      for (int d : link.rotation_dofs) w += (dt * s_.theta[m_.dofs[d].index_in_kind]) * m_.dofs[d].axis;
+      s_.link_spinor[link.spinor] = ga::update(s_.link_spinor[link.spinor], w);  // (3.47)
+    }
+  for (size_t d = 0; d < m_.dofs.size(); ++d) {
+    const model::Dof& dof = m_.dofs[d];
+    if (dof.kind == model::DofKind::rotation) {
+      s_.theta[dof.index_in_kind] += dt * acc[6 * N + d];
+    } else {
+      s_.s[dof.index_in_kind] += dt * s_.sdot[dof.index_in_kind];
+      s_.sdot[dof.index_in_kind] += dt * acc[6 * N + d];
+    }
+  }
+  sv_.pack(s_, sig[out_]);
+}
+
+}  // namespace dyadic::control

@@ -1,0 +1,57 @@
+// Update & Extrapolation (information processing level, section 6.1.2): every motion variable is
+// corrected by its measurement, if it has one, and extrapolated to the next sampling time on its
+// own, without the couplings between the variables (those are the task of the positional and
+// velocity fits that follow):
+//
+//   x^(t + dt) = x^(t) + p_x (x_s(t) - x^(t)) + dt xdot^(t)                              (6.6)
+//
+// Positions are extrapolated with the (corrected) rates, rates with the accelerations the
+// dynamical constraints predicted in the previous cycle; body and link spinors by (3.47). On the
+// first cycle (or after reset) the estimate is built from the measurement alone: measured hinge
+// coordinates and rates, the others zero, the bodies along a spanning tree.
+//
+// Inputs:  <measurement q> [measured dofs], <measurement qdot> [measured dofs],
+//          <estimate> [state] (previous cycle: the estimate at t), <accelerations> (previous cycle)
+// Outputs: <extrapolated> [state] (the estimate at t + dt, not yet consistent)
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dyadic/control/node.hpp"
+#include "dyadic/mechanics/forward_kinematics.hpp"
+#include "dyadic/mechanics/state_vector.hpp"
+#include "dyadic/model/model.hpp"
+
+namespace dyadic::control {
+
+struct UpdateExtrapolationOptions {
+  std::vector<int> measured;            ///< Model::dofs indices, the order of the measurement signals
+  std::vector<double> p_q, p_qdot;      ///< (6.6) per measured dof, in [0, 1]; empty: all 1
+  double dt = 0.01;                     ///< extrapolation horizon [s] (the sampling period)
+  std::string q = "meas.q", qdot = "meas.qdot";
+  std::string estimate = "estimate", accelerations = "accelerations", output = "extrapolated";
+};
+
+class UpdateExtrapolation final : public Node {
+ public:
+  /// Throws std::invalid_argument on a ball dof among the measured ones, sizes or p outside [0, 1].
+  UpdateExtrapolation(const model::Model& model, UpdateExtrapolationOptions options, std::string name = "update & extrapolation");
+  void bind(const Signals& signals) override;
+  void evaluate(Signals& signals) override;
+  void reset() override { initialized_ = false; }
+
+ private:
+  void initialize(std::span<const double> q, std::span<const double> qdot);
+  const model::Model& m_;
+  UpdateExtrapolationOptions o_;
+  mechanics::StateVector sv_;
+  std::vector<mechanics::TreeHinge> tree_;
+  mechanics::Kinematics kin_;
+  model::State s_;
+  std::vector<int> link_of_dof_;  ///< pin dofs: Link::spinor of their link, else -1
+  SignalId q_, qdot_, est_, acc_, out_;
+  bool initialized_ = false;
+};
+
+}  // namespace dyadic::control
