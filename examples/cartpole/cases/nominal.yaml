@@ -1,5 +1,6 @@
-# Thesis section 6.1.3, the tuned case: Table 6.3, start A (pole hanging, cart 1 m right of the
-# origin), force limit +-20 N, 100 Hz, exact measurements, sensor fusion p = 1.
+# Nominal: Table 6.3, start A (pole hanging, cart 1 m right of the origin), +-20 N, 100 Hz, exact measurements.
+# Thesis section 6.1.3; run by `dyadic report cartpole` (docs/cartpole.md) or
+# `dyadic simulate nominal.yaml --out DIR`.
 name: nominal
 version: 1
 model: ../cartpole.yaml
@@ -7,9 +8,12 @@ duration: 10
 sampling_period: 0.01
 initial:
   x: 1.0
-  phi: -pi/2
+  phi: -pi/2               # pole hanging
+
 measurement:
   dofs: [x, phi]
+
 controller:
   type: cartpole_hierarchical
   delay: 1                 # u computed for the state extrapolated to t + T takes effect at t + T (6.6)
+

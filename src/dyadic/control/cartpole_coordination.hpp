@@ -1,7 +1,7 @@
 // The coordination level of the cart-pole controller (section 6.1.2): explicit PD-type laws in
 // Cartesian space for the demanded accelerations (6.10)-(6.13), the damping terms on velocities
 // (DESIGN.md section 10),
-//   Xddot_d1  = p11 (X21 - X11) + p12 (Xdot21 - Xdot11) + (1 + p13 h) Xddot_d21             (6.10)
+//   Xddot_d1  = p11 (X21 - X11) + p12 (Xdot21 - Xdot11) + p13 h Xddot_d21                   (6.10)
 //   omegadot_d = p21 (0 - 2 atan(b_23 / a_2)) + p22 (0 - omega_23)                          (6.11)
 //   Xddot_d21 = p31 (x_d - X21) + p32 (0 - Xdot21)                                          (6.12)
 //   Xddot_d22 = p41 (l - h)     + p42 (0 - Xdot22)                                          (6.13)
@@ -9,6 +9,12 @@
 // pivot, 2 atan(b/a) the pole's angle from upright), and the weights of these demands as
 // functions of the state (Fig. 6.5 is missing from the thesis; ours are documented in
 // docs/cartpole.md): every weight is  scale * interp{...}(h / l)  (6.21).
+//
+// (6.10) as printed has the factor (1 + p13 X22) on Xddot_d21. The text explains the term as
+// "p13 X22 Xddot_d21": with p13 = -0.1 the cart is *decelerated* first when the pole is up
+// (X22 = 1) and accelerated when it hangs (X22 = -1) — the printed factor (0.9 and 1.1) does
+// neither. Linearised at upright, the printed law is unstable for every mix of the weights (an
+// eigenvalue at +0.7 .. +2.9 1/s), the text's is stable (docs/cartpole.md): we use the text's.
 #pragma once
 
 #include <string>

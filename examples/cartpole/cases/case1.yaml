@@ -1,0 +1,19 @@
+# Case 1: slower rotation and vertical response, p21 = p41 = 10, p13 = -0.5, critical damping; start A, +-20 N. Thesis: up in the 3rd try.
+# Thesis section 6.1.3; run by `dyadic report cartpole` (docs/cartpole.md) or
+# `dyadic simulate case1.yaml --out DIR`.
+name: case1
+version: 1
+model: ../cartpole.yaml
+duration: 10
+sampling_period: 0.01
+initial:
+  x: 1.0
+  phi: -pi/2               # pole hanging
+
+measurement:
+  dofs: [x, phi]
+
+controller:
+  type: cartpole_hierarchical
+  delay: 1                 # u computed for the state extrapolated to t + T takes effect at t + T (6.6)
+  laws: {p21: 10, p22: 2*3.16227766, p41: 10, p42: 2*3.16227766, p13: -0.5}
