@@ -16,4 +16,4 @@ add_library(dyadic_control
 )
 add_library(dyadic::control ALIAS dyadic_control)
 target_include_directories(dyadic_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dyadic_control PUBLIC dyadic::mechanics dyadic::lsq dyadic::sim yaml-cpp PRIVATE fmt::fmt)
+target_link_libraries(dyadic_control PUBLIC dyadic::mechanics dyadic::lsq dyadic::sim yaml-cpp PRIVATE dyadic_control_baseline fmt::fmt)

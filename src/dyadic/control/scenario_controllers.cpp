@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 
+#include "dyadic/control/astrom_furuta.hpp"
 #include "dyadic/control/cartpole_controller.hpp"
 #include "dyadic/control/graph_controller.hpp"
 #include "dyadic/sim/run.hpp"
@@ -96,8 +97,30 @@ std::any read_cartpole(const Reader& r, const Field& f, const sim::Scenario& sc)
   return o;
 }
 
+// The baseline (docs/baseline.md): `tuning: fragile | robust`.
+struct AstromFurutaSpec {
+  AstromFurutaParams params;
+};
+
+std::any read_astrom_furuta(const Reader& r, const Field& f, const sim::Scenario& sc) {
+  const Map m(r, f, "an astrom_furuta controller", {"type", "delay", "tuning"});
+  AstromFurutaSpec spec{AstromFurutaParams::robust()};
+  if (auto v = m.optional("tuning")) {
+    const std::string t = r.text(*v);
+    if (t == "fragile") spec.params = AstromFurutaParams::fragile();
+    else if (t != "robust") r.fail(*v, fmt::format("unknown tuning '{}' (fragile or robust)", t));
+  }
+  try {
+    AstromFurutaController check(sc.controller_model(), sc.measurement.dofs, sc.sampling_period, spec.params);
+  } catch (const std::invalid_argument& e) {
+    r.fail(f, e.what());
+  }
+  return spec;
+}
+
 const std::vector<sim::ExternalControllerType>& types() {
-  static const std::vector<sim::ExternalControllerType> t{{"cartpole_hierarchical", read_cartpole}};
+  static const std::vector<sim::ExternalControllerType> t{{"cartpole_hierarchical", read_cartpole},
+                                                          {"astrom_furuta", read_astrom_furuta}};
   return t;
 }
 
@@ -122,6 +145,9 @@ std::unique_ptr<Graph> make_graph(const sim::Scenario& sc) {
 std::unique_ptr<sim::Controller> make_controller(const sim::Scenario& sc) {
   if (sc.controller.type != sim::ControllerSpec::Type::external) return sim::make_controller(sc);
   if (auto g = make_graph(sc)) return std::make_unique<GraphController>(std::move(g));
+  if (sc.controller.external_type == "astrom_furuta")
+    return std::make_unique<AstromFurutaController>(sc.controller_model(), sc.measurement.dofs, sc.sampling_period,
+                                                    std::any_cast<const AstromFurutaSpec&>(sc.controller.external).params);
   throw std::invalid_argument("make_controller: unknown controller type '" + sc.controller.external_type + "'");
 }
 

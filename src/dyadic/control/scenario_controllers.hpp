@@ -1,5 +1,6 @@
 // The controller types of dyadic::control in scenario files (docs/scenario-format.md):
 //   cartpole_hierarchical   the cart-pole controller of section 6.1.2 (cartpole_controller.hpp)
+//   astrom_furuta           the baseline: energy swing-up + LQR catch (astrom_furuta.hpp)
 // registered with the scenario loader of sim (which does not know them), and the factory that
 // builds any scenario's controller — these and sim's basic ones.
 #pragma once
