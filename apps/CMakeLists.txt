@@ -7,13 +7,16 @@ add_executable(dyadic
   cmd_export.cpp
   cmd_simulate.cpp
   cmd_controller.cpp
+  cmd_report.cpp
+  run_output.cpp
   lsq_input.cpp
   plan_report.cpp
 )
 target_link_libraries(dyadic PRIVATE dyadic::io dyadic::lsq dyadic::mechanics dyadic::model fmt::fmt nlohmann_json::nlohmann_json)
 # `dyadic simulate` (cmd_simulate.cpp): the sampled-data loop; --plot runs python/plot_run.py.
 target_link_libraries(dyadic PRIVATE dyadic::sim dyadic::control)
-target_compile_definitions(dyadic PRIVATE DYADIC_PYTHON_DIR="${PROJECT_SOURCE_DIR}/python")
+target_compile_definitions(dyadic PRIVATE DYADIC_PYTHON_DIR="${PROJECT_SOURCE_DIR}/python" DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+target_link_libraries(dyadic PRIVATE dyadic::control_baseline)
 if(TARGET CLI11::CLI11)
   target_link_libraries(dyadic PRIVATE CLI11::CLI11)
 endif()

@@ -2,8 +2,6 @@
 // the plant (native or MuJoCo) and the scenario's controller at its sampling period, written to
 // DIR/timeseries.csv, DIR/events.csv, DIR/summary.json and, with --plot, DIR/*.png
 // (python/plot_run.py). A progress bar on stderr once a run takes longer than a second.
-#include <unistd.h>
-#include <sys/wait.h>
 
 #include <chrono>
 #include <cstdio>
@@ -18,21 +16,16 @@
 #include <fmt/core.h>
 
 #include "command.hpp"
+#include "run_output.hpp"
 #include "dyadic/control/scenario_controllers.hpp"
 #include "dyadic/sim/run.hpp"
 #include "dyadic/sim/scenario.hpp"
 #include "dyadic/sim/sensors.hpp"
 
-#ifndef DYADIC_PYTHON_DIR
-#define DYADIC_PYTHON_DIR "python"
-#endif
-
 namespace dyadic::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr const char* kPython = "/usr/bin/python3";
 
 constexpr const char* kFooter =
     "Reads the scenario (docs/scenario-format.md: model, initial state, duration, sampling period, plant\n"
@@ -83,40 +76,6 @@ class ProgressBar {
   Clock::time_point start_ = Clock::now(), last_ = start_;
 };
 
-std::ofstream open_for_writing(const fs::path& p) {
-  std::ofstream out(p, std::ios::binary);
-  if (!out) throw std::runtime_error(p.string() + ": cannot open for writing");
-  return out;
-}
-
-void close_written(std::ofstream& out, const fs::path& p) {
-  out.flush();
-  if (!out) throw std::runtime_error(p.string() + ": write failed");
-}
-
-/// Runs python/plot_run.py on DIR with /usr/bin/python3 (no shell: paths are passed as they are).
-void plot(const std::string& dir) {
-  const std::string script = std::string(DYADIC_PYTHON_DIR) + "/plot_run.py";
-  if (::access(kPython, X_OK) != 0)
-    throw std::runtime_error(fmt::format("--plot needs {} with numpy and matplotlib, which is not installed; the "
-                                         "CSV files are in {}", kPython, dir));
-  if (!fs::exists(script)) throw std::runtime_error(fmt::format("--plot: the plot script {} is missing", script));
-  std::fflush(stdout);
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error("--plot: cannot start python3 (fork failed)");
-  if (pid == 0) {
-    std::vector<char*> argv = {const_cast<char*>(kPython), const_cast<char*>(script.c_str()),
-                               const_cast<char*>(dir.c_str()), nullptr};
-    ::execv(kPython, argv.data());
-    ::_exit(127);
-  }
-  int status = 0;
-  if (::waitpid(pid, &status, 0) < 0) throw std::runtime_error("--plot: lost python3 (waitpid failed)");
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw std::runtime_error(fmt::format("--plot: {} failed (exit status {}); the CSV files are in {}", script,
-                                         WIFEXITED(status) ? WEXITSTATUS(status) : -1, dir));
-}
-
 int run_simulate(const SimulateOptions& o) {
   const sim::Scenario sc = control::load_scenario_file(o.file);
   const std::unique_ptr<sim::Plant> plant = sim::make_plant(o.plant, sc);
@@ -150,7 +109,7 @@ int run_simulate(const SimulateOptions& o) {
                r.wall_seconds, r.real_time_factor, r.energy_start, r.energy_end, r.energy_max_drift, r.events,
                r.events == 1 ? "" : "s", r.max_abs_u_demanded, r.max_abs_u_applied, r.clipped_samples);
   }
-  if (o.plot) plot(o.out);
+  if (o.plot) run_python("plot_run.py", o.out, "--plot");
   if (!o.quiet)
     fmt::print("wrote {}: timeseries.csv, events.csv, summary.json{}\n", o.out, o.plot ? ", *.png" : "");
   return 0;

@@ -1,0 +1,304 @@
+// dyadic report cartpole: the cart-pole benchmark of the thesis (section 6.1.3) end to end — the
+// scenario files of cases nominal and 1-10 (examples/cartpole/cases), the baseline (Åström–Furuta,
+// two tunings) from starts A and B, cases nominal and 4 on the MuJoCo plant, and the robustness
+// sweeps (parameter error, sampling period) of every controller — into DIR/cases/<name>/ (CSV, JSON)
+// and DIR/report.json, then python/report_cartpole.py makes DIR/figures/*.png, DIR/report.md and
+// DIR/report.html.
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include "command.hpp"
+#include "run_output.hpp"
+#include "dyadic/control/astrom_furuta.hpp"
+#include "dyadic/control/cartpole_controller.hpp"
+#include "dyadic/control/scenario_controllers.hpp"
+#include "dyadic/sim/run.hpp"
+
+#ifndef DYADIC_EXAMPLES_DIR
+#define DYADIC_EXAMPLES_DIR "examples"
+#endif
+
+namespace dyadic::app {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+constexpr double kMinTime = 1.12;  // s: bang-bang swing-up to upright at rest under +-20 N (issue 5)
+constexpr double kHold = 5.0;      // s: the pole must stay within the band for the run's last 5 s
+
+struct ReportOptions {
+  std::string what, out;
+  std::string cases_dir = std::string(DYADIC_EXAMPLES_DIR) + "/cartpole/cases";
+  bool no_plots = false, quick = false;
+};
+
+struct Case {
+  std::string name, file, title, controller, plant, start, group;
+  std::vector<std::string> groups;
+  std::string thesis;
+  std::string note = {};  ///< where and why ours differs, when it does
+};
+
+// The report's cases: the thesis' (section 6.1.3, DESIGN.md section 9), the baseline, MuJoCo.
+std::vector<Case> cases() {
+  std::vector<Case> c = {
+      {"nominal", "nominal", "Nominal (Table 6.3), start A", "hierarchical", "native", "A", "tuning", {}, "tuned case"},
+      {"case1", "case1", "Case 1: p21 = p41 = 10, p13 = -0.5", "hierarchical", "native", "A", "tuning", {}, "up in the 3rd try"},
+      {"case2", "case2", "Case 2: p21 = p41 = 120, p13 = -1, no force limit", "hierarchical", "native", "A", "tuning", {},
+       "up in the 1st try, peak force about 100 N",
+       "our demand weights (Fig. 6.5 is missing) were tuned for the +-20 N cases; with these gains and no limit the "
+       "demanded force grows to about 3000 N, the cart runs into the track's end stop and the pole spins"},
+      {"case3", "case3", "Case 3: case 2 with +-20 N (clipped)", "hierarchical", "native", "A", "tuning", {},
+       "one more fall, peak demand about 200 N"},
+      {"case4", "case4", "Case 4: nominal, start B", "hierarchical", "native", "B", "start", {"parameters", "noise", "sampling"},
+       "stabilised"},
+      {"case5", "case5", "Case 5: model errors 20 %", "hierarchical", "native", "B", "parameters", {}, "stable"},
+      {"case6", "case6", "Case 6: model errors 45 %", "hierarchical", "native", "B", "parameters", {},
+       "stable, weakly damped (50 % fails)"},
+      {"case7", "case7", "Case 7: noise (6.17), p = 1", "hierarchical", "native", "B", "noise", {}, "stabilised",
+       "balanced after about 7 s, but with sigma = 0.1 pi rad (18 deg) on the angle the pole leaves the +-10 deg band "
+       "now and then (at most 11 deg, 96 % of the time inside after 7 s), so the strict criterion fails"},
+      {"case8", "case8", "Case 8: noise (6.17), p = 0.4", "hierarchical", "native", "B", "noise", {},
+       "stabilised, closer to the noise-free case",
+       "balanced after about 7 s, but it leaves the +-10 deg band now and then (at most 12 deg, 94 % inside after 7 s); "
+       "the fusion p = 0.4 does not bring it closer to the noise-free case here (it delays the swing-up)"},
+      {"case9", "case9", "Case 9: sampling 0.03 s", "hierarchical", "native", "B", "sampling", {}, "stabilised"},
+      {"case10", "case10", "Case 10: sampling 0.06 s", "hierarchical", "native", "B", "sampling", {}, "stabilised (0.07 s fails)"},
+  };
+  for (const char* tuning : {"fragile", "robust"})
+    for (const char* start : {"A", "B"})
+      c.push_back({fmt::format("af_{}_{}", tuning, start), fmt::format("af_{}_{}", tuning, start),
+                   fmt::format("Åström–Furuta ({}), start {}", tuning, start), fmt::format("af_{}", tuning), "native", start,
+                   "baseline", {}, ""});
+  c.push_back({"hier_baseline_A", "nominal", "Hierarchical, start A", "hierarchical", "native", "A", "baseline", {}, ""});
+  c.push_back({"hier_baseline_B", "case4", "Hierarchical, start B", "hierarchical", "native", "B", "baseline", {}, ""});
+  c.push_back({"mujoco_nominal", "nominal", "Nominal on the MuJoCo plant", "hierarchical", "mujoco", "A", "mujoco", {}, "tuned case"});
+  c.push_back({"mujoco_case4", "case4", "Case 4 on the MuJoCo plant", "hierarchical", "mujoco", "B", "mujoco", {}, "stabilised"});
+  return c;
+}
+
+struct Score {
+  control::SwingUpRecorder::Metrics m;
+  int swings = 0, falls = 0;
+  bool success = false;
+};
+
+Score score(const control::SwingUpRecorder& rec, const model::Model& m) {
+  Score s;
+  s.m = rec.metrics();
+  s.success = std::isfinite(s.m.time_to_upright) && s.m.time_to_upright + kHold <= s.m.t_end;
+  const double band = 10.0 * std::numbers::pi / 180.0;
+  (void)m;
+  // Tries: upward passes through the horizontal before the final entry into the band; falls:
+  // exits from the band before it.
+  bool in_band = false;
+  for (size_t k = 1; k < rec.t.size(); ++k) {
+    if (rec.t[k] > s.m.time_to_upright) break;
+    const double h0 = std::cos(control::angle_from_upright(rec.phi[k - 1])), h1 = std::cos(control::angle_from_upright(rec.phi[k]));
+    if (h0 < 0 && h1 >= 0) ++s.swings;
+    const bool now = std::abs(control::angle_from_upright(rec.phi[k])) <= band;
+    if (in_band && !now) ++s.falls;
+    in_band = now;
+  }
+  if (s.success && s.swings == 0) s.swings = 1;
+  return s;
+}
+
+struct RunResult {
+  Score score;
+  sim::RunSummary summary;
+};
+
+RunResult run_case(const sim::Scenario& sc, const std::string& plant_name, const fs::path* dir) {
+  const std::unique_ptr<sim::Plant> plant = sim::make_plant(plant_name, sc);
+  const std::unique_ptr<sim::Controller> controller = control::make_controller(sc);
+  sim::Sensors sensors(sc.model, sc.measurement);
+  control::SwingUpRecorder rec(sc.model);
+  struct Both final : sim::RunObserver {
+    std::vector<sim::RunObserver*> to;
+    void on_sample(const sim::Sample& s) override {
+      for (auto* o : to) o->on_sample(s);
+    }
+    void on_event(const sim::PlantEvent& e) override {
+      for (auto* o : to) o->on_event(e);
+    }
+  } both;
+  both.to.push_back(&rec);
+  std::ofstream ts, ev;
+  std::unique_ptr<sim::CsvRecorder> csv;
+  if (dir) {
+    fs::create_directories(*dir);
+    ts = open_for_writing(*dir / "timeseries.csv"), ev = open_for_writing(*dir / "events.csv");
+    csv = std::make_unique<sim::CsvRecorder>(sc.model, sensors, &ts, &ev, sc.csv_every, sc.periods);
+    both.to.push_back(csv.get());
+  }
+  RunResult r;
+  r.summary = sim::run(*plant, *controller, sensors, sim::initial_state(sc), sim::run_setup(sc), &both);
+  r.score = score(rec, sc.model);
+  if (dir) {
+    close_written(ts, *dir / "timeseries.csv"), close_written(ev, *dir / "events.csv");
+    std::ofstream js = open_for_writing(*dir / "summary.json");
+    js << sim::summary_json(sc, r.summary);
+    close_written(js, *dir / "summary.json");
+  }
+  return r;
+}
+
+// The thesis' parameter error "in the worst direction" (section 6.1.3): the controller believes a
+// lighter cart and a heavier, longer pole: m1 (1 - e), m2 (1 + e), l (1 + e).
+model::Model with_error(const model::Model& m, double e) {
+  model::Model c = m;
+  const int cart = 1, pole = 2;
+  c.bodies[cart].mass *= 1.0 - e;
+  c.bodies[pole].mass *= 1.0 + e;
+  for (auto& h : c.hinges)
+    if (h.beta == pole)
+      for (auto& link : h.links) link.offset = (1.0 + e) * link.offset;
+  return c;
+}
+
+void set_period(sim::Scenario& sc, double T) {
+  sc.sampling_period = T;
+  sc.periods = std::llround(sc.duration / T);
+  if (sc.controller.external_type == "cartpole_hierarchical")
+    std::any_cast<control::CartpoleControllerOptions&>(sc.controller.external).period = T;
+}
+
+std::string statement(const Score& s, const sim::RunSummary& r) {
+  if (!s.success) return fmt::format("not up within the run (peak demand {:.0f} N)", r.max_abs_u_demanded);
+  static const char* nth[] = {"1st", "2nd", "3rd"};
+  const std::string tries = s.swings >= 1 && s.swings <= 3 ? nth[s.swings - 1] : fmt::format("{}th", s.swings);
+  return fmt::format("up in the {} try after {:.2f} s{}, peak demand {:.0f} N", tries, s.m.time_to_upright,
+                     s.falls ? fmt::format(" ({} fall{})", s.falls, s.falls > 1 ? "s" : "") : "", r.max_abs_u_demanded);
+}
+
+int run_report(const ReportOptions& o) {
+  if (o.what != "cartpole") throw std::invalid_argument("report: unknown benchmark '" + o.what + "' (cartpole)");
+  const fs::path out(o.out);
+  fs::create_directories(out);
+  json rep;
+  rep["title"] = "Cart-pole benchmark (thesis section 6.1)";
+  rep["command"] = "dyadic report cartpole --out " + o.out;
+  rep["min_time"] = kMinTime;
+  rep["upright_band_deg"] = 10;
+  json jc = json::array();
+  const auto all = cases();
+  int i = 0;
+  for (const Case& c : all) {
+    ++i;
+    if (c.plant == "mujoco" && !sim::plant_available("mujoco")) continue;
+    const std::string file = (fs::path(o.cases_dir) / (c.file + ".yaml")).string();
+    const sim::Scenario sc = control::load_scenario_file(file);
+    const fs::path dir = out / "cases" / c.name;
+    const RunResult r = run_case(sc, c.plant, &dir);
+    const Score& s = r.score;
+    fmt::print(stderr, "[{:2}/{}] {:<18} {:<7} {}\n", i, all.size(), c.name, c.plant, statement(s, r.summary));
+    json j;
+    j["name"] = c.name, j["title"] = c.title, j["controller"] = c.controller, j["plant"] = c.plant, j["start"] = c.start;
+    j["figure_group"] = c.group;
+    if (!c.groups.empty()) {
+      std::vector<std::string> g{c.group};
+      g.insert(g.end(), c.groups.begin(), c.groups.end());
+      j["groups"] = g;
+    }
+    j["dir"] = "cases/" + c.name, j["scenario"] = file, j["thesis"] = c.thesis, j["success"] = s.success;
+    j["time_to_upright"] = s.success ? json(s.m.time_to_upright) : json(nullptr);
+    j["ratio_to_min_time"] = s.success ? json(s.m.time_to_upright / kMinTime) : json(nullptr);
+    j["swings"] = s.swings, j["falls"] = s.falls;
+    j["max_abs_u_demanded"] = r.summary.max_abs_u_demanded, j["max_abs_u_applied"] = r.summary.max_abs_u_applied;
+    j["track_usage"] = s.m.max_abs_x, j["hit_stop"] = s.m.hit_stop;
+    j["ours"] = statement(s, r.summary);
+    j["agrees"] = c.thesis.empty() ? json(nullptr) : json(s.success);
+    j["note"] = c.note;
+    jc.push_back(j);
+  }
+  rep["cases"] = jc;
+
+  // Robustness sweeps from start A: the largest error / longest period up to which every run succeeds.
+  json par = json::array(), samp = json::array(), thr = json::object();
+  const std::vector<std::pair<std::string, std::string>> ctrls = {
+      {"hierarchical", "nominal"}, {"af_fragile", "af_fragile_A"}, {"af_robust", "af_robust_A"}};
+  for (const auto& [name, file] : ctrls) {
+    const sim::Scenario base = control::load_scenario_file((fs::path(o.cases_dir) / (file + ".yaml")).string());
+    double max_e = -1, max_T = -1;
+    bool ok_e = true, ok_T = true;
+    const int ne = o.quick ? 10 : 19;
+    for (int k = 0; k < ne; ++k) {
+      const double e = 0.05 * k;
+      sim::Scenario sc = base;
+      sc.controller_model_override = with_error(base.model, e);
+      const RunResult r = run_case(sc, "native", nullptr);
+      ok_e = ok_e && r.score.success;
+      if (ok_e) max_e = e;
+      par.push_back({{"controller", name}, {"error", e}, {"success", r.score.success},
+                     {"time_to_upright", r.score.success ? json(r.score.m.time_to_upright) : json(nullptr)}});
+    }
+    for (int k = 1; k <= 10; ++k) {
+      const double T = 0.01 * k;
+      sim::Scenario sc = base;
+      set_period(sc, T);
+      const RunResult r = run_case(sc, "native", nullptr);
+      ok_T = ok_T && r.score.success;
+      if (ok_T) max_T = T;
+      samp.push_back({{"controller", name}, {"period", T}, {"success", r.score.success},
+                      {"time_to_upright", r.score.success ? json(r.score.m.time_to_upright) : json(nullptr)}});
+    }
+    thr[name] = {{"max_parameter_error", max_e}, {"max_period", max_T}};
+    fmt::print(stderr, "sweeps {:<13} every run up to parameter error {:.2f} and sampling period {:.2f} s succeeds\n", name,
+               max_e, max_T);
+  }
+  rep["sweeps"] = {{"parameter_error", par}, {"sampling", samp}};
+  rep["thresholds"] = thr;
+  rep["thesis_thresholds"] = {{"max_parameter_error", "< 0.5"}, {"max_period", "< 0.07"}};
+
+  // Our weights of the demanded accelerations (the thesis' Fig. 6.5 is missing).
+  const control::CartpoleLaws laws = control::CartpoleControllerOptions::default_laws();
+  json x = json::array(), series = json::object();
+  const std::pair<const char*, const control::CartpoleLaws::Weight*> ws[] = {
+      {"cart Xddot1", &laws.w_cart}, {"pole omegadot", &laws.w_rotation}, {"tip Xddot1", &laws.w_tip_x}, {"tip Xddot2", &laws.w_tip_y}};
+  for (int k = 0; k <= 100; ++k) x.push_back(-1.0 + 0.02 * k);
+  for (const auto& [name, w] : ws) {
+    const control::Interp f(w->points);
+    json v = json::array();
+    for (const auto& xi : x) v.push_back(w->scale * f(xi.get<double>()));
+    series[name] = v;
+  }
+  rep["weights_design"] = {{"x", x}, {"series", series}};
+  rep["cycle_benchmark"] = nullptr;
+  std::ofstream js = open_for_writing(out / "report.json");
+  js << rep.dump(2) << "\n";
+  close_written(js, out / "report.json");
+  if (!o.no_plots) run_python("report_cartpole.py", o.out, "report");
+  fmt::print("report: {}\n", (out / (o.no_plots ? "report.json" : "report.md")).string());
+  return 0;
+}
+
+}  // namespace
+
+Command add_report_command(CLI::App& app) {
+  auto o = std::make_shared<ReportOptions>();
+  CLI::App* cmd = app.add_subcommand("report", "run a benchmark's scenarios and write its report");
+  cmd->footer(
+      "dyadic report cartpole --out DIR runs the thesis' cart-pole cases nominal and 1-10 (examples/cartpole/cases),\n"
+      "the Åström–Furuta baseline (fragile and robust tunings) from starts A and B, cases nominal and 4 on the\n"
+      "MuJoCo plant, and the robustness sweeps (parameter error 0..0.9, sampling period 0.01..0.10 s) of every\n"
+      "controller. Writes DIR/cases/<case>/{timeseries.csv,events.csv,summary.json}, DIR/report.json and, through\n"
+      "python/report_cartpole.py, DIR/figures/*.png, DIR/report.md and DIR/report.html. Progress on stderr.");
+  cmd->add_option("BENCHMARK", o->what, "the benchmark: cartpole")->required();
+  cmd->add_option("--out", o->out, "output directory")->required()->type_name("DIR");
+  cmd->add_option("--cases", o->cases_dir, "directory of the case scenario files")->type_name("DIR");
+  cmd->add_flag("--no-plots", o->no_plots, "write report.json and the CSV files only (no Python)");
+  cmd->add_flag("--quick", o->quick, "shorter parameter-error sweep (0..0.45), for tests");
+  return {cmd, [o] { return run_report(*o); }};
+}
+
+}  // namespace dyadic::app

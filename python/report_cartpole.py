@@ -1,0 +1,659 @@
+#!/usr/bin/python3
+"""Figures and a report of the cart-pole benchmark (thesis section 6.1).
+
+    /usr/bin/python3 python/report_cartpole.py DIR
+
+reads what `dyadic report cartpole --out DIR` wrote (DIR/report.json and, per case,
+DIR/<case dir>/timeseries.csv) and writes
+
+    DIR/figures/case_<name>.png           tip path, horizontal motion, force of one case (Figs. 6.6-6.8, 6.12)
+    DIR/figures/group_<group>_path.png    tip paths of a group of cases overlaid (Figs. 6.9, 6.13, 6.16, 6.19)
+    DIR/figures/group_<group>_horizontal.png   X.pole.x over t (Figs. 6.10, 6.14, 6.17, 6.20)
+    DIR/figures/group_<group>_vertical.png     X.pole.y over t (Figs. 6.11, 6.15, 6.18, 6.21)
+    DIR/figures/sweeps.png                success / time to upright vs parameter error and sampling period
+    DIR/figures/weights.png               our weights of the demanded accelerations (Fig. 6.5 is missing)
+    DIR/figures/baseline.png              time to upright per controller from starts A and B
+    DIR/report.md, DIR/report.html        summary tables and the figures with captions
+
+Needs numpy and matplotlib (Debian: python3-numpy, python3-matplotlib). Exit status 0 on success,
+1 with one line on stderr if DIR/report.json is missing or malformed. A case whose time series is
+missing or unreadable is reported (stderr and report) and left without figures, so that one broken
+case does not hide the others.
+"""
+import csv
+import html
+import json
+import math
+import os
+import re
+import sys
+
+PROG = "report_cartpole.py"
+
+
+def fail(message):
+    sys.stderr.write(f"{PROG}: {message}\n")
+    sys.exit(1)
+
+
+def warn(message):
+    sys.stderr.write(f"{PROG}: warning: {message}\n")
+
+
+try:
+    import numpy as np
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError as e:
+    fail(f"needs numpy and matplotlib (Debian: python3-numpy python3-matplotlib): {e}")
+
+DPI = 150
+TRACK = 5.0        # m, half length of the track
+U_MAX = 20.0       # N, actuator limit
+SNAPSHOT_DT = 0.25  # s between drawn pole positions
+COLUMNS = ["t", "q.x", "q.phi", "X.cart.x", "X.cart.y", "X.pole.x", "X.pole.y", "u.u1", "u_applied.u1"]
+
+# Thesis figure numbers: the per-case figures by case number (1-based report order), the group
+# figures in the order path, horizontal, vertical.
+CASE_FIGURES = {1: "6.6", 2: "6.7", 3: "6.8", 4: "6.12"}
+GROUP_FIGURES = {
+    "tuning": ("6.9", "6.10", "6.11"),
+    "parameters": ("6.13", "6.14", "6.15"),
+    "noise": ("6.16", "6.17", "6.18"),
+    "sampling": ("6.19", "6.20", "6.21"),
+}
+GROUP_TITLES = {
+    "tuning": "tuning (cases 1-3)",
+    "start": "start positions",
+    "parameters": "parameter errors (cases 4-6)",
+    "noise": "measurement noise (cases 4, 7, 8)",
+    "sampling": "sampling period (cases 4, 9, 10)",
+    "baseline": "hierarchical vs Astrom-Furuta, starts A and B",
+    "mujoco": "MuJoCo plant",
+}
+CONTROLLER_TITLES = {"hierarchical": "hierarchical", "af_fragile": "Astrom-Furuta (fragile)",
+                     "af_robust": "Astrom-Furuta (robust)"}
+
+
+# ----------------------------------------------------------------------------------------------
+# Input
+
+
+def load_report(out):
+    path = os.path.join(out, "report.json")
+    if not os.path.isfile(path):
+        fail(f"{path} is missing (run `dyadic report cartpole --out {out}` first)")
+    try:
+        with open(path) as f:
+            report = json.load(f)
+    except (OSError, ValueError) as e:
+        fail(f"{path} is not valid JSON: {e}")
+    problem = check_report(report)
+    if problem:
+        fail(f"{path} is malformed: {problem}")
+    return report
+
+
+def check_report(report):
+    """The first schema violation that would stop the report, or None."""
+    if not isinstance(report, dict):
+        return "top level is not an object"
+    if not isinstance(report.get("cases"), list) or not report["cases"]:
+        return '"cases" is missing or not a non-empty list'
+    names = set()
+    for i, case in enumerate(report["cases"]):
+        if not isinstance(case, dict):
+            return f"cases[{i}] is not an object"
+        for key in ("name", "dir"):
+            if not isinstance(case.get(key), str) or not case[key]:
+                return f'cases[{i}] has no string "{key}"'
+        if not re.fullmatch(r"[A-Za-z0-9_.-]+", case["name"]):
+            return f'cases[{i}] name "{case["name"]}" is not usable in a file name'
+        if case["name"] in names:
+            return f'case name "{case["name"]}" appears twice'
+        names.add(case["name"])
+        groups = case.get("groups")
+        if groups is not None and not (isinstance(groups, list) and all(isinstance(g, str) for g in groups)):
+            return f'cases[{i}] "groups" is not a list of strings'
+    for key in ("sweeps", "thresholds", "thesis_thresholds", "weights_design", "cycle_benchmark"):
+        if report.get(key) is not None and not isinstance(report[key], dict):
+            return f'"{key}" is not an object'
+    weights = report.get("weights_design")
+    if weights:
+        x, series = weights.get("x"), weights.get("series")
+        if not isinstance(x, list) or not isinstance(series, dict):
+            return '"weights_design" needs a list "x" and an object "series"'
+        for label, ys in series.items():
+            if not isinstance(ys, list) or len(ys) != len(x):
+                return f'weights_design series "{label}" does not have the length of "x"'
+    return None
+
+
+def number(value):
+    """value as float, NaN for blanks and words like 'nan' that float() also takes."""
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        return math.nan
+
+
+def read_timeseries(path):
+    """The COLUMNS of a timeseries.csv as numpy arrays; raises ValueError with the reason."""
+    try:
+        with open(path, newline="") as f:
+            reader = csv.reader(f)
+            header = [h.strip() for h in next(reader, [])]
+            rows = [row for row in reader if row]
+    except OSError as e:
+        raise ValueError(f"cannot read {path}: {e}")
+    missing = [c for c in COLUMNS if c not in header]
+    if missing:
+        raise ValueError(f"{path} lacks the columns {', '.join(missing)}")
+    if not rows:
+        raise ValueError(f"{path} has no samples")
+    index = {name: header.index(name) for name in COLUMNS}
+    return {name: np.array([number(row[i]) if i < len(row) else math.nan for row in rows])
+            for name, i in index.items()}
+
+
+def case_groups(case):
+    """The figure groups of a case: "groups" when given (a case can be the reference of several)."""
+    if case.get("groups") is not None:
+        return list(case["groups"])
+    return [case["figure_group"]] if case.get("figure_group") else []
+
+
+def groups_in_order(cases):
+    """group -> its cases, groups in order of first appearance."""
+    groups = {}
+    for case in cases:
+        for g in case_groups(case):
+            groups.setdefault(g, []).append(case)
+    return groups
+
+
+# ----------------------------------------------------------------------------------------------
+# Figures
+
+
+def save(fig, figures, name):
+    fig.savefig(os.path.join(figures, name), dpi=DPI)
+    plt.close(fig)
+    return name
+
+
+def pole_length(ts):
+    """Distance cart -> tip, the median so that a few odd samples do not matter."""
+    d = np.hypot(ts["X.pole.x"] - ts["X.cart.x"], ts["X.pole.y"] - ts["X.cart.y"])
+    d = d[np.isfinite(d)]
+    return float(np.median(d)) if d.size else math.nan
+
+
+def draw_track(ax, ts):
+    y = np.nanmean(ts["X.cart.y"])
+    y = 0.0 if not np.isfinite(y) else y
+    ax.plot([-TRACK, TRACK], [y, y], color="0.55", linewidth=2.5, solid_capstyle="butt", zorder=1)
+    for x in (-TRACK, TRACK):
+        ax.plot([x, x], [y - 0.15, y + 0.15], color="0.3", linewidth=2, zorder=1)
+
+
+def draw_path(ax, ts, label=None, color=None, snapshots=False):
+    """Tip path; with snapshots, the pole every SNAPSHOT_DT, fading towards the start."""
+    line, = ax.plot(ts["X.pole.x"], ts["X.pole.y"], linewidth=1.1, label=label, color=color, zorder=3)
+    ax.plot(ts["X.pole.x"][0], ts["X.pole.y"][0], "o", color=line.get_color(), markersize=4, zorder=3)
+    if snapshots:
+        t = ts["t"]
+        marks = np.arange(t[0], t[-1] + 1e-9, SNAPSHOT_DT)
+        idx = np.unique(np.clip(np.searchsorted(t, marks), 0, len(t) - 1))
+        for k, i in enumerate(idx):
+            alpha = 0.12 + 0.68 * (k + 1) / len(idx)
+            ax.plot([ts["X.cart.x"][i], ts["X.pole.x"][i]], [ts["X.cart.y"][i], ts["X.pole.y"][i]],
+                    color="0.2", alpha=alpha, linewidth=0.9, zorder=2)
+            ax.plot(ts["X.cart.x"][i], ts["X.cart.y"][i], "s", color="0.2", alpha=alpha,
+                    markersize=3, zorder=2)
+    return line
+
+
+def path_axes(ax, paths):
+    """Equal aspect around the motion; the whole ±TRACK only when the motion nearly reaches it."""
+    xs = np.concatenate([np.concatenate([ts["X.pole.x"], ts["X.cart.x"]]) for ts in paths])
+    xs = xs[np.isfinite(xs)]
+    if xs.size:
+        lo, hi = xs.min() - 0.5, xs.max() + 0.5
+        if lo < -TRACK + 1.5 or hi > TRACK - 1.5:
+            lo, hi = min(lo, -TRACK - 0.3), max(hi, TRACK + 0.3)
+        else:
+            ax.text(0.01, 0.02, f"track ends at ±{TRACK:g} m, outside the view", transform=ax.transAxes,
+                    fontsize="small", color="0.35")
+        ax.set_xlim(lo, hi)
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("X.pole.x [m]")
+    ax.set_ylabel("X.pole.y [m]")
+    ax.grid(True, alpha=0.3)
+
+
+def mark_upright(ax, case):
+    t_up = case.get("time_to_upright")
+    if isinstance(t_up, (int, float)):
+        ax.axvline(t_up, color="tab:green", linestyle=":", linewidth=1, label=f"within band at {t_up:.2f} s")
+
+
+def case_figure(case, ts, figures, band_deg):
+    fig, (a, b, c) = plt.subplots(3, 1, figsize=(9, 11), gridspec_kw={"height_ratios": [1.6, 1, 1]})
+    fig.suptitle(case_title(case))
+
+    draw_track(a, ts)
+    draw_path(a, ts, label="tip path", snapshots=True)
+    path_axes(a, [ts])
+    a.set_title(f"(a) tip path from the dot, track (grey) ±{TRACK:g} m, pole every {SNAPSHOT_DT:g} s (fainter: earlier)",
+                fontsize="medium")
+
+    b.plot(ts["t"], ts["X.pole.x"], label="tip X.pole.x", linewidth=1.1)
+    b.plot(ts["t"], ts["q.x"], label="cart q.x", linewidth=1.1)
+    mark_upright(b, case)
+    b.set_ylabel("[m]")
+    b.set_title("(b) horizontal motion", fontsize="medium")
+
+    c.plot(ts["t"], ts["u.u1"], label="demanded u", linewidth=0.9, color="tab:orange")
+    c.plot(ts["t"], ts["u_applied.u1"], label="applied u", linewidth=1.1, color="tab:blue")
+    for s in (-1, 1):
+        c.axhline(s * U_MAX, color="0.4", linestyle="--", linewidth=0.9)
+    mark_upright(c, case)
+    c.set_ylabel("force [N]")
+    c.set_xlabel("t [s]")
+    c.set_title(f"(c) force, limit ±{U_MAX:g} N dashed", fontsize="medium")
+    for ax in (b, c):
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize="small", loc="best")
+    fig.tight_layout()
+    return save(fig, figures, f"case_{case['name']}.png")
+
+
+def group_figures(group, members, series, figures, band_deg):
+    """Tip paths, X.pole.x and X.pole.y over t of the cases of a group, overlaid."""
+    title = f"Group {GROUP_TITLES.get(group, group)}"
+    names = {}
+
+    fig, ax = plt.subplots(figsize=(9, 5))
+    draw_track(ax, series[members[0]["name"]])
+    for case in members:
+        draw_path(ax, series[case["name"]], label=case_title(case))
+    path_axes(ax, [series[c["name"]] for c in members])
+    ax.legend(fontsize="small", loc="best")
+    ax.set_title(f"{title}: tip paths")
+    fig.tight_layout()
+    names["path"] = save(fig, figures, f"group_{group}_path.png")
+
+    for key, column in (("horizontal", "X.pole.x"), ("vertical", "X.pole.y")):
+        fig, ax = plt.subplots(figsize=(9, 4.5))
+        for case in members:
+            ts = series[case["name"]]
+            ax.plot(ts["t"], ts[column], label=case_title(case), linewidth=1.1)
+        if key == "vertical":
+            # tip height at the edge of the upright band, from the first case's geometry
+            ts = series[members[0]["name"]]
+            level = np.nanmean(ts["X.cart.y"]) + pole_length(ts) * math.cos(math.radians(band_deg))
+            if np.isfinite(level):
+                ax.axhline(level, color="0.4", linestyle="--", linewidth=0.9,
+                           label=f"edge of the ±{band_deg:g}° band")
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel(f"{column} [m]")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize="small", loc="best")
+        ax.set_title(f"{title}: {key} tip motion")
+        fig.tight_layout()
+        names[key] = save(fig, figures, f"group_{group}_{key}.png")
+    return names
+
+
+def threshold_value(text):
+    """The number in a thesis threshold like "< 0.5", or None."""
+    m = re.search(r"[-+]?\d*\.?\d+(?:[eE][-+]?\d+)?", str(text or ""))
+    return float(m.group()) if m else None
+
+
+def sweeps_figure(report, figures):
+    sweeps = report.get("sweeps") or {}
+    thresholds = report.get("thresholds") or {}
+    thesis = report.get("thesis_thresholds") or {}
+    panels = [("parameter_error", "error", "relative parameter error", "max_parameter_error"),
+              ("sampling", "period", "sampling period [s]", "max_period")]
+    if not any(sweeps.get(p[0]) for p in panels):
+        return None
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.8))
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for ax, (key, xkey, xlabel, tkey) in zip(axes, panels):
+        points = [p for p in sweeps.get(key) or [] if isinstance(p, dict)]
+        controllers = list(dict.fromkeys(p.get("controller", "?") for p in points))
+        for k, controller in enumerate(controllers):
+            color = colors[k % len(colors)]
+            mine = sorted((p for p in points if p.get("controller", "?") == controller),
+                          key=lambda p: number(p.get(xkey)))
+            x = np.array([number(p.get(xkey)) for p in mine])
+            ok = np.array([bool(p.get("success")) for p in mine])
+            t = np.array([number(p.get("time_to_upright")) if p.get("success") else math.nan for p in mine])
+            ax.plot(x, t, "o-", color=color, label=CONTROLLER_TITLES.get(controller, controller), linewidth=1.1)
+            # failures along the top edge: they have no time to upright
+            if (~ok).any():
+                ax.plot(x[~ok], np.full((~ok).sum(), 0.96), "x", color=color, markersize=8,
+                        transform=ax.get_xaxis_transform(), clip_on=False)
+            limit = (thresholds.get(controller) or {}).get(tkey)
+            if isinstance(limit, (int, float)):
+                ax.axvline(limit, color=color, linestyle="--", linewidth=0.9, alpha=0.8)
+        thesis_limit = threshold_value(thesis.get(tkey))
+        if thesis_limit is not None:
+            ax.axvline(thesis_limit, color="0.3", linestyle=":", linewidth=1.3,
+                       label=f"thesis: {thesis.get(tkey)}")
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel("time to upright [s]")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize="small", loc="best")
+        ax.set_title(f"vs {xlabel.split(' [')[0]} (x at top: failed; dashed: our threshold)", fontsize="medium")
+    fig.suptitle("Robustness sweeps")
+    fig.tight_layout()
+    return save(fig, figures, "sweeps.png")
+
+
+def weights_figure(report, figures):
+    weights = report.get("weights_design")
+    if not weights or not weights.get("series"):
+        return None
+    x = np.array([number(v) for v in weights["x"]])
+    fig, ax = plt.subplots(figsize=(8, 4.8))
+    for label, ys in weights["series"].items():
+        y = np.array([number(v) for v in ys])
+        y[~(y > 0)] = np.nan  # a log axis cannot show zero weights
+        ax.plot(x, y, label=label, linewidth=1.3)
+    ax.set_yscale("log")
+    ax.set_xlabel("h/l (tip height over pole length; -1 hanging, 1 upright)")
+    ax.set_ylabel("weight")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize="small", loc="best")
+    ax.set_title("Weights of the demanded accelerations (ours; thesis Fig. 6.5 is missing)")
+    fig.tight_layout()
+    return save(fig, figures, "weights.png")
+
+
+def baseline_figure(report, cases, figures):
+    base = [c for c in cases if "baseline" in case_groups(c)]
+    if not base:
+        return None
+    controllers = list(dict.fromkeys(c.get("controller", "?") for c in base))
+    starts = sorted(set(c.get("start", "?") for c in base))
+    min_time = report.get("min_time")
+    width = 0.8 / max(1, len(starts))
+    fig, ax = plt.subplots(figsize=(9, 4.8))
+    top = max([c["time_to_upright"] for c in base if isinstance(c.get("time_to_upright"), (int, float))] + [1.0])
+    for j, start in enumerate(starts):
+        for i, controller in enumerate(controllers):
+            case = next((c for c in base if c.get("controller", "?") == controller and c.get("start", "?") == start), None)
+            if case is None:
+                continue
+            x = i + (j - (len(starts) - 1) / 2) * width
+            t_up = case.get("time_to_upright")
+            if case.get("success") and isinstance(t_up, (int, float)):
+                ax.bar(x, t_up, width * 0.9, color=f"C{j}", label=f"start {start}" if i == 0 else None)
+                text = f"{t_up:.2f} s"
+                ratio = case.get("ratio_to_min_time")
+                if isinstance(ratio, (int, float)):
+                    text += f"\n×{ratio:.2f}"
+                ax.text(x, t_up, text, ha="center", va="bottom", fontsize="small")
+            else:
+                ax.bar(x, 0, width * 0.9, color=f"C{j}", label=f"start {start}" if i == 0 else None)
+                ax.text(x, 0.02 * top, "not up", ha="center", va="bottom", fontsize="small", color="tab:red")
+    if isinstance(min_time, (int, float)) and min_time > 0:
+        ax.axhline(min_time, color="0.3", linestyle="--", linewidth=1,
+                   label=f"minimum time {min_time:.2f} s (bang-bang, ±{U_MAX:g} N)")
+        # right axis: the same bars read as multiples of the minimum time
+        right = ax.secondary_yaxis("right", functions=(lambda t: t / min_time, lambda r: r * min_time))
+        right.set_ylabel("× minimum time")
+    ax.set_ylim(0, top * 1.3)
+    ax.set_xticks(range(len(controllers)))
+    ax.set_xticklabels([CONTROLLER_TITLES.get(c, c) for c in controllers])
+    ax.set_ylabel(f"time to ±{report.get('upright_band_deg', 10):g}° [s]")
+    ax.grid(True, axis="y", alpha=0.3)
+    ax.legend(fontsize="small", loc="upper left")
+    ax.set_title("Swing-up time per controller")
+    fig.tight_layout()
+    return save(fig, figures, "baseline.png")
+
+
+# ----------------------------------------------------------------------------------------------
+# Report: a list of blocks rendered once as Markdown and once as HTML, so the two cannot drift.
+#   ("h", level, text) ("p", text) ("list", [text]) ("table", header, rows) ("fig", file, caption)
+
+
+def case_title(case):
+    return case.get("title") or case["name"]
+
+
+def fmt(value, digits=2):
+    if isinstance(value, bool) or value is None:
+        return "—"
+    if isinstance(value, (int, float)):
+        return f"{value:.{digits}f}" if isinstance(value, float) else str(value)
+    return str(value)
+
+
+def yes_no(value):
+    return {True: "yes", False: "no"}.get(value, "—")
+
+
+def summary_blocks(report, cases):
+    band = report.get("upright_band_deg", 10)
+    header = ["case", "thesis says", "ours", "success", f"time to ±{band:g}° [s]", "× min time", "swings",
+              "falls", "peak |u| demanded / applied [N]", "track usage [m]", "agrees"]
+    rows = []
+    for case in cases:
+        rows.append([f"{case['name']}: {case_title(case)}", case.get("thesis") or "—", case.get("ours") or "—",
+                     yes_no(case.get("success")), fmt(case.get("time_to_upright")),
+                     fmt(case.get("ratio_to_min_time")), fmt(case.get("swings")), fmt(case.get("falls")),
+                     f"{fmt(case.get('max_abs_u_demanded'), 1)} / {fmt(case.get('max_abs_u_applied'), 1)}",
+                     fmt(case.get("track_usage")), yes_no(case.get("agrees"))])
+    blocks = [("h", 2, "Cases"), ("table", header, rows)]
+    min_time = report.get("min_time")
+    if isinstance(min_time, (int, float)):
+        blocks.append(("p", f"× min time: time to the ±{band:g}° band over the bang-bang minimum-time "
+                            f"swing-up under ±{U_MAX:g} N, {min_time:.2f} s. Swings: passes of the "
+                            f"horizontal going up before staying up; falls: exits from the band after entering it."))
+    differ = [c for c in cases if c.get("agrees") is False]
+    blocks.append(("h", 2, "Where we differ"))
+    if differ:
+        blocks.append(("list", [f"{c['name']} ({case_title(c)}): thesis: {c.get('thesis') or '—'}; ours: "
+                                f"{c.get('ours') or '—'}. {c.get('note') or '(no note)'}" for c in differ]))
+    else:
+        blocks.append(("p", "No case disagrees qualitatively with the thesis."))
+    return blocks
+
+
+def threshold_blocks(report):
+    thresholds = report.get("thresholds") or {}
+    thesis = report.get("thesis_thresholds") or {}
+    if not thresholds and not thesis:
+        return []
+    rows = [[CONTROLLER_TITLES.get(c, c), fmt((v or {}).get("max_parameter_error")), fmt((v or {}).get("max_period"), 3)]
+            for c, v in thresholds.items()]
+    if thesis:
+        rows.append(["thesis (hierarchical)", str(thesis.get("max_parameter_error", "—")),
+                     str(thesis.get("max_period", "—"))])
+    return [("h", 2, "Robustness thresholds"),
+            ("p", "Largest parameter error and sampling period at which the swing-up still succeeds in the sweeps."),
+            ("table", ["controller", "max parameter error", "max sampling period [s]"], rows)]
+
+
+def benchmark_blocks(report):
+    bench = report.get("cycle_benchmark")
+    if not bench:
+        return []
+    total = bench.get("total_us")
+    rows = []
+    for node, us in (bench.get("nodes") or {}).items():
+        share = f"{100 * us / total:.0f} %" if isinstance(us, (int, float)) and isinstance(total, (int, float)) and total > 0 else "—"
+        rows.append([node, fmt(us), share])
+    rows.append(["total", fmt(total), "100 %" if isinstance(total, (int, float)) else "—"])
+    return [("h", 2, "Cycle benchmark"), ("p", "Time of one control cycle per node [µs]."),
+            ("table", ["node", "time [µs]", "share"], rows)]
+
+
+def case_numbers(cases):
+    """name -> the thesis' case number: an integer "number" field, else a name "case<N>", else the
+    position in report order unless another case claims that number (baselines come after the 10)."""
+    numbers = {}
+    for case in cases:
+        m = re.fullmatch(r"case(\d+)", case["name"])
+        if isinstance(case.get("number"), int) and not isinstance(case["number"], bool):
+            numbers[case["name"]] = case["number"]
+        elif m:
+            numbers[case["name"]] = int(m.group(1))
+    claimed = set(numbers.values())
+    for position, case in enumerate(cases, 1):
+        if case["name"] not in numbers and position not in claimed:
+            numbers[case["name"]] = position
+    return numbers
+
+
+def figure_blocks(report, cases, made):
+    """Captions name the thesis figure each of ours corresponds to."""
+    blocks = [("h", 2, "Figures")]
+    numbers = case_numbers(cases)
+    for case in cases:
+        name = case["name"]
+        n = numbers.get(name)
+        fig = CASE_FIGURES.get(n)
+        counterpart = f"thesis Fig. {fig}" if fig else "no thesis figure"
+        label = f"Case {n}, {case_title(case)}" if n is not None and n <= 10 else case_title(case)
+        if name in made["cases"]:
+            blocks.append(("fig", made["cases"][name],
+                           f"{label}: tip path, horizontal motion, force ({counterpart})."))
+        else:
+            blocks.append(("p", f"{label}: no figure ({made['missing'][name]})."))
+    for group, files in made["groups"].items():
+        numbers = GROUP_FIGURES.get(group, (None, None, None))
+        for (key, what), fig in zip((("path", "tip paths"), ("horizontal", "horizontal tip motion X.pole.x"),
+                                     ("vertical", "vertical tip motion X.pole.y")), numbers):
+            counterpart = f"thesis Fig. {fig}" if fig else "no thesis figure"
+            blocks.append(("fig", files[key], f"Group {GROUP_TITLES.get(group, group)}: {what} ({counterpart})."))
+    captions = {"sweeps": "Success and time to upright vs parameter error and sampling period, thresholds "
+                          "marked (the thesis states only the thresholds).",
+                "weights": "Weights of the demanded accelerations over h/l (ours; thesis Fig. 6.5 is missing).",
+                "baseline": "Time to upright per controller from starts A and B, and its ratio to the minimum "
+                            "time (no thesis figure)."}
+    for key, caption in captions.items():
+        if made.get(key):
+            blocks.append(("fig", made[key], caption))
+    return blocks
+
+
+def md_cell(text):
+    return str(text).replace("|", "\\|").replace("\n", " ")
+
+
+def to_markdown(title, blocks):
+    out = [f"# {title}", ""]
+    for block in blocks:
+        kind = block[0]
+        if kind == "h":
+            out += ["#" * block[1] + " " + block[2], ""]
+        elif kind == "p":
+            out += [block[1], ""]
+        elif kind == "code":
+            out += ["```", block[1], "```", ""]
+        elif kind == "list":
+            out += [f"* {md_cell(item)}" for item in block[1]] + [""]
+        elif kind == "table":
+            out.append("| " + " | ".join(md_cell(h) for h in block[1]) + " |")
+            out.append("|" + "---|" * len(block[1]))
+            out += ["| " + " | ".join(md_cell(c) for c in row) + " |" for row in block[2]]
+            out.append("")
+        elif kind == "fig":
+            out += [f"![{md_cell(block[2])}](figures/{block[1]})", "", f"*{block[2]}*", ""]
+    return "\n".join(out)
+
+
+CSS = """body { font-family: sans-serif; max-width: 1100px; margin: 2em auto; padding: 0 1em; color: #222; }
+table { border-collapse: collapse; margin: 1em 0; font-size: 0.9em; }
+th, td { border: 1px solid #bbb; padding: 0.3em 0.6em; vertical-align: top; }
+th { background: #eee; }
+tr:nth-child(even) td { background: #f8f8f8; }
+pre { background: #f4f4f4; padding: 0.6em; overflow-x: auto; }
+figure { margin: 1.5em 0; }
+figure img { max-width: 100%; border: 1px solid #ddd; }
+figcaption { font-style: italic; margin-top: 0.3em; }"""
+
+
+def to_html(title, blocks):
+    e = html.escape
+    out = ["<!DOCTYPE html>", '<html lang="en">', "<head>", '<meta charset="utf-8">',
+           f"<title>{e(title)}</title>", f"<style>\n{CSS}\n</style>", "</head>", "<body>", f"<h1>{e(title)}</h1>"]
+    for block in blocks:
+        kind = block[0]
+        if kind == "h":
+            out.append(f"<h{block[1]}>{e(block[2])}</h{block[1]}>")
+        elif kind == "p":
+            out.append(f"<p>{e(block[1])}</p>")
+        elif kind == "code":
+            out.append(f"<pre><code>{e(block[1])}</code></pre>")
+        elif kind == "list":
+            out.append("<ul>" + "".join(f"<li>{e(item)}</li>" for item in block[1]) + "</ul>")
+        elif kind == "table":
+            out.append("<table>")
+            out.append("<tr>" + "".join(f"<th>{e(h)}</th>" for h in block[1]) + "</tr>")
+            out += ["<tr>" + "".join(f"<td>{e(str(c))}</td>" for c in row) + "</tr>" for row in block[2]]
+            out.append("</table>")
+        elif kind == "fig":
+            out.append(f'<figure><img src="figures/{e(block[1])}" alt="{e(block[2])}">'
+                       f"<figcaption>{e(block[2])}</figcaption></figure>")
+    out += ["</body>", "</html>", ""]
+    return "\n".join(out)
+
+
+# ----------------------------------------------------------------------------------------------
+
+
+def main(argv):
+    if len(argv) != 2 or argv[1] in ("-h", "--help"):
+        fail("usage: report_cartpole.py DIR (the --out directory of `dyadic report cartpole`)")
+    out = argv[1]
+    report = load_report(out)
+    cases = report["cases"]
+    band = number(report.get("upright_band_deg", 10))
+    band = 10.0 if not np.isfinite(band) else band
+    figures = os.path.join(out, "figures")
+    os.makedirs(figures, exist_ok=True)
+
+    series, missing = {}, {}
+    for case in cases:
+        try:
+            series[case["name"]] = read_timeseries(os.path.join(out, case["dir"], "timeseries.csv"))
+        except ValueError as e:
+            warn(f"case {case['name']}: {e}")
+            missing[case["name"]] = str(e)
+
+    made = {"cases": {}, "groups": {}, "missing": missing}
+    for case in cases:
+        if case["name"] in series:
+            made["cases"][case["name"]] = case_figure(case, series[case["name"]], figures, band)
+    for group, members in groups_in_order(cases).items():
+        members = [c for c in members if c["name"] in series]
+        if len(members) > 1:
+            made["groups"][group] = group_figures(group, members, series, figures, band)
+    made["sweeps"] = sweeps_figure(report, figures)
+    made["weights"] = weights_figure(report, figures)
+    made["baseline"] = baseline_figure(report, cases, figures)
+
+    title = report.get("title") or "Cart-pole benchmark"
+    blocks = [("p", "Produced by:"), ("code", report.get("command") or f"dyadic report cartpole --out {out}")]
+    blocks += summary_blocks(report, cases) + threshold_blocks(report) + benchmark_blocks(report)
+    blocks += figure_blocks(report, cases, made)
+    with open(os.path.join(out, "report.md"), "w") as f:
+        f.write(to_markdown(title, blocks))
+    with open(os.path.join(out, "report.html"), "w") as f:
+        f.write(to_html(title, blocks))
+    print(f"{PROG}: wrote {os.path.join(out, 'report.md')}, report.html and "
+          f"{len(os.listdir(figures))} figures in {figures}")
+
+
+if __name__ == "__main__":
+    main(sys.argv)

@@ -1,0 +1,192 @@
+"""python/report_cartpole.py on a synthetic `dyadic report cartpole --out DIR`.
+
+    /usr/bin/python3 -m unittest tests/python/test_report_cartpole.py    (from the repository root)
+"""
+import csv
+import json
+import math
+import os
+import shutil
+import struct
+import subprocess
+import tempfile
+import unittest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+SCRIPT = os.path.join(ROOT, "python", "report_cartpole.py")
+PYTHON = "/usr/bin/python3"  # Debian's, with numpy and matplotlib
+PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
+POLE = 0.5  # m, cart to tip
+
+
+def write_timeseries(path, swing_time, amplitude, duration=3.0, dt=0.01):
+    """An analytic swing-up: phi goes smoothly from hanging to upright while the cart oscillates."""
+    header = ["t", "q.x", "q.phi", "qdot.x", "X.cart.x", "X.cart.y", "X.pole.x", "X.pole.y",
+              "u.u1", "u_applied.u1", "energy"]
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        for k in range(int(duration / dt) + 1):
+            t = k * dt
+            s = min(t / swing_time, 1.0)
+            phi = -math.pi / 2 + math.pi * (3 * s * s - 2 * s ** 3)
+            x = amplitude * math.sin(2 * math.pi * t / swing_time) * math.exp(-t)
+            u = 60 * math.cos(2 * math.pi * t / swing_time) * math.exp(-t)
+            w.writerow([t, x, phi, 0.0, x, 0.0, x + POLE * math.cos(phi), POLE * math.sin(phi),
+                        u, max(-20.0, min(20.0, u)), 1.0 + math.sin(phi)])
+
+
+def case(name, title, controller, start, figure_group, thesis, success, t_up, agrees, note="", groups=None):
+    c = {"name": name, "title": title, "controller": controller, "plant": "native", "start": start,
+         "figure_group": figure_group, "dir": f"cases/{name}", "thesis": thesis, "success": success,
+         "time_to_upright": t_up, "ratio_to_min_time": t_up / 1.12 if t_up else None, "swings": 2,
+         "falls": 0, "max_abs_u_demanded": 53.2, "max_abs_u_applied": 20.0, "track_usage": 1.34,
+         "ours": f"ours for {name}", "agrees": agrees, "note": note}
+    if groups is not None:
+        c["groups"] = groups
+    return c
+
+
+CASES = [
+    case("nominal", "Nominal (Table 6.3), start A", "hierarchical", "A", "tuning", "tuned case", True, 1.53, True),
+    # "groups" must win over figure_group: otherwise "tuning" would have one case and no group figures
+    case("slow", "Slow tuning, start A", "hierarchical", "A", "noise", "needs three swings", False, None, None,
+         groups=["tuning"]),
+    case("case4", "Nominal, start B", "hierarchical", "B", "start", "up from B as well", True, 1.8, True,
+         groups=["parameters", "baseline"]),
+    case("af_fragile_b", "Astrom-Furuta fragile, start B", "af_fragile", "B", "baseline", "", True, 2.4, False,
+         note="our energy pump overshoots once"),
+]
+
+
+def report_json():
+    return {
+        "title": "Cart-pole benchmark (thesis section 6.1)",
+        "command": "dyadic report cartpole --out DIR",
+        "min_time": 1.12,
+        "upright_band_deg": 10,
+        "cases": CASES,
+        "sweeps": {
+            "parameter_error": [{"controller": c, "error": e, "success": e < lim, "time_to_upright": 1.5 + e if e < lim else None}
+                                for c, lim in (("hierarchical", 0.45), ("af_fragile", 0.1)) for e in (0.0, 0.1, 0.2, 0.4, 0.5)],
+            "sampling": [{"controller": c, "period": p, "success": p < lim, "time_to_upright": 1.5 + 5 * p if p < lim else None}
+                         for c, lim in (("hierarchical", 0.06), ("af_fragile", 0.03)) for p in (0.01, 0.02, 0.04, 0.08)],
+        },
+        "thresholds": {"hierarchical": {"max_parameter_error": 0.4, "max_period": 0.04},
+                       "af_fragile": {"max_parameter_error": 0.0, "max_period": 0.02},
+                       "af_robust": {"max_parameter_error": None, "max_period": None}},
+        "thesis_thresholds": {"max_parameter_error": "< 0.5", "max_period": "< 0.07"},
+        "weights_design": {"x": [-1.0, -0.5, 0.0, 0.5, 1.0],
+                           "series": {"cart Xddot1": [1, 1, 1, 10, 100], "pole omegadot": [100, 30, 10, 3, 1],
+                                      "tip Xddot1": [0.01, 0.1, 1, 10, 100], "tip Xddot2": [1, 2, 4, 8, 16]}},
+        "cycle_benchmark": {"total_us": 3.1, "nodes": {"update & extrapolation": 0.2, "coordination": 2.9}},
+    }
+
+
+def run(directory):
+    return subprocess.run([PYTHON, SCRIPT, directory], capture_output=True, text=True, timeout=300)
+
+
+class ReportCartpoleTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = tempfile.mkdtemp(prefix="report_cartpole_")
+        for i, c in enumerate(CASES):
+            os.makedirs(os.path.join(cls.dir, c["dir"]))
+            write_timeseries(os.path.join(cls.dir, c["dir"], "timeseries.csv"), 1.0 + 0.3 * i, 0.5 + 0.2 * i)
+        with open(os.path.join(cls.dir, "report.json"), "w") as f:
+            json.dump(report_json(), f)
+        cls.result = run(cls.dir)
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.dir, ignore_errors=True)
+
+    def test_exit_code(self):
+        self.assertEqual(self.result.returncode, 0, self.result.stderr)
+
+    def test_reports_name_cases_and_thesis(self):
+        for name in ("report.md", "report.html"):
+            with open(os.path.join(self.dir, name)) as f:
+                text = f.read()
+            for c in CASES:
+                self.assertIn(c["name"], text, name)
+                self.assertIn(c["ours"], text, name)
+                if c["thesis"]:
+                    self.assertIn(c["thesis"], text, name)
+            self.assertIn("our energy pump overshoots once", text, name)  # where we differ
+            self.assertIn("Fig. 6.6", text, name)
+            self.assertIn("Fig. 6.9", text, name)
+            # "case4" is case 4 by its name although third in report order; the baseline case after
+            # it has no thesis figure
+            self.assertIn("Case 4, Nominal, start B: tip path, horizontal motion, force (thesis Fig. 6.12)", text, name)
+            self.assertIn("Astrom-Furuta fragile, start B: tip path, horizontal motion, force (no thesis figure)",
+                          text, name)
+            self.assertIn("update &", text, name)  # cycle benchmark (escaped as &amp; in HTML)
+        with open(os.path.join(self.dir, "report.html")) as f:
+            page = f.read()
+        self.assertTrue(page.startswith("<!DOCTYPE html>"))
+        self.assertIn('<img src="figures/case_nominal.png"', page)
+        self.assertIn("<table>", page)
+        with open(os.path.join(self.dir, "report.md")) as f:
+            self.assertIn("](figures/group_tuning_path.png)", f.read())
+
+    def test_figures(self):
+        expected = [f"case_{c['name']}.png" for c in CASES]
+        expected += [f"group_{g}_{k}.png" for g in ("tuning", "baseline") for k in ("path", "horizontal", "vertical")]
+        expected += ["sweeps.png", "weights.png", "baseline.png"]
+        for name in expected:
+            path = os.path.join(self.dir, "figures", name)
+            self.assertTrue(os.path.isfile(path), name)
+            with open(path, "rb") as f:
+                head = f.read(24)
+            self.assertEqual(head[:8], PNG_MAGIC, name)
+            width, height = struct.unpack(">II", head[16:24])  # IHDR
+            self.assertGreater(min(width, height), 300, name)
+            self.assertGreater(os.path.getsize(path), 10000, name)
+        # a group of one case gets no group figures
+        for g in ("parameters", "start", "noise"):
+            self.assertFalse(os.path.exists(os.path.join(self.dir, "figures", f"group_{g}_path.png")), g)
+
+
+class ReportCartpoleErrorTest(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.mkdtemp(prefix="report_cartpole_err_")
+
+    def tearDown(self):
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+    def assert_fails(self, fragment):
+        result = run(self.dir)
+        self.assertNotEqual(result.returncode, 0)
+        lines = result.stderr.strip().splitlines()
+        self.assertEqual(len(lines), 1, result.stderr)
+        self.assertIn(fragment, lines[0])
+
+    def test_missing_report_json(self):
+        self.assert_fails("report.json is missing")
+
+    def test_invalid_json(self):
+        with open(os.path.join(self.dir, "report.json"), "w") as f:
+            f.write("{not json")
+        self.assert_fails("not valid JSON")
+
+    def test_no_cases(self):
+        with open(os.path.join(self.dir, "report.json"), "w") as f:
+            json.dump({"title": "x", "cases": []}, f)
+        self.assert_fails("malformed")
+
+    def test_missing_timeseries_is_reported_not_fatal(self):
+        report = report_json()
+        report["cases"] = CASES[:1]
+        with open(os.path.join(self.dir, "report.json"), "w") as f:
+            json.dump(report, f)
+        result = run(self.dir)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertIn("timeseries.csv", result.stderr)
+        with open(os.path.join(self.dir, "report.md")) as f:
+            self.assertIn("no figure", f.read())
+
+
+if __name__ == "__main__":
+    unittest.main()
