@@ -1,0 +1,48 @@
+// A control cycle of the cart-pole controller allocates nothing (issue 5): operator new is counted
+// in this binary, and the cycles after the first (which builds the estimate) must not call it.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "dyadic/control/graph_controller.hpp"
+#include "dyadic/control/scenario_controllers.hpp"
+
+namespace {
+std::atomic<long> g_news{0};
+}
+
+void* operator new(std::size_t n) {
+  ++g_news;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return ::operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+
+TEST(Allocation, AControlCycleAllocatesNothing) {
+  using namespace dyadic;
+  const sim::Scenario sc = control::load_scenario_file(std::string(DYADIC_EXAMPLES_DIR) + "/cartpole/cases/case3.yaml");
+  auto c = control::make_controller(sc);
+  sim::Measurement y;
+  y.q = {1.0, -1.5}, y.qdot = {0.0, 0.0};
+  std::vector<double> u(1);
+  c->step(0.0, y, u);  // first cycle: the estimate is built from the measurement
+  const long before = g_news.load();
+  for (int k = 1; k <= 200; ++k) {
+    // A swinging pole, and the cart pushed into the stop (the boundary test and the forward solve
+    // for clipped inputs run too: case 3 demands far beyond +-20 N).
+    y.q = {4.0 + 0.01 * k, -1.5 + 0.05 * k}, y.qdot = {1.0, 3.0};
+    c->step(0.01 * k, y, u);
+  }
+  EXPECT_EQ(g_news.load() - before, 0);
+  EXPECT_TRUE(std::isfinite(u[0]));
+}
+
+}  // namespace

@@ -1,0 +1,357 @@
+// The controller framework (graph, signals, weights) and the standard nodes against hand-computed
+// cases; the cart-pole controller in closed loop on both plants; scenario errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "dyadic/control/boundary_test.hpp"
+#include "dyadic/control/cartpole_controller.hpp"
+#include "dyadic/control/constraint_fits.hpp"
+#include "dyadic/control/dynamical_constraints.hpp"
+#include "dyadic/control/graph.hpp"
+#include "dyadic/control/model_signals.hpp"
+#include "dyadic/control/scenario_controllers.hpp"
+#include "dyadic/control/update_extrapolation.hpp"
+#include "dyadic/control/weights.hpp"
+#include "dyadic/control/astrom_furuta.hpp"
+#include "dyadic/mechanics/forward_kinematics.hpp"
+#include "dyadic/mechanics/task.hpp"
+#include "dyadic/model/load_model.hpp"
+#include "dyadic/sim/run.hpp"
+
+namespace {
+
+using namespace dyadic;
+using control::Graph;
+using control::Level;
+using control::Port;
+using control::Signals;
+using control::SignalId;
+
+const std::string kExamples = DYADIC_EXAMPLES_DIR;
+const double kPi = std::numbers::pi;
+
+model::Model cartpole() { return model::load_model_file(kExamples + "/cartpole/cartpole.yaml"); }
+
+// ---- weights (6.20), (6.21)
+
+TEST(Weights, LimitClamps) {
+  EXPECT_EQ(control::limit(0, 1, -0.5), 0.0);
+  EXPECT_EQ(control::limit(0, 1, 0.25), 0.25);
+  EXPECT_EQ(control::limit(0, 1, 3.0), 1.0);
+}
+
+TEST(Weights, InterpIsPiecewiseLinearAndConstantOutside) {
+  // (6.22): interp{(-2, 1e-5), (-1, 1e-5), (0, 1e-6), (1, 1e-5), (2, 1e-5)}
+  const control::Interp f{{-2, 1e-5}, {-1, 1e-5}, {0, 1e-6}, {1, 1e-5}, {2, 1e-5}};
+  EXPECT_DOUBLE_EQ(f(-5), 1e-5);
+  EXPECT_DOUBLE_EQ(f(-0.5), 0.5 * (1e-5 + 1e-6));
+  EXPECT_DOUBLE_EQ(f(0), 1e-6);
+  EXPECT_DOUBLE_EQ(f(0.25), 1e-6 + 0.25 * (1e-5 - 1e-6));
+  EXPECT_DOUBLE_EQ(f(7), 1e-5);
+  EXPECT_THROW(control::Interp({{0, 1}, {0, 2}}), std::invalid_argument);
+  EXPECT_THROW(control::Interp(std::vector<std::pair<double, double>>{}), std::invalid_argument);
+}
+
+// ---- the graph: evaluation order and feedback
+
+TEST(Graph, EvaluatesByLevelThenInsertionAndFeedbackSeesThePreviousCycle) {
+  auto g = std::make_unique<Graph>();
+  g->input("in", 1);
+  std::string trace;
+  // Added out of level order on purpose: execution first, then information, then coordination.
+  g->add(std::make_unique<control::FunctionNode>("exec", Level::execution, std::vector<Port>{{"b", 1}},
+                                                 std::vector<Port>{{"c", 1}},
+                                                 [&](Signals& s, const auto& in, const auto& out) {
+                                                   trace += "E";
+                                                   s.scalar(out[0]) = s.scalar(in[0]) + 100;
+                                                 }));
+  g->add(std::make_unique<control::FunctionNode>("info", Level::information, std::vector<Port>{{"in", 1}, {"c", 1}},
+                                                 std::vector<Port>{{"a", 1}},
+                                                 [&](Signals& s, const auto& in, const auto& out) {
+                                                   trace += "I";
+                                                   s.scalar(out[0]) = s.scalar(in[0]) + 10 * s.scalar(in[1]);
+                                                 }));
+  g->add(std::make_unique<control::FunctionNode>("coord", Level::coordination, std::vector<Port>{{"a", 1}},
+                                                 std::vector<Port>{{"b", 1}},
+                                                 [&](Signals& s, const auto& in, const auto& out) {
+                                                   trace += "C";
+                                                   s.scalar(out[0]) = s.scalar(in[0]) + 1;
+                                                 }));
+  g->initial("c", {0.5});
+  g->finalize();
+  g->reset();
+  const SignalId in = g->signals().id("in"), a = g->signals().id("a"), c = g->signals().id("c");
+  g->signals().scalar(in) = 2;
+  g->cycle();
+  EXPECT_EQ(trace, "ICE");
+  EXPECT_DOUBLE_EQ(g->signals().scalar(a), 2 + 10 * 0.5);  // c of "before the first cycle"
+  EXPECT_DOUBLE_EQ(g->signals().scalar(c), 2 + 5 + 1 + 100);
+  g->cycle();
+  EXPECT_DOUBLE_EQ(g->signals().scalar(a), 2 + 10 * 108.0);  // c of the previous cycle
+  EXPECT_TRUE(g->is_feedback(*g->order()[0], "c"));
+  EXPECT_FALSE(g->is_feedback(*g->order()[1], "a"));
+  EXPECT_NE(g->describe().find("in  c [1] from exec (previous cycle)"), std::string::npos);
+  EXPECT_NE(g->dot().find("style=dashed"), std::string::npos);
+  g->reset();
+  EXPECT_DOUBLE_EQ(g->signals().scalar(c), 0.5);
+}
+
+TEST(Graph, RejectsMiswiredGraphsWithTheNodeAndSignal) {
+  auto fn = [](Signals&, const auto&, const auto&) {};
+  {
+    Graph g;
+    g.add(std::make_unique<control::FunctionNode>("n1", Level::information, std::vector<Port>{}, std::vector<Port>{{"x", 1}}, fn));
+    g.add(std::make_unique<control::FunctionNode>("n2", Level::execution, std::vector<Port>{}, std::vector<Port>{{"x", 1}}, fn));
+    try {
+      g.finalize();
+      FAIL();
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("'x' is produced by both 'n1' and 'n2'"), std::string::npos) << e.what();
+    }
+  }
+  {
+    Graph g;
+    g.add(std::make_unique<control::FunctionNode>("n", Level::information, std::vector<Port>{{"y", 1}}, std::vector<Port>{}, fn));
+    EXPECT_THROW(g.finalize(), std::invalid_argument);
+  }
+  {
+    Graph g;
+    g.input("y", 2);
+    g.add(std::make_unique<control::FunctionNode>("n", Level::information, std::vector<Port>{{"y", 3}}, std::vector<Port>{}, fn));
+    try {
+      g.finalize();
+      FAIL();
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("reads 'y' with width 3"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// ---- standard nodes
+
+// A cart-pole state: cart at x, pole at angle phi, with rates, bodies completed by the kinematics.
+model::State cartpole_state(const model::Model& m, double x, double phi, double xdot, double phidot) {
+  model::State s(m);
+  s.s[0] = x, s.sdot[0] = xdot;
+  s.link_spinor[0] = ga::from_axis_angle({0, 0, 1}, phi);
+  s.theta[0] = phidot;
+  mechanics::Kinematics kin(m);
+  mechanics::complete_state(m, mechanics::spanning_tree(m), s, kin);
+  return s;
+}
+
+int dof(const model::Model& m, const std::string& name) {
+  for (size_t d = 0; d < m.dofs.size(); ++d)
+    if (m.dofs[d].name == name) return static_cast<int>(d);
+  return -1;
+}
+
+TEST(UpdateExtrapolation, FusesMeasurementsAndExtrapolatesEachVariable) {
+  const model::Model m = cartpole();
+  const int x = dof(m, "x"), phi = dof(m, "phi");
+  control::UpdateExtrapolationOptions o;
+  o.measured = {x, phi}, o.p_q = {0.5, 0.5}, o.p_qdot = {0.25, 0.25}, o.dt = 0.01;
+  Graph g;
+  g.input("meas.q", 2), g.input("meas.qdot", 2), g.input("estimate", mechanics::StateVector(m).size()),
+      g.input("accelerations", control::accelerations_width(m));
+  g.add(std::make_unique<control::UpdateExtrapolation>(m, o));
+  g.finalize();
+  g.reset();
+  Signals& s = g.signals();
+  const mechanics::StateVector sv(m);
+  // Cycle 1: built from the measurement alone, then extrapolated (accelerations zero).
+  s[s.id("meas.q")][0] = 0.3, s[s.id("meas.q")][1] = -kPi / 2;
+  s[s.id("meas.qdot")][0] = 1.0, s[s.id("meas.qdot")][1] = 2.0;
+  g.cycle();
+  model::State e(m);
+  sv.unpack(s[s.id("extrapolated")], e);
+  EXPECT_NEAR(e.s[0], 0.3 + 0.01 * 1.0, 1e-15);
+  EXPECT_NEAR(e.sdot[0], 1.0, 1e-15);
+  // Cycle 2, by hand: estimate x^ = 0.2, xdot^ = 0.8; measured 0.3, 1.0; predicted sddot = 5:
+  //   xdot (fused) = 0.8 + 0.25 (1.0 - 0.8) = 0.85; x = 0.2 + 0.5 (0.3 - 0.2) + 0.01 * 0.85 = 0.2585
+  //   xdot (extrapolated) = 0.85 + 0.01 * 5 = 0.9; the pole: phi^ = -pi/2 + 0.1, measured -pi/2.
+  const model::State est = cartpole_state(m, 0.2, -kPi / 2 + 0.1, 0.8, 1.5);
+  sv.pack(est, s[s.id("estimate")]);
+  auto acc = s[s.id("accelerations")];
+  std::fill(acc.begin(), acc.end(), 0.0);
+  acc[6 * m.num_bodies() + x] = 5.0;
+  acc[6 * m.num_bodies() + phi] = -3.0;
+  acc[3 * m.num_bodies() + 3 * 1 + 0] = 7.0;  // Xddot of the pole (body 2), component x
+  g.cycle();
+  sv.unpack(s[s.id("extrapolated")], e);
+  EXPECT_NEAR(e.s[0], 0.2585, 1e-14);
+  EXPECT_NEAR(e.sdot[0], 0.9, 1e-14);
+  const double theta = 1.5 + 0.25 * (2.0 - 1.5);  // 1.625
+  const double phi_e = -kPi / 2 + 0.1 + 0.5 * (0.0 - 0.1) + 0.01 * theta;
+  EXPECT_NEAR(2 * std::atan2(e.link_spinor[0].b[2], e.link_spinor[0].a), phi_e, 1e-5);  // (3.47) is second order
+  EXPECT_NEAR(e.theta[0], theta + 0.01 * -3.0, 1e-14);
+  // Bodies are not measured (p = 0): X += dt Xdot, Xdot += dt Xddot.
+  EXPECT_NEAR(e.X[2][0], est.X[2][0] + 0.01 * est.Xdot[2][0], 1e-14);
+  EXPECT_NEAR(e.Xdot[2][0], est.Xdot[2][0] + 0.01 * 7.0, 1e-14);
+}
+
+TEST(ConstraintFits, AdjustTheBodiesAndKeepTheMeasuredCoordinates) {
+  const model::Model m = cartpole();
+  const mechanics::StateVector sv(m);
+  model::State s = cartpole_state(m, 0.4, 0.3, 0.5, -1.0);
+  const model::State exact = s;
+  s.X[2][0] += 0.02, s.X[2][1] -= 0.01;  // the pole's tip off its hinge
+  s.Xdot[2][0] += 0.3;                    // and its velocity inconsistent
+  Graph g;
+  g.input("extrapolated", sv.size());
+  g.add(std::make_unique<control::PositionFit>(m, control::ConstraintFitOptions{}));
+  g.add(std::make_unique<control::VelocityFit>(m, control::ConstraintFitOptions{}));
+  g.finalize();
+  sv.pack(s, g.signals()[g.signals().id("extrapolated")]);
+  g.cycle();
+  model::State f(m);
+  sv.unpack(g.signals()[g.signals().id("estimate")], f);
+  // Measured coordinates (D0 = 1) move by ~1e-8 of the error; the bodies (D0 = 1e-8) take it all.
+  EXPECT_NEAR(f.s[0], 0.4, 1e-7);
+  EXPECT_NEAR(2 * std::atan2(f.link_spinor[0].b[2], f.link_spinor[0].a), 0.3, 1e-7);
+  EXPECT_NEAR(f.X[2][0], exact.X[2][0], 1e-6);  // one Gauss-Newton step of a 2 cm error
+  EXPECT_NEAR(f.X[2][1], exact.X[2][1], 1e-6);
+  EXPECT_NEAR(f.Xdot[2][0], exact.Xdot[2][0], 1e-6);
+  EXPECT_NEAR(f.Xdot[2][1], exact.Xdot[2][1], 1e-6);
+  EXPECT_NEAR(f.sdot[0], 0.5, 1e-7);
+}
+
+TEST(DynamicalConstraints, DemandedCartAccelerationOfAHangingPoleAtRestNeedsTotalMassTimesIt) {
+  // Hand: pole hanging at rest, demanded cart acceleration a with the pole free to swing: the pole's
+  // tip has no horizontal force at that instant (the rod is vertical), so u = m1 a = 1 kg * 2 m/s^2.
+  const model::Model m = cartpole();
+  const mechanics::StateVector sv(m);
+  control::DynamicalConstraintsOptions o;
+  o.demands = {{"ddX:cart.x", "a", "w"}};
+  o.d0 = {{"u:u1", 1e-10}};
+  Graph g;
+  g.input("estimate", sv.size()), g.input("a", 1), g.input("w", 1);
+  g.add(std::make_unique<control::DynamicalConstraints>(m, o));
+  g.finalize();
+  Signals& s = g.signals();
+  sv.pack(cartpole_state(m, 0, -kPi / 2, 0, 0), s[s.id("estimate")]);
+  s.scalar(s.id("a")) = 2.0, s.scalar(s.id("w")) = 1e-2;
+  g.cycle();
+  EXPECT_NEAR(s[s.id("u")][0], 2.0, 1e-5);
+  const auto acc = s[s.id("accelerations")];
+  EXPECT_NEAR(acc[6 * m.num_bodies() + dof(m, "x")], 2.0, 1e-5);
+  // The pole (l = 1) starts to swing back: thetadot' = -a / l about e3 (tip lags behind).
+  EXPECT_NEAR(acc[6 * m.num_bodies() + dof(m, "phi")], -2.0, 1e-5);
+  EXPECT_NEAR(s[s.id("constraint forces")][dof(m, "x")], 0.0, 1e-6);
+}
+
+TEST(BoundaryTest, ActivatesBeyondTheStopAndReleasesWhenTheForcePulls) {
+  const model::Model m = cartpole();
+  const mechanics::StateVector sv(m);
+  const int x = dof(m, "x");
+  control::BoundaryTestOptions o;
+  o.dofs = {x}, o.k = 100;
+  Graph g;
+  g.input("estimate", sv.size()), g.input("accelerations", control::accelerations_width(m)),
+      g.input("constraint forces", static_cast<int>(m.dofs.size()));
+  g.add(std::make_unique<control::BoundaryTest>(m, o));
+  g.finalize();
+  g.reset();
+  Signals& s = g.signals();
+  const SignalId w = s.id("boundary weight"), d = s.id("boundary demand"), f = s.id("constraint forces");
+  // Inside the track: stays free.
+  sv.pack(cartpole_state(m, 4.9, -kPi / 2, 0.5, 0), s[s.id("estimate")]);
+  g.cycle();
+  EXPECT_EQ(s[w][0], 0.0);
+  // Beyond +5 m moving out (demand -100 * 0.5 < predicted 0): active, demand -50 (6.16).
+  sv.pack(cartpole_state(m, 5.001, -kPi / 2, 0.5, 0), s[s.id("estimate")]);
+  g.cycle();
+  EXPECT_EQ(s[w][0], 1.0);
+  EXPECT_DOUBLE_EQ(s[d][0], -50.0);
+  // Held, force pushing back (negative at the upper stop): stays; pulling (f > 0): released.
+  s[f][x] = -3.0;
+  g.cycle();
+  EXPECT_EQ(s[w][0], 1.0);
+  s[f][x] = +0.1;
+  g.cycle();
+  EXPECT_EQ(s[w][0], 0.0);
+}
+
+// ---- the cart-pole controller in closed loop
+
+struct Outcome {
+  double up = 1e9, max_abs_x = 0;
+};
+
+Outcome run_case(const std::string& file, const std::string& plant = "native") {
+  const sim::Scenario sc = control::load_scenario_file(kExamples + "/cartpole/cases/" + file);
+  auto p = sim::make_plant(plant, sc);
+  auto c = control::make_controller(sc);
+  sim::Sensors sensors(sc.model, sc.measurement);
+  control::SwingUpRecorder rec(sc.model);
+  sim::run(*p, *c, sensors, sim::initial_state(sc), sim::run_setup(sc), &rec);
+  const auto mt = rec.metrics();
+  return {mt.time_to_upright, mt.max_abs_x};
+}
+
+TEST(CartpoleController, SwingsUpFromStartsAAndBWithinTwoSeconds) {
+  // The thesis shows the pole up within a few seconds (Figs. 6.6-6.12); ours is tuned for < 2 s.
+  for (const char* f : {"nominal.yaml", "case4.yaml"}) {
+    const Outcome o = run_case(f);
+    EXPECT_LT(o.up, 2.0) << f;
+    EXPECT_LT(o.max_abs_x, 4.0) << f;
+  }
+}
+
+TEST(CartpoleController, ToleratesTheThesisParameterErrorsAndSlowSampling) {
+  for (const char* f : {"case5.yaml", "case6.yaml", "case9.yaml", "case10.yaml"}) {
+    const Outcome o = run_case(f);
+    EXPECT_LT(o.up, 4.0) << f;
+    EXPECT_LT(o.max_abs_x, 5.0) << f;
+  }
+}
+
+TEST(CartpoleController, SwingsUpOnTheMuJoCoPlant) {
+  if (!sim::plant_available("mujoco")) GTEST_SKIP() << "no MuJoCo plant in this build";
+  for (const char* f : {"nominal.yaml", "case4.yaml"}) EXPECT_LT(run_case(f, "mujoco").up, 2.5) << f;
+}
+
+TEST(CartpoleController, ShowsItsGraphWithTaskSizes) {
+  const sim::Scenario sc = control::load_scenario_file(kExamples + "/cartpole/cases/nominal.yaml");
+  const auto g = control::make_graph(sc);
+  ASSERT_TRUE(g);
+  const std::string d = g->describe();
+  // The thesis' sizes of the cart-pole tasks: n = 8 / 8 / 15 (section 6.1.2, (6.8), (6.9), (6.15)).
+  EXPECT_NE(d.find("positional constraints  (implicit: n = 8"), std::string::npos) << d;
+  EXPECT_NE(d.find("velocity constraints  (implicit: n = 8"), std::string::npos) << d;
+  EXPECT_NE(d.find("dynamical constraints  (implicit: n = 15"), std::string::npos) << d;
+  EXPECT_NE(d.find("boundary weight [1] from boundary test (previous cycle)"), std::string::npos) << d;
+}
+
+// ---- scenario files
+
+std::string error_of(const std::string& controller) {
+  const std::string yaml = "name: t\nversion: 1\nmodel: cartpole/cartpole.yaml\nduration: 1\nsampling_period: 0.01\n"
+                           "measurement: {dofs: [x, phi]}\ncontroller:\n" + controller;
+  try {
+    control::load_scenario_string(yaml, "t.yaml", kExamples);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ScenarioControllers, BadControllerOptionsGetFileLineAndField) {
+  EXPECT_EQ(error_of("  type: cartpole_hierarchical\n  lawz: {p11: 1}\n"),
+            "t.yaml:9: controller.lawz: unknown key (did you mean 'laws'?); a cartpole_hierarchical controller has: type, "
+            "delay, cart_dof, pole_dof, laws, fusion, weights, u_weight, passive_weight, constraint_weight, boundary_test, "
+            "predict_with_limits");
+  EXPECT_NE(error_of("  type: cartpole_hierarchical\n  fusion: 1.5\n").find("t.yaml:9: controller.fusion: p of (6.6) must lie in [0, 1]"),
+            std::string::npos);
+  EXPECT_NE(error_of("  type: cartpole_hierarchical\n  cart_dof: phi\n").find("the cart dof must be a slide"), std::string::npos);
+  EXPECT_NE(error_of("  type: astrom_furuta\n  tuning: brave\n").find("t.yaml:9: controller.tuning: unknown tuning 'brave'"),
+            std::string::npos);
+  EXPECT_NE(error_of("  type: cartpol\n").find("unknown controller type 'cartpol' (did you mean"), std::string::npos)
+      << error_of("  type: cartpol\n");
+  EXPECT_NE(error_of("  type: zero\n  delay: -1\n").find("controller.delay"), std::string::npos);
+}
+
+}  // namespace

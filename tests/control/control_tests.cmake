@@ -1,0 +1,16 @@
+# control/: the controller framework, the standard nodes, the cart-pole controller (control_test.cpp);
+# a cycle allocates nothing (control_alloc_test.cpp, its own binary: it replaces operator new).
+add_executable(control_tests ${CMAKE_CURRENT_SOURCE_DIR}/control/control_test.cpp)
+target_link_libraries(control_tests PRIVATE dyadic::control dyadic::control_baseline dyadic::sim GTest::gtest_main)
+target_compile_definitions(control_tests PRIVATE DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+gtest_discover_tests(control_tests TEST_PREFIX "control." DISCOVERY_TIMEOUT 60)
+
+add_executable(control_alloc_tests ${CMAKE_CURRENT_SOURCE_DIR}/control/control_alloc_test.cpp)
+target_link_libraries(control_alloc_tests PRIVATE dyadic::control dyadic::sim GTest::gtest_main)
+target_compile_definitions(control_alloc_tests PRIVATE DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+gtest_discover_tests(control_alloc_tests TEST_PREFIX "control." DISCOVERY_TIMEOUT 60)
+
+# The report script (python/report_cartpole.py) on synthetic results.
+add_test(NAME control.report_cartpole_script
+         COMMAND /usr/bin/python3 -m unittest ${CMAKE_CURRENT_SOURCE_DIR}/python/test_report_cartpole.py
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
