@@ -42,3 +42,10 @@ target_compile_definitions(bench_dynamics PRIVATE DYADIC_EXAMPLES_DIR="${PROJECT
 add_executable(bench_plant bench_plant.cpp)
 target_link_libraries(bench_plant PRIVATE dyadic_sim benchmark::benchmark fmt::fmt)
 target_compile_definitions(bench_plant PRIVATE DYADIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# One control cycle of the cart-pole hierarchical controller and of each of its nodes, against the
+# Åström–Furuta step and a dense LDLT of the dynamical task's normal equations.
+add_executable(bench_control bench_control.cpp)
+target_link_libraries(bench_control PRIVATE dyadic::control dyadic::control_baseline dyadic::sim dyadic::sim_native
+  benchmark::benchmark Eigen3::Eigen)
+target_compile_definitions(bench_control PRIVATE DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -33,8 +33,11 @@ TEST(Allocation, AControlCycleAllocatesNothing) {
   sim::Measurement y;
   y.q = {1.0, -1.5}, y.qdot = {0.0, 0.0};
   std::vector<double> u(1);
-  c->step(0.0, y, u);  // first cycle: the estimate is built from the measurement
+  c->step(0.0, y, u);  // warm-up
+  auto& gc = dynamic_cast<control::GraphController&>(*c);
+  gc.reset();
   const long before = g_news.load();
+  c->step(0.0, y, u);  // first cycle after reset: the estimate is built from the measurement
   for (int k = 1; k <= 200; ++k) {
     // A swinging pole, and the cart pushed into the stop (the boundary test and the forward solve
     // for clipped inputs run too: case 3 demands far beyond +-20 N).

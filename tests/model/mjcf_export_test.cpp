@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <numbers>
 #include <random>
@@ -791,11 +792,19 @@ std::map<std::string, model::MjcfOptions> example_options() {
   return {{"biped", feet_free}};
 }
 
-// The model files of examples/ (scenario files live in examples/scenarios/ and are not models).
+// The model files of examples/ (scenario files — examples/scenarios/, examples/*/cases/ — name
+// their model with a top-level `model:` key and are not models).
+bool is_scenario(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("model:", 0) == 0) return true;
+  return false;
+}
+
 std::vector<std::filesystem::path> example_files() {
   std::vector<std::filesystem::path> files;
   for (const auto& e : std::filesystem::recursive_directory_iterator(DYADIC_EXAMPLES_DIR))
-    if (e.path().extension() == ".yaml" && e.path().parent_path().filename() != "scenarios") files.push_back(e.path());
+    if (e.path().extension() == ".yaml" && !is_scenario(e.path())) files.push_back(e.path());
   std::sort(files.begin(), files.end());
   return files;
 }

@@ -136,7 +136,7 @@ cases:
   - {replace: "type: pd", with: "type: lqr",
      line: 12, field: "controller.type", message: "unknown controller type 'lqr'; the types are: zero, constant, pd"}
   - {replace: "type: pd", with: "type: constant",
-     line: 13, field: "controller.gains", message: "unknown key; a constant controller has: type, u"}
+     line: 13, field: "controller.gains", message: "unknown key; a constant controller has: type, delay, u"}
   - {replace: "  type: pd\n  gains: [{actuator: u1, kp: 10, kd: 2, q_ref: 0.5}]", with: "  type: constant\n  u: [1, 2]",
      line: 13, field: "controller.u", message: "expected 1 value (one per actuator: u1), got 2"}
   - {replace: "  type: pd\n  gains: [{actuator: u1, kp: 10, kd: 2, q_ref: 0.5}]", with: "  type: constant",

@@ -1,5 +1,6 @@
 #include "dyadic/control/update_extrapolation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -51,7 +52,11 @@ void UpdateExtrapolation::bind(const Signals& s) {
 }
 
 void UpdateExtrapolation::initialize(std::span<const double> q, std::span<const double> qdot) {
-  s_ = model::State(m_);  // first cycle only
+  // Every variable back to identity / zero, in place (no allocation, also after reset()).
+  std::fill(s_.R.begin(), s_.R.end(), ga::Spinor{});
+  std::fill(s_.link_spinor.begin(), s_.link_spinor.end(), ga::Spinor{});
+  for (auto* v : {&s_.X, &s_.omega, &s_.Xdot}) std::fill(v->begin(), v->end(), ga::Vec3{});
+  for (auto* v : {&s_.s, &s_.theta, &s_.sdot}) std::fill(v->begin(), v->end(), 0.0);
   for (size_t i = 0; i < o_.measured.size(); ++i) {
     const int d = o_.measured[i];
     const model::Dof& dof = m_.dofs[d];
