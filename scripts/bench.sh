@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j "$(nproc)" --target bench_lsq bench_accuracy bench_dynamics bench_plant dyadic
+cmake --build build -j "$(nproc)" --target bench_lsq bench_accuracy bench_dynamics bench_plant bench_control dyadic
 out=out/bench
 mkdir -p "$out"
 pin=""
@@ -21,7 +21,9 @@ echo "== dynamics per call: task fill and forward dynamics against MuJoCo's mj_f
 $pin ./build/bench/bench_dynamics --benchmark_min_time=0.2 | tee "$out/dynamics.txt"
 echo "== closed-loop real-time factor, native plant vs MuJoCo"
 $pin ./build/bench/bench_plant --benchmark_min_time=0.5 | tee "$out/plant.txt"
+echo "== one control cycle of the cart-pole's hierarchical controller, per node, against baselines"
+$pin ./build/bench/bench_control --benchmark_repetitions=3 --benchmark_report_aggregates_only=true | tee "$out/control.txt"
 echo "== the biped standing on both feet under joint PDs (examples/scenarios/biped_standing.yaml)"
 ./build/apps/dyadic simulate examples/scenarios/biped_standing.yaml --out out/biped_standing --plot
-echo "report: $out/ (bench_lsq.txt, summary.json, benchmarks.json, accuracy.txt, dynamics.txt, plant.txt)"
+echo "report: $out/ (bench_lsq.txt, summary.json, benchmarks.json, accuracy.txt, dynamics.txt, plant.txt, control.txt)"
 echo "        out/biped_standing/ (timeseries.csv, events.csv, summary.json, *.png); docs/benchmarks.md explains it"
