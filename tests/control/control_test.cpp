@@ -202,8 +202,8 @@ TEST(ConstraintFits, AdjustTheBodiesAndKeepTheMeasuredCoordinates) {
   s.Xdot[2][0] += 0.3;                    // and its velocity inconsistent
   Graph g;
   g.input("extrapolated", sv.size());
-  g.add(std::make_unique<control::PositionFit>(m, control::ConstraintFitOptions{}));
-  g.add(std::make_unique<control::VelocityFit>(m, control::ConstraintFitOptions{}));
+  g.add(std::make_unique<control::ConstraintFit>(m, mechanics::TaskKind::position, control::ConstraintFitOptions{}));
+  g.add(std::make_unique<control::ConstraintFit>(m, mechanics::TaskKind::velocity, control::ConstraintFitOptions{}));
   g.finalize();
   sv.pack(s, g.signals()[g.signals().id("extrapolated")]);
   g.cycle();

@@ -15,10 +15,7 @@ BoundaryTest::BoundaryTest(const model::Model& model, BoundaryTestOptions o, std
     if (!std::isfinite(dof.lower) && !std::isfinite(dof.upper))
       throw std::invalid_argument(this->name() + ": dof '" + dof.name + "' has no finite bound");
   }
-  spinor_of_.assign(model.dofs.size(), -1);
-  for (const auto& h : model.hinges)
-    for (const auto& link : h.links)
-      if (link.rotation == model::RotationKind::pin) spinor_of_[link.rotation_dofs[0]] = link.spinor;
+  spinor_of_ = pin_spinors(model);
   for (int d : o_.dofs)
     if (model.dofs[d].kind == model::DofKind::rotation && spinor_of_[d] < 0)
       throw std::invalid_argument(this->name() + ": dof '" + model.dofs[d].name + "' is part of a ball joint");

@@ -52,10 +52,10 @@ std::unique_ptr<Graph> build_cartpole_controller(const model::Model& m, const st
   const std::string cart = m.bodies[coordination->cart_body()].name, pole = m.bodies[coordination->pole_body()].name;
   ConstraintFitOptions pos;  // (6.7): the cart's rotation and height are known, the bodies adjust
   pos.d0 = {{"drot:" + cart + ".z", 1.0}, {"dX:" + cart + ".y", 1.0}};
-  g->add(std::make_unique<PositionFit>(m, pos));
+  g->add(std::make_unique<ConstraintFit>(m, mechanics::TaskKind::position, pos));
   ConstraintFitOptions vel;
   vel.d0 = {{"rot:" + cart + ".z", 1.0}, {"X:" + cart + ".y", 1.0}};
-  g->add(std::make_unique<VelocityFit>(m, vel));
+  g->add(std::make_unique<ConstraintFit>(m, mechanics::TaskKind::velocity, vel));
 
   // Coordination.
   g->add(std::move(coordination));

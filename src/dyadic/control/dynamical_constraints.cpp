@@ -7,14 +7,6 @@
 
 namespace dyadic::control {
 
-int DynamicalConstraints::column(const std::string& name) const {
-  for (int c = 0; c < task_.n(); ++c)
-    if (task_.column_name(c) == name) return c;
-  std::string known;
-  for (int c = 0; c < task_.n(); ++c) known += (c ? ", " : "") + task_.column_name(c);
-  throw std::invalid_argument(this->name() + ": no column '" + name + "' (columns: " + known + ")");
-}
-
 DynamicalConstraints::DynamicalConstraints(const model::Model& model, DynamicalConstraintsOptions o, std::string name)
     : Node(std::move(name), Level::execution),
       m_(model),
@@ -35,12 +27,12 @@ DynamicalConstraints::DynamicalConstraints(const model::Model& model, DynamicalC
   };
   for (const auto& [col, w] : o_.d0) {
     if (!(w >= 0)) throw std::invalid_argument(this->name() + ": weight of '" + col + "' must be >= 0");
-    const int c = column(col);
+    const int c = column_of(task_, col, this->name());
     claim(c, "d0");
     d0_const_[c] = w;
   }
   for (const DemandRow& r : o_.demands) {
-    const int c = column(r.column);
+    const int c = column_of(task_, r.column, this->name());
     claim(c, "demand");
     demand_col_.push_back(c);
     inputs_.push_back({r.value, 1, "demanded " + r.column});

@@ -55,7 +55,6 @@ class DynamicalConstraints final : public Node {
   const mechanics::Task& task() const { return task_; }
 
  private:
-  int column(const std::string& name) const;
   void outputs_from(std::span<const double> z, Signals& sig);
 
   const model::Model& m_;

@@ -1,5 +1,7 @@
 #include "dyadic/control/model_signals.hpp"
 
+#include <stdexcept>
+
 namespace dyadic::control {
 
 void pack_accelerations(const model::Model& m, const mechanics::Accelerations& acc, std::span<double> v) {
@@ -12,6 +14,22 @@ void pack_accelerations(const model::Model& m, const mechanics::Accelerations& a
 double dof_rate(const model::Model& m, const model::State& s, int d) {
   const model::Dof& dof = m.dofs[d];
   return dof.kind == model::DofKind::rotation ? s.theta[dof.index_in_kind] : s.sdot[dof.index_in_kind];
+}
+
+std::vector<int> pin_spinors(const model::Model& m) {
+  std::vector<int> out(m.dofs.size(), -1);
+  for (const auto& h : m.hinges)
+    for (const auto& link : h.links)
+      if (link.rotation == model::RotationKind::pin) out[link.rotation_dofs[0]] = link.spinor;
+  return out;
+}
+
+int column_of(const mechanics::Task& task, const std::string& name, const std::string& node) {
+  for (int c = 0; c < task.n(); ++c)
+    if (task.column_name(c) == name) return c;
+  std::string known;
+  for (int c = 0; c < task.n(); ++c) known += (c ? ", " : "") + task.column_name(c);
+  throw std::invalid_argument(node + ": no column '" + name + "' (columns: " + known + ")");
 }
 
 }  // namespace dyadic::control

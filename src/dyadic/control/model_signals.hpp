@@ -4,8 +4,11 @@
 #pragma once
 
 #include <span>
+#include <string>
+#include <vector>
 
 #include "dyadic/mechanics/dynamics.hpp"
+#include "dyadic/mechanics/task.hpp"
 #include "dyadic/model/model.hpp"
 
 namespace dyadic::control {
@@ -17,5 +20,12 @@ void pack_accelerations(const model::Model& m, const mechanics::Accelerations& a
 
 /// Rate of dof d in a state: theta' (rotation) or sdot' (translation).
 double dof_rate(const model::Model& m, const model::State& s, int d);
+
+/// Per dof: the State::link_spinor index of its link if it is a pin's, else -1.
+std::vector<int> pin_spinors(const model::Model& m);
+
+/// The column of `task` named `name` (Task::column_name). Throws std::invalid_argument, from
+/// `node`, listing the columns if there is none.
+int column_of(const mechanics::Task& task, const std::string& name, const std::string& node);
 
 }  // namespace dyadic::control

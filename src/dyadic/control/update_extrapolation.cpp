@@ -11,7 +11,7 @@ namespace dyadic::control {
 namespace {
 // Angle of a pin's link spinor about its unit axis: S' = cos(phi/2) + i sin(phi/2) axis.
 double pin_angle(const ga::Spinor& S, const ga::Vec3& axis) { return 2.0 * std::atan2(ga::dot(S.b, axis), S.a); }
-ga::Spinor pin_spinor(double phi, const ga::Vec3& axis) { return {std::cos(0.5 * phi), std::sin(0.5 * phi) * axis}; }
+ga::Spinor pin_spinor(double phi, const ga::Vec3& axis) { return ga::from_axis_angle(axis, phi); }
 }  // namespace
 
 UpdateExtrapolation::UpdateExtrapolation(const model::Model& model, UpdateExtrapolationOptions o, std::string name)
@@ -22,7 +22,7 @@ UpdateExtrapolation::UpdateExtrapolation(const model::Model& model, UpdateExtrap
       tree_(mechanics::spanning_tree(model)),
       kin_(model),
       s_(model),
-      link_of_dof_(model.dofs.size(), -1) {
+      link_of_dof_(pin_spinors(model)) {
   const size_t nm = o_.measured.size();
   if (o_.p_q.empty()) o_.p_q.assign(nm, 1.0);
   if (o_.p_qdot.empty()) o_.p_qdot.assign(nm, 1.0);
@@ -35,9 +35,6 @@ UpdateExtrapolation::UpdateExtrapolation(const model::Model& model, UpdateExtrap
     if (d < 0 || d >= static_cast<int>(model.dofs.size())) throw std::invalid_argument(this->name() + ": measured dof out of range");
   }
   if (!(o_.dt > 0)) throw std::invalid_argument(this->name() + ": dt must be > 0");
-  for (const auto& h : model.hinges)
-    for (const auto& link : h.links)
-      if (link.rotation == model::RotationKind::pin) link_of_dof_[link.rotation_dofs[0]] = link.spinor;
   for (int d : o_.measured)
     if (model.dofs[d].kind == model::DofKind::rotation && link_of_dof_[d] < 0)
       throw std::invalid_argument(this->name() + ": measured dof '" + model.dofs[d].name + "' is part of a ball joint (only pins and slides can be measured)");
