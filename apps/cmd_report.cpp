@@ -242,7 +242,7 @@ int run_report(const ReportOptions& o) {
       par.push_back({{"controller", name}, {"error", e}, {"success", r.score.success},
                      {"time_to_upright", r.score.success ? json(r.score.m.time_to_upright) : json(nullptr)}});
     }
-    for (int k = 1; k <= 10; ++k) {
+    for (int k = 1; k <= 15; ++k) {
       const double T = 0.01 * k;
       sim::Scenario sc = base;
       set_period(sc, T);
@@ -290,7 +290,7 @@ Command add_report_command(CLI::App& app) {
   cmd->footer(
       "dyadic report cartpole --out DIR runs the thesis' cart-pole cases nominal and 1-10 (examples/cartpole/cases),\n"
       "the Åström–Furuta baseline (fragile and robust tunings) from starts A and B, cases nominal and 4 on the\n"
-      "MuJoCo plant, and the robustness sweeps (parameter error 0..0.9, sampling period 0.01..0.10 s) of every\n"
+      "MuJoCo plant, and the robustness sweeps (parameter error 0..0.9, sampling period 0.01..0.15 s) of every\n"
       "controller. Writes DIR/cases/<case>/{timeseries.csv,events.csv,summary.json}, DIR/report.json and, through\n"
       "python/report_cartpole.py, DIR/figures/*.png, DIR/report.md and DIR/report.html. Progress on stderr.");
   cmd->add_option("BENCHMARK", o->what, "the benchmark: cartpole")->required();

@@ -14,3 +14,11 @@ gtest_discover_tests(control_alloc_tests TEST_PREFIX "control." DISCOVERY_TIMEOU
 add_test(NAME control.report_cartpole_script
          COMMAND /usr/bin/python3 -m unittest ${CMAKE_CURRENT_SOURCE_DIR}/python/test_report_cartpole.py
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# `dyadic controller show`, `dyadic report cartpole` (subprocess).
+add_executable(control_cli_tests ${CMAKE_CURRENT_SOURCE_DIR}/control/control_cli_test.cpp)
+target_link_libraries(control_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(control_cli_tests PRIVATE DYADIC_EXE="$<TARGET_FILE:dyadic>"
+  DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+add_dependencies(control_cli_tests dyadic)
+gtest_discover_tests(control_cli_tests TEST_PREFIX "control." DISCOVERY_TIMEOUT 60)
