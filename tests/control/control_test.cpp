@@ -241,6 +241,13 @@ TEST(DynamicalConstraints, DemandedCartAccelerationOfAHangingPoleAtRestNeedsTota
   // The pole (l = 1) starts to swing back: thetadot' = -a / l about e3 (tip lags behind).
   EXPECT_NEAR(acc[6 * m.num_bodies() + dof(m, "phi")], -2.0, 1e-5);
   EXPECT_NEAR(s[s.id("constraint forces")][dof(m, "x")], 0.0, 1e-6);
+  // Hinge forces (planar: tau_z, f_x, f_y per hinge; hinge 1 = the pivot, exerted by the cart on
+  // the pole): the rod holds the hanging pole up against gravity, f_y = m2 g, and at this instant
+  // transmits no horizontal force, f_x = 0.
+  const auto hf = s[s.id("hinge forces")];
+  ASSERT_EQ(hf.size(), 6u);
+  EXPECT_NEAR(hf[4], 0.0, 1e-5);
+  EXPECT_NEAR(hf[5], 0.1 * 9.81, 1e-5);
 }
 
 TEST(BoundaryTest, ActivatesBeyondTheStopAndReleasesWhenTheForcePulls) {

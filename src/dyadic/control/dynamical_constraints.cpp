@@ -52,12 +52,14 @@ DynamicalConstraints::DynamicalConstraints(const model::Model& model, DynamicalC
   }
   outputs_ = {{o_.u, static_cast<int>(model.actuators.size()), "control vector (demanded)"},
               {o_.accelerations, accelerations_width(model), "predicted accelerations"},
+              {o_.hinge_forces, model.num_hinges() * (task_.layout().nr + task_.layout().nt), "tau_a, f_a per hinge (world)"},
               {o_.constraint_forces, nd, "per dof: force of its joint row left unexplained (bounds)"}};
   fwd_ = lsq_.values();
 }
 
 void DynamicalConstraints::bind(const Signals& s) {
   state_ = s.id(o_.state), u_ = s.id(o_.u), acc_ = s.id(o_.accelerations), cf_ = s.id(o_.constraint_forces);
+  hf_ = s.id(o_.hinge_forces);
   demand_value_.clear(), demand_weight_.clear();
   for (const DemandRow& r : o_.demands) demand_value_.push_back(s.id(r.value)), demand_weight_.push_back(s.id(r.weight));
   if (!o_.bounded.empty()) bw_ = s.id(o_.bound_weight), bd_ = s.id(o_.bound_demand);
@@ -73,6 +75,11 @@ void DynamicalConstraints::outputs_from(std::span<const double> z, Signals& sig)
     for (int k = 0; k < L.nt; ++k) acc[3 * N + 3 * (b - 1) + L.trans_comp[k]] = z[L.col_trans(b, k)];
   }
   for (size_t d = 0; d < m_.dofs.size(); ++d) acc[6 * N + d] = z[L.col_dof(m_, static_cast<int>(d))];
+  auto hf = sig[hf_];
+  for (int a = 0, i = 0; a < m_.num_hinges(); ++a) {
+    for (int k = 0; k < L.nr; ++k) hf[i++] = z[L.col_torque(a, k)];
+    for (int k = 0; k < L.nt; ++k) hf[i++] = z[L.col_force(a, k)];
+  }
 }
 
 void DynamicalConstraints::evaluate(Signals& sig) {

@@ -10,8 +10,9 @@
 //    of the previous cycle: D0 = w bound_d0 on the dof's acceleration with that demand, and the
 //    dof's joint-force row weighted (1 - w) d1 — w = 1 is the "active" constraint of Example 5.6.
 //
-// Outputs: u (Model::actuators), the predicted accelerations (model_signals.hpp) and, per dof, the
-// constraint force its joint row leaves unexplained (non-zero where a bound holds the dof).
+// Outputs: u (Model::actuators), the predicted accelerations (model_signals.hpp), the hinge torques
+// and forces tau_a, f_a (per hinge: n_rot then n_trans world components, Layout order) and, per
+// dof, the constraint force its joint row leaves unexplained (non-zero where a bound holds the dof).
 // With `predict_with_limits`, a u beyond the model's actuator limits is clipped and the
 // accelerations are predicted for the clipped u (a forward solve with the same plan), since that is
 // what the plant will get.
@@ -42,6 +43,7 @@ struct DynamicalConstraintsOptions {
   double bound_d0 = 1.0;
   bool predict_with_limits = true;
   std::string state = "estimate", u = "u", accelerations = "accelerations", constraint_forces = "constraint forces";
+  std::string hinge_forces = "hinge forces";
   std::string bound_weight = "boundary weight", bound_demand = "boundary demand";
 };
 
@@ -69,7 +71,7 @@ class DynamicalConstraints final : public Node {
   lsq::ProblemData fwd_;           ///< the forward solve with clipped u (same a, b)
   std::vector<double> z_fwd_;
   int first_joint_row_ = 0;
-  SignalId state_, u_, acc_, cf_, bw_, bd_;
+  SignalId state_, u_, acc_, cf_, hf_, bw_, bd_;
   std::vector<SignalId> demand_value_, demand_weight_;
 };
 
