@@ -56,7 +56,7 @@ std::vector<Case> cases() {
       {"case2", "case2", "Case 2: p21 = p41 = 120, p13 = -1, no force limit", "hierarchical", "native", "A", "tuning", {},
        "up in the 1st try, peak force about 100 N",
        "our demand weights (Fig. 6.5 is missing) were tuned for the +-20 N cases; with these gains and no limit the "
-       "demanded force grows to about 3000 N, the cart runs into the track's end stop and the pole spins"},
+       "demanded force grows to thousands of newtons, the cart runs into the track's end stop and the pole spins"},
       {"case3", "case3", "Case 3: case 2 with +-20 N (clipped)", "hierarchical", "native", "A", "tuning", {},
        "one more fall, peak demand about 200 N"},
       {"case4", "case4", "Case 4: nominal, start B", "hierarchical", "native", "B", "start", {"parameters", "noise", "sampling"},
@@ -65,12 +65,12 @@ std::vector<Case> cases() {
       {"case6", "case6", "Case 6: model errors 45 %", "hierarchical", "native", "B", "parameters", {},
        "stable, weakly damped (50 % fails)"},
       {"case7", "case7", "Case 7: noise (6.17), p = 1", "hierarchical", "native", "B", "noise", {}, "stabilised",
-       "balanced after about 7 s, but with sigma = 0.1 pi rad (18 deg) on the angle the pole leaves the +-10 deg band "
-       "now and then (at most 11 deg, 96 % of the time inside after 7 s), so the strict criterion fails"},
+       "with sigma = 0.1 pi rad (18 deg) on the measured angle the pole is balanced but leaves the +-10 deg band now and "
+       "then, so the strict criterion fails"},
       {"case8", "case8", "Case 8: noise (6.17), p = 0.4", "hierarchical", "native", "B", "noise", {},
        "stabilised, closer to the noise-free case",
-       "balanced after about 7 s, but it leaves the +-10 deg band now and then (at most 12 deg, 94 % inside after 7 s); "
-       "the fusion p = 0.4 does not bring it closer to the noise-free case here (it delays the swing-up)"},
+       "with p = 0.4 our estimator does worse under this noise, not better as in the thesis; without noise p = 0.4 "
+       "swings up as p = 1 does (1.38 s), so the fusion itself is consistent — the cause is not found yet"},
       {"case9", "case9", "Case 9: sampling 0.03 s", "hierarchical", "native", "B", "sampling", {}, "stabilised"},
       {"case10", "case10", "Case 10: sampling 0.06 s", "hierarchical", "native", "B", "sampling", {}, "stabilised (0.07 s fails)"},
   };
@@ -90,6 +90,7 @@ struct Score {
   control::SwingUpRecorder::Metrics m;
   int swings = 0, falls = 0;
   bool success = false;
+  double in_band_last = 0.0, rms_deg_last = 0.0;  ///< over the last kHold seconds: fraction within the band, rms angle
 };
 
 Score score(const control::SwingUpRecorder& rec, const model::Model& m) {
@@ -110,6 +111,15 @@ Score score(const control::SwingUpRecorder& rec, const model::Model& m) {
     in_band = now;
   }
   if (s.success && s.swings == 0) s.swings = 1;
+  int n = 0, in = 0;
+  double sum2 = 0.0;
+  for (size_t k = 0; k < rec.t.size(); ++k) {
+    if (rec.t[k] < s.m.t_end - kHold) continue;
+    const double a = control::angle_from_upright(rec.phi[k]);
+    ++n, in += std::abs(a) <= band, sum2 += a * a;
+  }
+  s.in_band_last = n ? static_cast<double>(in) / n : 0.0;
+  s.rms_deg_last = n ? std::sqrt(sum2 / n) * 180.0 / std::numbers::pi : 0.0;
   return s;
 }
 
@@ -218,7 +228,12 @@ int run_report(const ReportOptions& o) {
     j["track_usage"] = s.m.max_abs_x, j["hit_stop"] = s.m.hit_stop;
     j["ours"] = statement(s, r.summary);
     j["agrees"] = c.thesis.empty() ? json(nullptr) : json(s.success);
-    j["note"] = c.note;
+    j["in_band_last_5s"] = s.in_band_last, j["rms_angle_last_5s_deg"] = s.rms_deg_last;
+    std::string note = c.note;
+    if (!s.success)
+      note += fmt::format("{}over the last {:.0f} s: within +-10 deg {:.0f} % of the time, rms angle from upright {:.1f} deg",
+                          note.empty() ? "" : "; ", kHold, 100.0 * s.in_band_last, s.rms_deg_last);
+    j["note"] = note;
     jc.push_back(j);
   }
   rep["cases"] = jc;

@@ -4,7 +4,7 @@
 name: case1
 version: 1
 model: ../cartpole.yaml
-duration: 15
+duration: 20
 sampling_period: 0.01
 initial:
   x: 1.0

@@ -14,14 +14,14 @@ namespace dyadic::control {
 CartpoleLaws CartpoleControllerOptions::default_laws() {
   CartpoleLaws p;
   // Weights of the demanded accelerations over the tip's height h / l (-1 hanging, 1 upright),
-  // found by a random search over this shape (docs/cartpole.md): the rotation (6.11) leads the
+  // found by random searches over this shape (docs/cartpole.md): the rotation (6.11) leads the
   // swing-up and is nearly switched off at the horizontal, where the pole cannot be turned by the
   // cart (Example 5.5); the vertical tip demand (6.13) pumps while the pole is low; the cart law
-  // (6.10), which balances, grows tenfold towards upright.
-  p.w_cart = {1.0, {{-1.0, 6.8e-5}, {0.5, 6.8e-5}, {1.0, 6.8e-4}}};
-  p.w_rotation = {1.0, {{-1.0, 3.5e-2}, {-0.2, 3.5e-2}, {0.0, 2.2e-4}, {0.2, 3.5e-2}, {1.0, 3.5e-2}}};
-  p.w_tip_x = {1.0, {{0.0, 2.4e-6}}};
-  p.w_tip_y = {1.0, {{-1.0, 1.4e-2}, {0.0, 1.4e-2}, {0.5, 4.1e-3}, {1.0, 4.1e-3}}};
+  // (6.10), which balances, grows towards upright.
+  p.w_cart = {1.0, {{-1.0, 1.2e-4}, {0.5, 1.2e-4}, {1.0, 2.2e-4}}};
+  p.w_rotation = {1.0, {{-1.0, 8.2e-2}, {-0.2, 8.2e-2}, {0.0, 2.0e-3}, {0.2, 8.2e-2}, {1.0, 8.2e-2}}};
+  p.w_tip_x = {1.0, {{0.0, 6.2e-6}}};
+  p.w_tip_y = {1.0, {{-1.0, 7.2e-3}, {0.0, 7.2e-3}, {0.5, 2.1e-3}, {1.0, 2.1e-3}}};
   return p;
 }
 

@@ -23,7 +23,7 @@ struct CartpoleControllerOptions {
   double period = 0.01;             ///< [s] sampling period = extrapolation horizon of (6.6)
   std::vector<double> p_q, p_qdot;  ///< sensor fusion (6.6) per measured dof; empty: 1
   CartpoleLaws laws = default_laws();
-  double u_weight = 6.9e-7;         ///< D0 of u (z_d = 0): "too large a control force is avoided"
+  double u_weight = 1.6e-6;         ///< D0 of u (z_d = 0): "too large a control force is avoided"
   double passive_weight = 1e-9;     ///< D0 of hinge forces, torques, thetadot' (z_d = 0): "as low as possible"
   double constraint_weight = 1.0;   ///< D0 of the cart's omegadot and vertical Xddot (z_d = 0): first priority
   bool boundary_test = true;        ///< Table 6.2 on the cart dof's bounds
