@@ -4,6 +4,7 @@
 // sweeps (parameter error, sampling period) of every controller — into DIR/cases/<name>/ (CSV, JSON)
 // and DIR/report.json, then python/report_cartpole.py makes DIR/figures/*.png, DIR/report.md and
 // DIR/report.html.
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -191,6 +192,55 @@ std::string statement(const Score& s, const sim::RunSummary& r) {
                      s.falls ? fmt::format(" ({} fall{})", s.falls, s.falls > 1 ? "s" : "") : "", r.max_abs_u_demanded);
 }
 
+// Indicative timing of the hierarchical controller's cycle for the report (bench_control is the
+// Google Benchmark of it, docs/benchmarks.md): the measurements of the first 2 s of the nominal
+// swing-up replayed, each node's evaluate timed with steady_clock.
+json cycle_timing(const std::string& cases_dir) {
+  const sim::Scenario sc = control::load_scenario_file((fs::path(cases_dir) / "nominal.yaml").string());
+  struct Tap final : sim::RunObserver {
+    std::vector<sim::Measurement> y;
+    void on_sample(const sim::Sample& s) override {
+      if (y.size() < 200) y.push_back(*s.y);
+    }
+  } tap;
+  {
+    const auto plant = sim::make_plant("native", sc);
+    const auto c = control::make_controller(sc);
+    sim::Sensors sensors(sc.model, sc.measurement);
+    sim::run(*plant, *c, sensors, sim::initial_state(sc), sim::run_setup(sc), &tap);
+  }
+  const auto g = control::make_graph(sc);
+  g->reset();
+  control::Signals& sig = g->signals();
+  const control::SignalId q = sig.id("meas.q"), qd = sig.id("meas.qdot");
+  // The fastest of several rounds over the recorded samples: other processes only slow rounds down.
+  std::vector<double> best, ns(g->order().size());
+  double best_total = 1e300;
+  using Clock = std::chrono::steady_clock;
+  for (int r = 0; r < 50; ++r) {
+    g->reset();
+    std::fill(ns.begin(), ns.end(), 0.0);
+    for (const sim::Measurement& y : tap.y) {
+      std::copy(y.q.begin(), y.q.end(), sig[q].begin());
+      std::copy(y.qdot.begin(), y.qdot.end(), sig[qd].begin());
+      for (size_t i = 0; i < g->order().size(); ++i) {
+        const auto t0 = Clock::now();
+        g->order()[i]->evaluate(sig);
+        ns[i] += std::chrono::duration<double, std::nano>(Clock::now() - t0).count();
+      }
+    }
+    double t = 0.0;
+    for (double v : ns) t += v;
+    if (t < best_total) best_total = t, best = ns;
+  }
+  const double cycles = static_cast<double>(tap.y.size());
+  json nodes = json::object();
+  for (size_t i = 0; i < best.size(); ++i) nodes[g->order()[i]->name()] = best[i] / cycles / 1000.0;
+  const double total = best_total / cycles;
+  return {{"total_us", total / 1000.0}, {"nodes", nodes},
+          {"note", "steady_clock around each node (includes the clock's cost), fastest of 50 rounds over 200 samples; bench_control is the benchmark"}};
+}
+
 int run_report(const ReportOptions& o) {
   if (o.what != "cartpole") throw std::invalid_argument("report: unknown benchmark '" + o.what + "' (cartpole)");
   const fs::path out(o.out);
@@ -288,7 +338,7 @@ int run_report(const ReportOptions& o) {
     series[name] = v;
   }
   rep["weights_design"] = {{"x", x}, {"series", series}};
-  rep["cycle_benchmark"] = nullptr;
+  rep["cycle_benchmark"] = cycle_timing(o.cases_dir);
   std::ofstream js = open_for_writing(out / "report.json");
   js << rep.dump(2) << "\n";
   close_written(js, out / "report.json");
