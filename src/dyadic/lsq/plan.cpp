@@ -161,13 +161,26 @@ Plan plan_from_sequence(const Pattern& pattern, std::vector<int> perm, std::vect
   std::vector<FlopCount> chain(n + m);
   plan.group_start.push_back(0);
   std::vector<int> p_cols, r_only;
+  std::vector<char> live(plan.num_slots, 0);  // slot written (loaded or filled) so far
+  for (int e : plan.a_slot) live[e] = 1;
+  for (int e : plan.b_slot)
+    if (e >= 0) live[e] = 1;
+  for (int e : plan.zd_slot)
+    if (e >= 0) live[e] = 1;
+  std::vector<int> both, r_fill, p_fill;
   for (const Step& st : plan.steps) {
     const int p = st.p, r = n + st.r;
     plan.step_rp.push_back(slot_of(plan, r, p));
     const int g_p = static_cast<int>(plan.groups.size());
-    p_cols.clear();
+    p_cols.clear(), both.clear(), r_fill.clear(), p_fill.clear();
     for (int c : r2.row(p))
-      if (c > p) p_cols.push_back(c), push_pair(plan.groups, g_p, slot_of(plan, p, c), slot_of(plan, r, c));
+      if (c > p) {
+        const int ps = slot_of(plan, p, c), rs = slot_of(plan, r, c);
+        if (!live[ps]) throw std::logic_error("plan: p row entry read before written");
+        p_cols.push_back(c), push_pair(plan.groups, g_p, ps, rs);
+        auto& kind = live[rs] ? both : r_fill;
+        kind.push_back(ps), kind.push_back(rs), live[rs] = 1;
+      }
     plan.group_start.push_back(static_cast<int>(plan.groups.size()));
     const FlopCount c = r2.apply(st);
     const FlopCount& before = chain[p].total() >= chain[r].total() ? chain[p] : chain[r];
@@ -175,8 +188,16 @@ Plan plan_from_sequence(const Pattern& pattern, std::vector<int> perm, std::vect
     const int g_r = static_cast<int>(plan.groups.size());
     r_only.clear();  // columns of the r row where the p row is filled
     std::set_difference(r2.row(r).begin(), r2.row(r).end(), p_cols.begin(), p_cols.end(), std::back_inserter(r_only));
-    for (int c : r_only) push_pair(plan.groups, g_r, slot_of(plan, p, c), slot_of(plan, r, c));
+    for (int c : r_only) {
+      const int ps = slot_of(plan, p, c), rs = slot_of(plan, r, c);
+      push_pair(plan.groups, g_r, ps, rs);
+      p_fill.push_back(ps), p_fill.push_back(rs), live[ps] = 1;
+    }
     plan.group_start.push_back(static_cast<int>(plan.groups.size()));
+    const int head[] = {plan.step_rp.back(), p, r, static_cast<int>(both.size() / 2), static_cast<int>(r_fill.size() / 2),
+                        static_cast<int>(p_fill.size() / 2)};
+    plan.program.insert(plan.program.end(), std::begin(head), std::end(head));
+    for (const auto* kind : {&both, &r_fill, &p_fill}) plan.program.insert(plan.program.end(), kind->begin(), kind->end());
     const std::int64_t vp = static_cast<std::int64_t>(p_cols.size()), vr = static_cast<std::int64_t>(r_only.size());
     plan.executed += FlopCount{1 + vp, vp, 3 + 3 * vp + vr, 2};
   }

@@ -57,6 +57,11 @@ struct Plan {
   std::vector<int> step_rp;
   std::vector<int> group_start;
   std::vector<Group> groups;
+  // The same program as the interpreter runs it (sparse_solve.cpp): per step {step_rp, p, n + r,
+  // n_both, n_r_fill, n_p_fill}, then that many (p_slot, r_slot) pairs of each kind: both rows
+  // updated ((4.37), (4.38) fused), the r row filled there (b_rj was 0), the p row filled (4.38).
+  // Every slot's first write is known, so no slot needs zeroing before a solve.
+  std::vector<int> program;
 
   // Cost. `reduction` sums Table 4.1 over the steps; `back_substitution` is one x and one - per
   // off-diagonal entry of U (4.30); `objective` the evaluation of (4.29).

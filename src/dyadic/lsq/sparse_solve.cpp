@@ -11,8 +11,8 @@ double solve(const Plan& plan, const ProblemValues& v, Workspace& ws, std::span<
   const int n = plan.n, m = plan.m;
   double* B = ws.values.data();
   double* d = ws.weights.data();
-  // Load B = [[E, -z_d], [A, b]] and D = diag(D0, D1) into the layout (4.61).
-  std::fill(ws.values.begin(), ws.values.end(), 0.0);
+  // Load B = [[E, -z_d], [A, b]] and D = diag(D0, D1) into the layout (4.61). The other slots are
+  // structural zeros, written first by the step that fills them (Plan::program).
   for (size_t e = 0; e < plan.a_slot.size(); ++e) B[plan.a_slot[e]] = v.a[e];
   double* eps = ws.threshold.data();
   for (int i = 0; i < m; ++i) {
@@ -28,36 +28,42 @@ double solve(const Plan& plan, const ProblemValues& v, Workspace& ws, std::span<
     d[k] = v.d0[orig];
   }
   // Reduction steps (4.36)-(4.38) with the indices of (4.62)-(4.64).
-  const Group* groups = plan.groups.data();
-  const int* gs = plan.group_start.data();
+  const int* pc = plan.program.data();
   const size_t nsteps = plan.steps.size();
   for (size_t s = 0; s < nsteps; ++s) {
-    const int p = plan.steps[s].p, r = n + plan.steps[s].r;
-    const double brp = B[plan.step_rp[s]];
+    const int rp = pc[0], p = pc[1], r = pc[2], n_both = pc[3], n_rfill = pc[4], n_pfill = pc[5];
+    const int* pairs = pc + 6;
+    pc = pairs + 2 * (n_both + n_rfill + n_pfill);
     const double dp = d[p], dr = d[r];
+    if (dr == 0.0) {
+      // A row of weight zero (released by D1 = 0, or spent on a pivot of weight zero, c = 0
+      // below) would give c = 1, kr = 0: the p row stays as it is, only its fill is zeroed. The r
+      // row keeps weight 0 for good, so its values are never needed.
+      for (const int* q = pairs + 2 * (n_both + n_rfill); q != pc; q += 2) B[q[0]] = 0.0;
+      continue;
+    }
+    const double brp = B[rp];
     const double t = dr * brp;
     const double dp_new = dp + t * brp;  // (4.36)
     double c = 1.0, kr = 0.0;
-    if (dp_new > eps[plan.steps[s].r]) {
+    if (dp_new > eps[r - n]) {
       c = dp / dp_new;
       kr = t / dp_new;
     }
     d[r] = c * dr;
     d[p] = dp_new;
-    for (int g = gs[2 * s]; g < gs[2 * s + 1]; ++g) {  // (4.37), (4.38) fused on the p row's columns
-      double* bp = B + groups[g].p_slot;
-      double* br = B + groups[g].r_slot;
-      for (int k = 0; k < groups[g].len; ++k) {
-        const double ro = br[k], po = bp[k];
-        br[k] = ro - brp * po;
-        bp[k] = c * po + kr * ro;
-      }
+    const int* q = pairs;
+    for (const int* e = q + 2 * n_both; q != e; q += 2) {  // (4.37), (4.38) fused on the p row's columns
+      const double ro = B[q[1]], po = B[q[0]];
+      B[q[1]] = ro - brp * po;
+      B[q[0]] = c * po + kr * ro;
     }
-    for (int g = gs[2 * s + 1]; g < gs[2 * s + 2]; ++g) {  // (4.38) where the p row is filled
-      double* bp = B + groups[g].p_slot;
-      const double* br = B + groups[g].r_slot;
-      for (int k = 0; k < groups[g].len; ++k) bp[k] = kr * br[k];
+    for (const int* e = q + 2 * n_rfill; q != e; q += 2) {  // the same where the r row is filled (b_rj = 0)
+      const double po = B[q[0]];
+      B[q[1]] = -brp * po;
+      B[q[0]] = c * po;
     }
+    for (; q != pc; q += 2) B[q[0]] = kr * B[q[1]];  // (4.38) where the p row is filled
   }
   // Back substitution (4.30), (4.71): z_k = z~_d,k - sum_j u_kj z_j.
   double* zp = ws.z.data();
@@ -71,7 +77,7 @@ double solve(const Plan& plan, const ProblemValues& v, Workspace& ws, std::span<
   for (int k = 0; k < n; ++k) z[plan.perm[k]] = zp[k];
   double J = 0.0;  // (4.29)
   for (int i = n; i < n + m; ++i)
-    if (plan.last_slot[i] >= 0) J += d[i] * B[plan.last_slot[i]] * B[plan.last_slot[i]];
+    if (plan.last_slot[i] >= 0 && d[i] != 0.0) J += d[i] * B[plan.last_slot[i]] * B[plan.last_slot[i]];
   return 0.5 * J;
 }
 
