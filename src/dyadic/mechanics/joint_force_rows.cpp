@@ -14,10 +14,9 @@ namespace {
 double sgn(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
 bool has_passive(const model::Dof& d) { return d.stiffness != 0.0 || d.damping != 0.0 || d.coulomb != 0.0; }
 
-void actuator_entries(const model::Model& m, const Layout& L, int dof, RowSink& sink, int row) {
-  for (int p = 0; p < static_cast<int>(m.actuators.size()); ++p)
-    for (const auto& drive : m.actuators[p].drives)
-      if (drive.dof == dof) sink.add(row, L.col_u(p), -drive.coefficient);  // -B1u / -B2u
+void actuator_entries(const model::Model&, const Layout& L, int dof, RowSink& sink, int row) {
+  for (int k = L.drive_start[dof]; k < L.drive_start[dof + 1]; ++k)
+    sink.add(row, L.col_u(L.drive_actuator[k]), -L.drive_coefficient[k]);  // -B1u / -B2u
 }
 
 }  // namespace

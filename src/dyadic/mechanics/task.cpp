@@ -38,6 +38,13 @@ Layout make_layout(const model::Model& m, TaskKind kind) {
   for (size_t d = 0; d < m.dofs.size(); ++d)
     L.constant_axis[d] = constant_orientation(m, m.dofs[d].hinge, m.dofs[d].link + 1);
   for (int a = 0; a < m.num_hinges(); ++a) L.h_zero.push_back(constant_orientation(m, a, 1));
+  L.drive_start.push_back(0);
+  for (size_t d = 0; d < m.dofs.size(); ++d) {
+    for (size_t p = 0; p < m.actuators.size(); ++p)
+      for (const auto& drive : m.actuators[p].drives)
+        if (drive.dof == static_cast<int>(d)) L.drive_actuator.push_back(static_cast<int>(p)), L.drive_coefficient.push_back(drive.coefficient);
+    L.drive_start.push_back(static_cast<int>(L.drive_actuator.size()));
+  }
   return L;
 }
 

@@ -40,6 +40,10 @@ struct Layout {
   /// Per hinge: every frame its links hang from is fixed to the ground (constant_orientation of
   /// frame 1), so its h_a (5.8) is zero for every state.
   std::vector<char> h_zero;
+  /// Per dof: the actuators driving it, as (actuator, coefficient) in the order of
+  /// Model::actuators and their drives, from drive_start[dof] to drive_start[dof + 1].
+  std::vector<int> drive_start, drive_actuator;
+  std::vector<double> drive_coefficient;
 
   int col_u(int p) const { return u + p; }
   int col_rot(int body, int k) const { return rot + (body - 1) * nr + k; }
