@@ -47,11 +47,11 @@ void load(const Plan& plan, const ProblemValues& v, Workspace& ws) {
   double* B = ws.values.data();
   double* d = ws.weights.data();
   double* eps = ws.threshold.data();
-  for (size_t e = 0; e < plan.a_slot.size(); ++e) B[plan.a_slot[e]] = v.a[e];
+  const int* a_slot = plan.a_slot.data();
   for (int i = 0; i < m; ++i) {
     double big = 0.0;
     if (plan.b_slot[i] >= 0) B[plan.b_slot[i]] = v.b[i], big = std::abs(v.b[i]);
-    for (int e = plan.a_row_start[i]; e < plan.a_row_start[i + 1]; ++e) big = std::max(big, std::abs(v.a[e]));
+    for (int e = plan.a_row_start[i]; e < plan.a_row_start[i + 1]; ++e) B[a_slot[e]] = v.a[e], big = std::max(big, std::abs(v.a[e]));
     d[n + i] = v.d1[i];
     eps[i] = pivot_threshold(v.d1[i], big);
   }
