@@ -41,15 +41,15 @@ void body_dynamics_rows(const model::Model& m, const Layout& L, const model::Sta
       } else {
         for (int k2 = 0; k2 < L.nr; ++k2) sink.add(row, L.col_rot(b, k2), world_inertia(M, body.inertia, w, L.rot_comp[k2]));
       }
-      for (int a = 0; a < m.num_hinges(); ++a) {
-        const model::Hinge& h = m.hinges[a];
-        if (h.alpha == b) {
+      for (int e = L.body_hinge_start[b]; e < L.body_hinge_start[b + 1]; ++e) {
+        const int a = L.body_hinge[e];
+        if (a >= 0) {  // alpha
           sink.add(row, L.col_torque(a, k), 1.0);  // C1
           const Vec3 r = kin.end(a).s - st.X[b];
           for (int c = 0; c < L.nt; ++c)  // C2: (s_a - X_alpha) x f_a
             if (L.trans_comp[c] != w) sink.add(row, L.col_force(a, c), cross(r, ga::unit(L.trans_comp[c]))[w]);
-        } else if (h.beta == b) {
-          sink.add(row, L.col_torque(a, k), -1.0);
+        } else {  // beta
+          sink.add(row, L.col_torque(-1 - a, k), -1.0);
         }
       }
       if (spatial && !iso) sink.rhs(row, gyro[w]);  // b1dyn (F7.4)
@@ -60,9 +60,10 @@ void body_dynamics_rows(const model::Model& m, const Layout& L, const model::Sta
     for (int c = 0; c < L.nt; ++c, ++row) {
       const int t = L.trans_comp[c];
       sink.add(row, L.col_trans(b, c), body.mass);
-      for (int a = 0; a < m.num_hinges(); ++a) {
-        if (m.hinges[a].alpha == b) sink.add(row, L.col_force(a, c), 1.0);  // C3
-        else if (m.hinges[a].beta == b) sink.add(row, L.col_force(a, c), -1.0);
+      for (int e = L.body_hinge_start[b]; e < L.body_hinge_start[b + 1]; ++e) {
+        const int a = L.body_hinge[e];
+        if (a >= 0) sink.add(row, L.col_force(a, c), 1.0);  // C3
+        else sink.add(row, L.col_force(-1 - a, c), -1.0);
       }
       if (m.gravity[t] != 0.0) sink.rhs(row, -body.mass * m.gravity[t]);  // b2dyn = -F_g
     }

@@ -45,6 +45,13 @@ Layout make_layout(const model::Model& m, TaskKind kind) {
         if (drive.dof == static_cast<int>(d)) L.drive_actuator.push_back(static_cast<int>(p)), L.drive_coefficient.push_back(drive.coefficient);
     L.drive_start.push_back(static_cast<int>(L.drive_actuator.size()));
   }
+  L.body_hinge_start.push_back(0);
+  for (size_t b = 0; b < m.bodies.size(); ++b) {
+    for (int a = 0; a < m.num_hinges(); ++a)
+      if (m.hinges[a].alpha == static_cast<int>(b)) L.body_hinge.push_back(a);
+      else if (m.hinges[a].beta == static_cast<int>(b)) L.body_hinge.push_back(-1 - a);
+    L.body_hinge_start.push_back(static_cast<int>(L.body_hinge.size()));
+  }
   return L;
 }
 

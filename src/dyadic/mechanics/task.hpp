@@ -44,6 +44,9 @@ struct Layout {
   /// Model::actuators and their drives, from drive_start[dof] to drive_start[dof + 1].
   std::vector<int> drive_start, drive_actuator;
   std::vector<double> drive_coefficient;
+  /// Per body: the hinges it is alpha (a) or beta (-1 - a) of, ascending in a, from
+  /// body_hinge_start[body] to body_hinge_start[body + 1] (Model::bodies indices).
+  std::vector<int> body_hinge_start, body_hinge;
 
   int col_u(int p) const { return u + p; }
   int col_rot(int body, int k) const { return rot + (body - 1) * nr + k; }
