@@ -22,6 +22,8 @@ const char* to_string(Level level);
 
 /// A signal a node reads or writes, by name and width.
 struct Port {
+  Port(std::string name, int width = 1, std::string description = {})
+      : name(std::move(name)), width(width), description(std::move(description)) {}
   std::string name;
   int width = 1;
   std::string description;
