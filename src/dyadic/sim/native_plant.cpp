@@ -10,6 +10,8 @@
 #include "dyadic/mechanics/energy.hpp"
 #include "dyadic/mechanics/forward_kinematics.hpp"
 #include "dyadic/mechanics/kinematics.hpp"
+#include "dyadic/mechanics/position_increment.hpp"
+#include "dyadic/mechanics/state_vector.hpp"
 #include "dyadic/mechanics/task.hpp"
 #include "dyadic/sim/integrator.hpp"
 
@@ -87,7 +89,8 @@ struct NativePlant::Impl final : OdeSystem {
     if (!cache_hit(v)) dyn.forward(scratch, u, held, sliding), cache_store(v);
     return dyn.result();
   }
-  // Offsets of the blocks of y.
+  // y in mechanics::StateVector's layout; the offsets of its blocks for the right-hand side.
+  mechanics::StateVector sv;
   size_t oR = 0, oX = 0, oS = 0, os = 0, ow = 0, oV = 0, oth = 0, osd = 0, ny = 0;
 
   Impl(const model::Model& model, const NativePlantOptions& o)
@@ -110,10 +113,12 @@ struct NativePlant::Impl final : OdeSystem {
         constraint(model.dofs.size(), 0.0),
         held(model.dofs.size(), 0),
         side(model.dofs.size(), 0),
-        sliding(model.dofs.size(), 0.0) {
+        sliding(model.dofs.size(), 0.0),
+        sv(model) {
     const size_t N = m.bodies.size() - 1, L = m.num_link_spinors, nr = m.num_rotation_dofs, nt = m.num_translation_dofs();
     oR = 0, oX = oR + 4 * N, oS = oX + 3 * N, os = oS + 4 * L, ow = os + nt, oV = ow + 3 * N, oth = oV + 3 * N, osd = oth + nr;
     ny = osd + nt;
+    if (ny != static_cast<size_t>(sv.size())) throw std::logic_error("native plant: state layout differs from StateVector");
     y.assign(ny, 0.0);
     cache_y.assign(ny, 0.0);
     pos_v = {std::vector<double>(pos.pattern().nnz()), std::vector<double>(pos.m(), 0.0), std::vector<double>(pos.m(), 1.0),
@@ -140,34 +145,8 @@ struct NativePlant::Impl final : OdeSystem {
 
   // ---- state <-> y
   void pack(const model::State& s) { pack_to(s, y); }
-  void pack_to(const model::State& s, std::span<double> y) const {
-    for (int b = 1; b <= m.num_bodies(); ++b) {
-      const size_t i = b - 1;
-      y[oR + 4 * i] = s.R[b].a;
-      for (int k = 0; k < 3; ++k) y[oR + 4 * i + 1 + k] = s.R[b].b[k], y[oX + 3 * i + k] = s.X[b][k];
-      for (int k = 0; k < 3; ++k) y[ow + 3 * i + k] = s.omega[b][k], y[oV + 3 * i + k] = s.Xdot[b][k];
-    }
-    for (size_t l = 0; l < s.link_spinor.size(); ++l) {
-      y[oS + 4 * l] = s.link_spinor[l].a;
-      for (int k = 0; k < 3; ++k) y[oS + 4 * l + 1 + k] = s.link_spinor[l].b[k];
-    }
-    std::copy(s.s.begin(), s.s.end(), y.begin() + os);
-    std::copy(s.theta.begin(), s.theta.end(), y.begin() + oth);
-    std::copy(s.sdot.begin(), s.sdot.end(), y.begin() + osd);
-  }
-  void unpack(std::span<const double> v, model::State& s) const {
-    for (int b = 1; b <= m.num_bodies(); ++b) {
-      const size_t i = b - 1;
-      s.R[b] = {v[oR + 4 * i], {v[oR + 4 * i + 1], v[oR + 4 * i + 2], v[oR + 4 * i + 3]}};
-      s.X[b] = {v[oX + 3 * i], v[oX + 3 * i + 1], v[oX + 3 * i + 2]};
-      s.omega[b] = {v[ow + 3 * i], v[ow + 3 * i + 1], v[ow + 3 * i + 2]};
-      s.Xdot[b] = {v[oV + 3 * i], v[oV + 3 * i + 1], v[oV + 3 * i + 2]};
-    }
-    for (size_t l = 0; l < s.link_spinor.size(); ++l) s.link_spinor[l] = {v[oS + 4 * l], {v[oS + 4 * l + 1], v[oS + 4 * l + 2], v[oS + 4 * l + 3]}};
-    std::copy(v.begin() + os, v.begin() + ow, s.s.begin());
-    std::copy(v.begin() + oth, v.begin() + osd, s.theta.begin());
-    std::copy(v.begin() + osd, v.begin() + ny, s.sdot.begin());
-  }
+  void pack_to(const model::State& s, std::span<double> y) const { sv.pack(s, y); }
+  void unpack(std::span<const double> v, model::State& s) const { sv.unpack(v, s); }
 
   // ---- OdeSystem
   size_t dimension() const override { return ny; }
@@ -269,20 +248,7 @@ struct NativePlant::Impl final : OdeSystem {
       for (size_t d = 0; d < m.dofs.size(); ++d)
         if (held[d]) pos_v.d0[L.col_dof(m, static_cast<int>(d))] = kHard;
       lsq::solve(pos_plan, pos_v.view(), pos_ws, z_pos);
-      for (int b = 1; b <= m.num_bodies(); ++b) {
-        Vec3 dt, dx;
-        for (int k = 0; k < L.nr; ++k) dt[L.rot_comp[k]] = z_pos[L.col_rot(b, k)];
-        for (int k = 0; k < L.nt; ++k) dx[L.trans_comp[k]] = z_pos[L.col_trans(b, k)];
-        s.R[b] = ga::update(s.R[b], dt), s.X[b] += dx;
-      }
-      for (const auto& h : m.hinges)
-        for (const auto& link : h.links) {
-          if (link.spinor < 0) continue;
-          Vec3 w;
-          for (int d : link.rotation_dofs) w += z_pos[L.col_dof(m, d)] * m.dofs[d].axis;
-          s.link_spinor[link.spinor] = ga::update(s.link_spinor[link.spinor], w);
-        }
-      for (int d = m.num_rotation_dofs; d < static_cast<int>(m.dofs.size()); ++d) s.s[m.dofs[d].index_in_kind] += z_pos[L.col_dof(m, d)];
+      mechanics::apply_position_increment(m, L, z_pos, s);
     }
     project_velocities(s);
   }
