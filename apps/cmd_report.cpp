@@ -70,8 +70,10 @@ std::vector<Case> cases() {
        "then, so the strict criterion fails"},
       {"case8", "case8", "Case 8: noise (6.17), p = 0.4", "hierarchical", "native", "B", "noise", {},
        "stabilised, closer to the noise-free case",
-       "with p = 0.4 our estimator does worse under this noise, not better as in the thesis; without noise p = 0.4 "
-       "swings up as p = 1 does (1.38 s), so the fusion itself is consistent — the cause is not found yet"},
+       "fusing the rates (p = 0.4 on theta', sdot') lets the pole fall again in some noise seeds (here seed 1; 1 of 4 "
+       "seeds in our runs), fusing only the positions keeps it up in all four (96-100 % in band, rms 3-5 deg, as p = 1): "
+       "our rate estimate extrapolated with the predicted accelerations is not the improvement the thesis found; without "
+       "noise p = 0.4 swings up as p = 1 does (1.38 s)"},
       {"case9", "case9", "Case 9: sampling 0.03 s", "hierarchical", "native", "B", "sampling", {}, "stabilised"},
       {"case10", "case10", "Case 10: sampling 0.06 s", "hierarchical", "native", "B", "sampling", {}, "stabilised (0.07 s fails)"},
   };
