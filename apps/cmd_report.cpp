@@ -96,12 +96,11 @@ struct Score {
   double in_band_last = 0.0, rms_deg_last = 0.0;  ///< over the last kHold seconds: fraction within the band, rms angle
 };
 
-Score score(const control::SwingUpRecorder& rec, const model::Model& m) {
+Score score(const control::SwingUpRecorder& rec) {
   Score s;
   s.m = rec.metrics();
   s.success = std::isfinite(s.m.time_to_upright) && s.m.time_to_upright + kHold <= s.m.t_end;
   const double band = 10.0 * std::numbers::pi / 180.0;
-  (void)m;
   // Tries: upward passes through the horizontal before the final entry into the band; falls:
   // exits from the band before it.
   bool in_band = false;
@@ -156,7 +155,7 @@ RunResult run_case(const sim::Scenario& sc, const std::string& plant_name, const
   }
   RunResult r;
   r.summary = sim::run(*plant, *controller, sensors, sim::initial_state(sc), sim::run_setup(sc), &both);
-  r.score = score(rec, sc.model);
+  r.score = score(rec);
   if (dir) {
     close_written(ts, *dir / "timeseries.csv"), close_written(ev, *dir / "events.csv");
     std::ofstream js = open_for_writing(*dir / "summary.json");
@@ -170,7 +169,12 @@ RunResult run_case(const sim::Scenario& sc, const std::string& plant_name, const
 // lighter cart and a heavier, longer pole: m1 (1 - e), m2 (1 + e), l (1 + e).
 model::Model with_error(const model::Model& m, double e) {
   model::Model c = m;
-  const int cart = 1, pole = 2;
+  const auto beta_of = [&](const char* dof) {
+    for (const auto& d : m.dofs)
+      if (d.name == dof) return m.hinges[d.hinge].beta;
+    throw std::invalid_argument(std::string("report: the cart-pole model has no dof '") + dof + "'");
+  };
+  const int cart = beta_of("x"), pole = beta_of("phi");
   c.bodies[cart].mass *= 1.0 - e;
   c.bodies[pole].mass *= 1.0 + e;
   for (auto& h : c.hinges)
