@@ -13,6 +13,10 @@ namespace {
 std::atomic<long> g_news{0};
 }
 
+// The replacements below allocate with malloc, so free is the matching release; GCC cannot see
+// that through the inlined operator new and warns.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 void* operator new(std::size_t n) {
   ++g_news;
   if (void* p = std::malloc(n ? n : 1)) return p;
