@@ -321,6 +321,29 @@ TEST(CartpoleController, SwingsUpOnTheMuJoCoPlant) {
   for (const char* f : {"nominal.yaml", "case4.yaml"}) EXPECT_LT(run_case(f, "mujoco").up, 2.5) << f;
 }
 
+// (6.10) as printed, (1 + p13 X22) Xddot_d21, against the text's p13 X22 Xddot_d21: released 0.2
+// rad from upright at rest, without force limit, the text's law balances the pole and the
+// printed one lets it fall (its linearisation has an eigenvalue in the right half-plane).
+TEST(CartpoleController, TheTextsReadingOf610BalancesAndThePrintedOneDoesNot) {
+  const model::Model m = cartpole();
+  for (const bool printed : {false, true}) {
+    sim::Scenario sc = control::load_scenario_file(kExamples + "/cartpole/cases/case4.yaml");
+    sc.initial_q[dof(m, "phi")] = kPi / 2 + 0.2;
+    sc.u_lower.assign(1, -model::kInf), sc.u_upper.assign(1, model::kInf);
+    auto& o = std::any_cast<control::CartpoleControllerOptions&>(sc.controller.external);
+    o.laws.coupling_as_printed = printed;
+    auto p = sim::make_plant("native", sc);
+    auto c = control::make_controller(sc);
+    sim::Sensors sensors(sc.model, sc.measurement);
+    control::SwingUpRecorder rec(sc.model);
+    sim::run(*p, *c, sensors, sim::initial_state(sc), sim::run_setup(sc), &rec);
+    double worst = 0.0;
+    for (double phi : rec.phi) worst = std::max(worst, std::abs(control::angle_from_upright(phi)));
+    if (printed) EXPECT_GT(worst, kPi / 2) << "the printed (6.10) kept the pole up";
+    else EXPECT_LT(worst, 0.35) << "the text's (6.10) let the pole fall";
+  }
+}
+
 TEST(CartpoleController, ShowsItsGraphWithTaskSizes) {
   const sim::Scenario sc = control::load_scenario_file(kExamples + "/cartpole/cases/nominal.yaml");
   const auto g = control::make_graph(sc);

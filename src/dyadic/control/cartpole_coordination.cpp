@@ -72,7 +72,8 @@ void CartpoleCoordination::evaluate(Signals& sig) {
   const double psi = 2.0 * std::atan2(rel.a >= 0 ? rel.b[2] : -rel.b[2], std::abs(rel.a));  // (6.11): 2 atan(b_23 / a_2)
   const double h = X2[1] - X1[1];
   const double tip_x = p_.p31 * (p_.x_target - X2[0]) + p_.p32 * (0.0 - V2[0]);            // (6.12)
-  const double cart = p_.p11 * (X2[0] - X1[0]) + p_.p12 * (V2[0] - V1[0]) + p_.p13 * h * tip_x;  // (6.10), read as the text (header)
+  const double coupling = p_.coupling_as_printed ? 1.0 + p_.p13 * h : p_.p13 * h;  // (6.10), read as the text (header)
+  const double cart = p_.p11 * (X2[0] - X1[0]) + p_.p12 * (V2[0] - V1[0]) + coupling * tip_x;
   const double rot = p_.p21 * (0.0 - psi) + p_.p22 * (0.0 - s_.omega[pole_][2]);           // (6.11)
   const double tip_y = p_.p41 * (l_ - h) + p_.p42 * (0.0 - V2[1]);                          // (6.13)
   const double x = h / l_;

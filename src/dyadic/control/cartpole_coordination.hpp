@@ -35,6 +35,9 @@ struct CartpoleLaws {
   double p31 = 10, p32 = 10 * 3.1622776601683795;
   double p41 = 20, p42 = 2 * 4.47213595499958;
   double x_target = 0.0;  ///< [m] where the tip should come to rest (the track's origin)
+  /// (6.10) with the printed factor (1 + p13 X22) instead of the text's p13 X22 — only to show
+  /// that the printed law does not balance (tests/control).
+  bool coupling_as_printed = false;
   /// Weights: scale and interp points over h / l in [-1, 1] (-1 hanging, 0 horizontal, 1 upright).
   struct Weight {
     double scale = 1.0;
