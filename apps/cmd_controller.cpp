@@ -1,6 +1,7 @@
 // dyadic controller show: the controller graph a scenario file builds (levels, nodes, their input
 // and output signals, feedback, and every implicit node's task size and flop count), as text or
 // Graphviz dot.
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <stdexcept>
@@ -27,6 +28,9 @@ int run_controller_show(const ControllerShowOptions& o) {
                                             "cartpole_hierarchical", o.file, sim::to_string(sc.controller.type)));
   fmt::print("controller of {} ({}): {}\n{}", sc.name, o.file, sc.controller.external_type, g->describe());
   if (!o.dot.empty()) {
+    const std::filesystem::path parent = std::filesystem::path(o.dot).parent_path();
+    std::error_code ec;
+    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
     std::ofstream out(o.dot);
     out << g->dot(sc.name);
     out.close();

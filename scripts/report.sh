@@ -7,6 +7,7 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j "$(nproc)" --target dyadic
+mkdir -p out
 ./build/apps/dyadic controller show examples/cartpole/cases/nominal.yaml --dot out/cartpole_controller.dot
 command -v dot >/dev/null && dot -Tpng out/cartpole_controller.dot -o out/cartpole_controller.png
 ./build/apps/dyadic report cartpole --out out/cartpole

@@ -13,12 +13,12 @@ const std::string kExamples = DYADIC_EXAMPLES_DIR;
 class ControlCli : public dyadic::testing::DyadicProcessTest {};
 
 TEST_F(ControlCli, ControllerShowPrintsTheLevelsAndWritesDot) {
-  const auto r = run("controller show '" + kExamples + "/cartpole/cases/nominal.yaml' --dot g.dot");
+  const auto r = run("controller show '" + kExamples + "/cartpole/cases/nominal.yaml' --dot sub/g.dot");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* s : {"level 1: information processing", "level 2: coordination", "level 3: execution",
-                        "dynamical constraints  (implicit: n = 15, m = 14", "flops per cycle in implicit nodes: ", "wrote g.dot"})
+                        "dynamical constraints  (implicit: n = 15, m = 14", "flops per cycle in implicit nodes: ", "wrote sub/g.dot"})
     EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
-  const std::string dot = read_text(dir_ / "g.dot");
+  const std::string dot = read_text(dir_ / "sub" / "g.dot");  // the directory is made
   EXPECT_EQ(dot.rfind("digraph", 0), 0u);
   EXPECT_NE(dot.find("\"boundary test\" -> \"dynamical constraints\" [label=\"boundary weight\", style=dashed"), std::string::npos) << dot;
 }
