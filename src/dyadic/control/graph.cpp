@@ -133,10 +133,24 @@ std::string Graph::dot(const std::string& title) const {
     }
     o << "  }\n";
   }
+  // One edge per producer, consumer and kind (feedback or not), labelled with all its signals.
+  struct Edge {
+    std::string from, to, label;
+    bool feedback;
+  };
+  std::vector<Edge> edges;
   for (const Node* n : order_)
-    for (const Port& p : n->inputs())
-      o << "  " << id(producer(p.name)) << " -> " << id(n->name()) << " [label=" << id(p.name)
-        << (is_feedback(*n, p.name) ? ", style=dashed, constraint=false" : "") << "];\n";
+    for (const Port& p : n->inputs()) {
+      const std::string& from = producer(p.name);
+      const bool fb = is_feedback(*n, p.name);
+      auto it = std::find_if(edges.begin(), edges.end(),
+                             [&](const Edge& e) { return e.from == from && e.to == n->name() && e.feedback == fb; });
+      if (it == edges.end()) edges.push_back({from, n->name(), p.name, fb});
+      else it->label += "\\n" + p.name;
+    }
+  for (const Edge& e : edges)
+    o << "  " << id(e.from) << " -> " << id(e.to) << " [label=" << id(e.label)
+      << (e.feedback ? ", style=dashed, constraint=false" : "") << "];\n";
   o << "}\n";
   return o.str();
 }
