@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "dyadic/control/model_signals.hpp"
+#include "dyadic/mechanics/bounds.hpp"
 
 namespace dyadic::control {
 
@@ -15,9 +16,9 @@ BoundaryTest::BoundaryTest(const model::Model& model, BoundaryTestOptions o, std
     if (!std::isfinite(dof.lower) && !std::isfinite(dof.upper))
       throw std::invalid_argument(this->name() + ": dof '" + dof.name + "' has no finite bound");
   }
-  spinor_of_ = pin_spinors(model);
+  const std::vector<int> pin = pin_spinors(model);
   for (int d : o_.dofs)
-    if (model.dofs[d].kind == model::DofKind::rotation && spinor_of_[d] < 0)
+    if (model.dofs[d].kind == model::DofKind::rotation && pin[d] < 0)
       throw std::invalid_argument(this->name() + ": dof '" + model.dofs[d].name + "' is part of a ball joint");
   const int nb = static_cast<int>(o_.dofs.size());
   side_.assign(nb, 0);
@@ -42,15 +43,8 @@ void BoundaryTest::evaluate(Signals& sig) {
   for (size_t i = 0; i < o_.dofs.size(); ++i) {
     const int d = o_.dofs[i];
     const model::Dof& dof = m_.dofs[d];
-    double q;
-    if (dof.kind == model::DofKind::translation) {
-      q = s_.s[dof.index_in_kind];
-    } else {
-      const ga::Spinor& S = s_.link_spinor[spinor_of_[d]];
-      const double b = ga::dot(S.b, dof.axis);
-      q = S.a >= 0 ? b : -b;
-    }
-    const double demand = -o_.k * dof_rate(m_, s_, d);  // (6.16)
+    const double q = mechanics::bound_coordinate(m_, s_, d);
+    const double demand = -o_.k * mechanics::dof_rate(m_, s_, d);  // (6.16)
     const double d_min = dof.lower - q, d_max = dof.upper - q, d_acc = demand - acc[6 * N + d];
     const double f = cf[d];
     int& side = side_[i];

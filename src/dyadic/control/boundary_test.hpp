@@ -46,7 +46,6 @@ class BoundaryTest final : public Node {
   mechanics::StateVector sv_;
   model::State s_;
   std::vector<int> side_;  ///< per bounded dof: 0 free, -1 held at the lower, +1 at the upper bound
-  std::vector<int> spinor_of_;
   SignalId state_, acc_, cf_, w_, dem_;
 };
 

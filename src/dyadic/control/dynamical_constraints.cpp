@@ -18,7 +18,6 @@ DynamicalConstraints::DynamicalConstraints(const model::Model& model, DynamicalC
       s_(model),
       z_fwd_(task_.n()) {
   const int n = task_.n(), nd = static_cast<int>(model.dofs.size());
-  first_joint_row_ = task_.m() - nd;  // (3.73)/(3.74) come last (task.hpp)
   d0_const_.assign(n, 0.0);
   std::vector<char> used(n, 0);
   auto claim = [&](int c, const std::string& what) {
@@ -54,7 +53,7 @@ DynamicalConstraints::DynamicalConstraints(const model::Model& model, DynamicalC
               {o_.accelerations, accelerations_width(model), "predicted accelerations"},
               {o_.hinge_forces, model.num_hinges() * (task_.layout().nr + task_.layout().nt), "tau_a, f_a per hinge (world)"},
               {o_.constraint_forces, nd, "per dof: force of its joint row left unexplained (bounds)"}};
-  fwd_ = lsq_.values();
+  fwd_d0_.assign(n, 0.0), fwd_zd_.assign(n, 0.0);
 }
 
 void DynamicalConstraints::bind(const Signals& s) {
@@ -99,7 +98,7 @@ void DynamicalConstraints::evaluate(Signals& sig) {
     for (size_t i = 0; i < bound_col_.size(); ++i) {
       const double wi = std::clamp(w[i], 0.0, 1.0);
       v.d0[bound_col_[i]] = wi * o_.bound_d0, v.zd[bound_col_[i]] = dem[i];
-      v.d1[first_joint_row_ + o_.bounded[i]] = (1.0 - wi) * o_.d1;
+      v.d1[task_.joint_row(o_.bounded[i])] = (1.0 - wi) * o_.d1;
     }
   }
   lsq_.solve();
@@ -111,32 +110,23 @@ void DynamicalConstraints::evaluate(Signals& sig) {
     u[p] = z[L.col_u(static_cast<int>(p))];
     clipped = clipped || u[p] < m_.actuators[p].lower || u[p] > m_.actuators[p].upper;
   }
-  // Constraint forces: residuals of the joint rows (Dynamics::constraint_force).
-  const lsq::Pattern& P = task_.pattern();
+  // Constraint forces: residuals of the joint rows (as Dynamics::constraint_force).
   auto cf = sig[cf_];
-  for (size_t d = 0; d < m_.dofs.size(); ++d) {
-    const int row = first_joint_row_ + static_cast<int>(d);
-    double r = P.b_nonzero()[row] ? v.b[row] : 0.0;
-    for (int e = P.row_start()[row]; e < P.row_start()[row + 1]; ++e) r += v.a[e] * z[P.col_index()[e]];
-    cf[d] = r;
-  }
+  for (int d = 0; d < static_cast<int>(m_.dofs.size()); ++d) cf[d] = lsq::row_residual(task_.pattern(), v.a, v.b, z, task_.joint_row(d));
   if (!(clipped && o_.predict_with_limits)) {
     outputs_from(z, sig);
     return;
   }
-  // The plant gets the clipped u: predict with that (forward dynamics, Remark 5.4), the bounds as
-  // weighted above.
-  std::copy(v.a.begin(), v.a.end(), fwd_.a.begin());
-  std::copy(v.b.begin(), v.b.end(), fwd_.b.begin());
-  std::copy(v.d1.begin(), v.d1.end(), fwd_.d1.begin());
-  std::fill(fwd_.d0.begin(), fwd_.d0.end(), 0.0);
-  std::fill(fwd_.zd.begin(), fwd_.zd.end(), 0.0);
+  // The plant gets the clipped u: predict with that (forward dynamics, Remark 5.4) — the same rows
+  // (A, b, D1 with the bounds as weighted above), explicit rows only on u and the bounded dofs.
+  std::fill(fwd_d0_.begin(), fwd_d0_.end(), 0.0);
+  std::fill(fwd_zd_.begin(), fwd_zd_.end(), 0.0);
   for (size_t p = 0; p < m_.actuators.size(); ++p) {
     const int c = L.col_u(static_cast<int>(p));
-    fwd_.d0[c] = 1.0, fwd_.zd[c] = std::clamp(u[p], m_.actuators[p].lower, m_.actuators[p].upper);
+    fwd_d0_[c] = 1.0, fwd_zd_[c] = std::clamp(u[p], m_.actuators[p].lower, m_.actuators[p].upper);
   }
-  for (size_t i = 0; i < bound_col_.size(); ++i) fwd_.d0[bound_col_[i]] = v.d0[bound_col_[i]], fwd_.zd[bound_col_[i]] = v.zd[bound_col_[i]];
-  lsq_.solve(fwd_.view(), z_fwd_);
+  for (int c : bound_col_) fwd_d0_[c] = v.d0[c], fwd_zd_[c] = v.zd[c];
+  lsq_.solve({v.a, v.b, v.d1, fwd_zd_, fwd_d0_}, z_fwd_);
   outputs_from(z_fwd_, sig);
 }
 

@@ -68,9 +68,8 @@ class DynamicalConstraints final : public Node {
   model::State s_;
   std::vector<double> d0_const_;   ///< D0 of the constant rows
   std::vector<int> demand_col_, bound_col_;
-  lsq::ProblemData fwd_;           ///< the forward solve with clipped u (same a, b)
+  std::vector<double> fwd_d0_, fwd_zd_;  ///< explicit rows of the forward solve with clipped u (same A, b, D1)
   std::vector<double> z_fwd_;
-  int first_joint_row_ = 0;
   SignalId state_, u_, acc_, cf_, hf_, bw_, bd_;
   std::vector<SignalId> demand_value_, demand_weight_;
 };

@@ -3,23 +3,15 @@
 //   accelerations [omegadot_alpha (3) x N][Xddot_alpha (3) x N][qddot per dof (Model::dofs)]
 #pragma once
 
-#include <span>
 #include <string>
 #include <vector>
 
-#include "dyadic/mechanics/dynamics.hpp"
 #include "dyadic/mechanics/task.hpp"
 #include "dyadic/model/model.hpp"
 
 namespace dyadic::control {
 
 inline int accelerations_width(const model::Model& m) { return 6 * m.num_bodies() + static_cast<int>(m.dofs.size()); }
-
-/// Accelerations -> signal (accelerations_width). No allocation.
-void pack_accelerations(const model::Model& m, const mechanics::Accelerations& acc, std::span<double> v);
-
-/// Rate of dof d in a state: theta' (rotation) or sdot' (translation).
-double dof_rate(const model::Model& m, const model::State& s, int d);
 
 /// Per dof: the State::link_spinor index of its link if it is a pin's, else -1.
 std::vector<int> pin_spinors(const model::Model& m);

@@ -5,14 +5,9 @@
 #include <stdexcept>
 
 #include "dyadic/control/model_signals.hpp"
+#include "dyadic/sim/sensors.hpp"
 
 namespace dyadic::control {
-
-namespace {
-// Angle of a pin's link spinor about its unit axis: S' = cos(phi/2) + i sin(phi/2) axis.
-double pin_angle(const ga::Spinor& S, const ga::Vec3& axis) { return 2.0 * std::atan2(ga::dot(S.b, axis), S.a); }
-ga::Spinor pin_spinor(double phi, const ga::Vec3& axis) { return ga::from_axis_angle(axis, phi); }
-}  // namespace
 
 UpdateExtrapolation::UpdateExtrapolation(const model::Model& model, UpdateExtrapolationOptions o, std::string name)
     : Node(std::move(name), Level::information),
@@ -58,7 +53,7 @@ void UpdateExtrapolation::initialize(std::span<const double> q, std::span<const 
     const int d = o_.measured[i];
     const model::Dof& dof = m_.dofs[d];
     if (dof.kind == model::DofKind::rotation) {
-      s_.link_spinor[link_of_dof_[d]] = pin_spinor(q[i], dof.axis);
+      s_.link_spinor[link_of_dof_[d]] = ga::from_axis_angle(dof.axis, q[i]);
       s_.theta[dof.index_in_kind] = qdot[i];
     } else {
       s_.s[dof.index_in_kind] = q[i], s_.sdot[dof.index_in_kind] = qdot[i];
@@ -79,9 +74,8 @@ void UpdateExtrapolation::evaluate(Signals& sig) {
       const int d = o_.measured[i];
       const model::Dof& dof = m_.dofs[d];
       if (dof.kind == model::DofKind::rotation) {
-        ga::Spinor& S = s_.link_spinor[link_of_dof_[d]];
-        const double phi = pin_angle(S, dof.axis);
-        S = pin_spinor(phi + o_.p_q[i] * std::remainder(q[i] - phi, 2.0 * M_PI), dof.axis);
+        const double phi = sim::dof_coordinate(m_, s_, d);  // the sensors' angle of the pin
+        s_.link_spinor[link_of_dof_[d]] = ga::from_axis_angle(dof.axis, phi + o_.p_q[i] * std::remainder(q[i] - phi, 2.0 * M_PI));
         s_.theta[dof.index_in_kind] += o_.p_qdot[i] * (qdot[i] - s_.theta[dof.index_in_kind]);
       } else {
         s_.s[dof.index_in_kind] += o_.p_q[i] * (q[i] - s_.s[dof.index_in_kind]);

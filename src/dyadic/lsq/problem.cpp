@@ -47,6 +47,13 @@ int Pattern::find(int i, int j) const {
   return (it != last && *it == j) ? static_cast<int>(it - col_.begin()) : -1;
 }
 
+double row_residual(const Pattern& pattern, std::span<const double> a, std::span<const double> b,
+                    std::span<const double> z, int i) {
+  double r = pattern.b_nonzero()[i] ? b[i] : 0.0;
+  for (int e = pattern.row_start()[i]; e < pattern.row_start()[i + 1]; ++e) r += a[e] * z[pattern.col_index()[e]];
+  return r;
+}
+
 double objective(const Pattern& pattern, const ProblemValues& v, std::span<const double> z) {
   double j0 = 0.0, j1 = 0.0;
   for (int k = 0; k < pattern.cols(); ++k) {
@@ -54,8 +61,7 @@ double objective(const Pattern& pattern, const ProblemValues& v, std::span<const
     j0 += v.d0[k] * (z[k] - zd) * (z[k] - zd);
   }
   for (int i = 0; i < pattern.rows(); ++i) {
-    double r = pattern.b_nonzero()[i] ? v.b[i] : 0.0;
-    for (int e = pattern.row_start()[i]; e < pattern.row_start()[i + 1]; ++e) r += v.a[e] * z[pattern.col_index()[e]];
+    const double r = row_residual(pattern, v.a, v.b, z, i);
     j1 += v.d1[i] * r * r;
   }
   return 0.5 * (j0 + j1);

@@ -58,6 +58,10 @@ struct ProblemData {
   ProblemValues view() const { return {a, b, d1, zd, d0}; }
 };
 
+/// Row i of A z + b at z (b_i taken only where the pattern has it). a: nnz values, b: m.
+double row_residual(const Pattern& pattern, std::span<const double> a, std::span<const double> b,
+                    std::span<const double> z, int i);
+
 /// Objective J(z) of (4.18) evaluated directly at z (1/2 factors included).
 double objective(const Pattern& pattern, const ProblemValues& v, std::span<const double> z);
 

@@ -2,17 +2,23 @@
 
 namespace dyadic::mechanics {
 
+double bound_coordinate(const model::Model& m, const model::State& st, int d) {
+  const model::Dof& dof = m.dofs[d];
+  if (dof.kind == model::DofKind::translation) return st.s[dof.index_in_kind];
+  const ga::Spinor& S = st.link_spinor[m.hinges[dof.hinge].links[dof.link].spinor];
+  return (S.a >= 0 ? 1.0 : -1.0) * ga::dot(S.b, dof.axis);  // sin(phi/2) with a' >= 0
+}
+
+double dof_rate(const model::Model& m, const model::State& st, int d) {
+  const model::Dof& dof = m.dofs[d];
+  return dof.kind == model::DofKind::rotation ? st.theta[dof.index_in_kind] : st.sdot[dof.index_in_kind];
+}
+
 BoundState bound_state(const model::Model& m, const model::State& st, int d) {
   const model::Dof& dof = m.dofs[d];
-  double q;
-  if (dof.kind == model::DofKind::rotation) {
-    const model::Link& link = m.hinges[dof.hinge].links[dof.link];
-    if (link.rotation != model::RotationKind::pin) return BoundState::free;
-    const ga::Spinor& S = st.link_spinor[link.spinor];
-    q = (S.a >= 0 ? 1.0 : -1.0) * ga::dot(S.b, dof.axis);  // sin(phi/2) with a' >= 0
-  } else {
-    q = st.s[dof.index_in_kind];
-  }
+  if (dof.kind == model::DofKind::rotation && m.hinges[dof.hinge].links[dof.link].rotation != model::RotationKind::pin)
+    return BoundState::free;
+  const double q = bound_coordinate(m, st, d);
   if (q <= dof.lower) return BoundState::lower;
   if (q >= dof.upper) return BoundState::upper;
   return BoundState::free;

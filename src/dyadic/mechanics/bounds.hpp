@@ -13,6 +13,13 @@ namespace dyadic::mechanics {
 
 enum class BoundState { free, lower, upper };
 
+/// The coordinate a dof's bounds refer to: b'_ajk = sin(phi/2) of its link spinor taken with
+/// a' >= 0 (rotations, Table 6.6), or s'_ajk (translations).
+double bound_coordinate(const model::Model& model, const model::State& state, int dof);
+
+/// The rate of a dof: theta'_ajk (rotations) or sdot'_ajk (translations).
+double dof_rate(const model::Model& model, const model::State& state, int dof);
+
 /// Where a dof is relative to its bounds. Rotations (pins): the bound is on b'_ajk = sin(phi/2) of
 /// the link spinor taken with a' >= 0 (Table 6.6); ball dofs have no bounds. Translations: s'_ajk.
 BoundState bound_state(const model::Model& model, const model::State& state, int dof);

@@ -50,14 +50,13 @@ void Dynamics::reset_weights() {
 // Held dofs: explicit row "acceleration (or jump) = target" and the joint-force row released.
 void Dynamics::hold(std::span<const char> held, const model::State& state, bool jump) {
   const model::Model& m = *model_;
-  const int first_joint_row = task_.m() - static_cast<int>(m.dofs.size());  // (3.73)/(3.74) come last
   for (size_t d = 0; d < held.size(); ++d) {
     if (!held[d]) continue;
     const int col = task_.layout().col_dof(m, static_cast<int>(d));
     const model::Dof& dof = m.dofs[d];
     const double rate = dof.kind == model::DofKind::rotation ? state.theta[dof.index_in_kind] : state.sdot[dof.index_in_kind];
     values_.d0[col] = 1.0, values_.zd[col] = jump ? -rate : 0.0;
-    values_.d1[first_joint_row + d] = 0.0;
+    values_.d1[task_.joint_row(static_cast<int>(d))] = 0.0;
   }
 }
 
@@ -84,11 +83,7 @@ const DynamicsResult& Dynamics::impulse(const model::State& state, std::span<con
 }
 
 double Dynamics::constraint_force(int d) const {
-  const lsq::Pattern& p = task_.pattern();
-  const int row = task_.m() - static_cast<int>(model_->dofs.size()) + d;
-  double r = p.b_nonzero()[row] ? values_.b[row] : 0.0;
-  for (int e = p.row_start()[row]; e < p.row_start()[row + 1]; ++e) r += values_.a[e] * z_[p.col_index()[e]];
-  return r;
+  return lsq::row_residual(task_.pattern(), values_.a, values_.b, z_, task_.joint_row(d));
 }
 
 double Dynamics::dof_force(int d) const {

@@ -73,6 +73,8 @@ class Task {
   const Layout& layout() const { return layout_; }
   int n() const { return pattern_.cols(); }
   int m() const { return pattern_.rows(); }
+  /// Dynamics: the joint-force row (3.73)/(3.74) of dof d (Model::dofs); these rows come last.
+  int joint_row(int dof) const { return m() - static_cast<int>(model_->dofs.size()) + dof; }
 
   /// Values of A (pattern order, nnz) and b (m) for a state whose kinematics `kin` has been
   /// updated. b entries outside the pattern are left untouched. Allocates nothing.

@@ -6,6 +6,7 @@
 
 #include "dyadic/lsq/plan.hpp"
 #include "dyadic/lsq/sparse_solve.hpp"
+#include "dyadic/mechanics/bounds.hpp"
 #include "dyadic/mechanics/dynamics.hpp"
 #include "dyadic/mechanics/energy.hpp"
 #include "dyadic/mechanics/forward_kinematics.hpp"
@@ -27,14 +28,6 @@ namespace {
 constexpr double kFree = 1e-8, kHard = 1e12;
 constexpr double kArm = 1e-11;  // [m or sin(phi/2)] how far beyond a bound its event fires
 constexpr double kReleaseForce = 1e-9;  // [N or N m] a held dof is released below minus this
-
-// The coordinate of a dof that its bounds refer to: b' = sin(phi/2) of a pin with a' >= 0, or s'.
-double bound_coordinate(const model::Model& m, const model::State& s, int d) {
-  const model::Dof& dof = m.dofs[d];
-  if (dof.kind == DofKind::translation) return s.s[dof.index_in_kind];
-  const ga::Spinor& S = s.link_spinor[m.hinges[dof.hinge].links[dof.link].spinor];
-  return (S.a >= 0 ? 1.0 : -1.0) * ga::dot(S.b, dof.axis);
-}
 
 // Puts a dof exactly on a bound value (pins: b' = value, a' = sqrt(1 - b'^2) >= 0; no trigonometry).
 void snap(const model::Model& m, model::State& s, int d, double value) {
@@ -202,7 +195,7 @@ struct NativePlant::Impl final : OdeSystem {
     for (size_t k = 0; k < unilateral.size(); ++k) {
       const int d = unilateral[k];
       const model::Dof& dof = m.dofs[d];
-      const double q = bound_coordinate(m, scratch, d);
+      const double q = mechanics::bound_coordinate(m, scratch, d);
       const double lower = dof.contact_normal && !std::isfinite(dof.lower) ? 0.0 : dof.lower;
       if (held[d]) {
         const double f = dyn.constraint_force(d);
@@ -271,10 +264,7 @@ struct NativePlant::Impl final : OdeSystem {
   }
 
   // ---- unilateral logic
-  double dof_rate(const model::State& s, int d) const {
-    const model::Dof& dof = m.dofs[d];
-    return dof.kind == DofKind::rotation ? s.theta[dof.index_in_kind] : s.sdot[dof.index_in_kind];
-  }
+  double dof_rate(const model::State& s, int d) const { return mechanics::dof_rate(m, s, d); }
 
   void free_tangentials_of(int normal) {
     for (int t : tangential)
@@ -379,7 +369,7 @@ void NativePlant::reset(const model::State& state, double t) {
   std::fill(p.sliding.begin(), p.sliding.end(), 0.0);
   for (int d : p.unilateral) {  // dofs starting on (or beyond) a bound are held there
     const model::Dof& dof = p.m.dofs[d];
-    const double q = bound_coordinate(p.m, p.st, d), lower = dof.contact_normal && !std::isfinite(dof.lower) ? 0.0 : dof.lower;
+    const double q = mechanics::bound_coordinate(p.m, p.st, d), lower = dof.contact_normal && !std::isfinite(dof.lower) ? 0.0 : dof.lower;
     if (q <= lower + 1e-12) p.held[d] = 1, p.side[d] = -1;
     else if (q >= dof.upper - 1e-12) p.held[d] = 1, p.side[d] = 1;
   }

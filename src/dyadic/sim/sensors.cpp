@@ -35,11 +35,6 @@ double dof_coordinate(const model::Model& m, const model::State& s, int d) {
   return 2.0 * std::atan2(nb, sign * S.a) * sign * ga::dot(S.b, dof.axis) / nb;
 }
 
-double dof_rate(const model::Model& m, const model::State& s, int d) {
-  const model::Dof& dof = m.dofs[d];
-  return dof.kind == model::DofKind::translation ? s.sdot[dof.index_in_kind] : s.theta[dof.index_in_kind];
-}
-
 // ---------------------------------------------------------------------------------------------
 
 DofTracker::DofTracker(const model::Model& model)

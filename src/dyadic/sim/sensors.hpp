@@ -21,6 +21,7 @@
 #include <span>
 #include <vector>
 
+#include "dyadic/mechanics/bounds.hpp"
 #include "dyadic/model/model.hpp"
 #include "dyadic/sim/controller.hpp"
 
@@ -29,8 +30,8 @@ namespace dyadic::sim {
 /// The coordinate of dof `d` in `state` as defined above, without unwrapping: a pin's angle in
 /// (-2 pi, 2 pi] (both signs of the spinor give angles 2 pi apart).
 double dof_coordinate(const model::Model& model, const model::State& state, int d);
-/// theta' or sdot' of dof `d`.
-double dof_rate(const model::Model& model, const model::State& state, int d);
+/// theta' or sdot' of dof `d` (mechanics/bounds.hpp).
+using mechanics::dof_rate;
 
 /// The coordinates and rates of every dof (Model::dofs order), pins unwrapped over the updates.
 class DofTracker {
