@@ -185,9 +185,7 @@ model::Model with_error(const model::Model& m, double e) {
 
 void set_period(sim::Scenario& sc, double T) {
   sc.sampling_period = T;
-  sc.periods = std::llround(sc.duration / T);
-  if (sc.controller.external_type == "cartpole_hierarchical")
-    std::any_cast<control::CartpoleControllerOptions&>(sc.controller.external).period = T;
+  sc.periods = sim::sampling_periods(sc.duration, T);
 }
 
 std::string statement(const Score& s, const sim::RunSummary& r) {

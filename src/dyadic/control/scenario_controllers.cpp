@@ -98,24 +98,20 @@ std::any read_cartpole(const Reader& r, const Field& f, const sim::Scenario& sc)
 }
 
 // The baseline (docs/baseline.md): `tuning: fragile | robust`.
-struct AstromFurutaSpec {
-  AstromFurutaParams params;
-};
-
 std::any read_astrom_furuta(const Reader& r, const Field& f, const sim::Scenario& sc) {
   const Map m(r, f, "an astrom_furuta controller", {"type", "delay", "tuning"});
-  AstromFurutaSpec spec{AstromFurutaParams::robust()};
+  AstromFurutaParams params = AstromFurutaParams::robust();
   if (auto v = m.optional("tuning")) {
     const std::string t = r.text(*v);
-    if (t == "fragile") spec.params = AstromFurutaParams::fragile();
+    if (t == "fragile") params = AstromFurutaParams::fragile();
     else if (t != "robust") r.fail(*v, fmt::format("unknown tuning '{}' (fragile or robust)", t));
   }
   try {
-    AstromFurutaController check(sc.controller_model(), sc.measurement.dofs, sc.sampling_period, spec.params);
+    AstromFurutaController check(sc.controller_model(), sc.measurement.dofs, sc.sampling_period, params);
   } catch (const std::invalid_argument& e) {
     r.fail(f, e.what());
   }
-  return spec;
+  return params;
 }
 
 const std::vector<sim::ExternalControllerType>& types() {
@@ -136,9 +132,12 @@ sim::Scenario load_scenario_string(const std::string& yaml, const std::string& f
 
 std::unique_ptr<Graph> make_graph(const sim::Scenario& sc) {
   if (sc.controller.type != sim::ControllerSpec::Type::external) return nullptr;
-  if (sc.controller.external_type == "cartpole_hierarchical")
-    return build_cartpole_controller(sc.controller_model(), sc.measurement.dofs,
-                                     std::any_cast<const CartpoleControllerOptions&>(sc.controller.external));
+  if (sc.controller.external_type == "cartpole_hierarchical") {
+    // The extrapolation horizon of (6.6) is the scenario's sampling period, whatever it is now.
+    CartpoleControllerOptions o = std::any_cast<const CartpoleControllerOptions&>(sc.controller.external);
+    o.period = sc.sampling_period;
+    return build_cartpole_controller(sc.controller_model(), sc.measurement.dofs, o);
+  }
   return nullptr;
 }
 
@@ -147,7 +146,7 @@ std::unique_ptr<sim::Controller> make_controller(const sim::Scenario& sc) {
   if (auto g = make_graph(sc)) return std::make_unique<GraphController>(std::move(g));
   if (sc.controller.external_type == "astrom_furuta")
     return std::make_unique<AstromFurutaController>(sc.controller_model(), sc.measurement.dofs, sc.sampling_period,
-                                                    std::any_cast<const AstromFurutaSpec&>(sc.controller.external).params);
+                                                    std::any_cast<const AstromFurutaParams&>(sc.controller.external));
   throw std::invalid_argument("make_controller: unknown controller type '" + sc.controller.external_type + "'");
 }
 

@@ -223,8 +223,7 @@ void ScenarioLoader::read_timing(const Map& top) {
   const double r = sc_.duration / sc_.sampling_period;
   if (!(r <= static_cast<double>(kMaxPeriods)))
     fail(tf, fmt::format("duration / sampling_period = {:.4g} sampling periods; at most {} are allowed", r, kMaxPeriods));
-  const double nearest = std::round(r);
-  sc_.periods = static_cast<long long>(std::abs(r - nearest) <= 1e-9 * nearest ? nearest : std::ceil(r));
+  sc_.periods = sampling_periods(sc_.duration, sc_.sampling_period);
 }
 
 void ScenarioLoader::read_initial(const Field& f) {
@@ -422,6 +421,12 @@ void ScenarioLoader::read_output(const Field& f) {
 }
 
 }  // namespace
+
+long long sampling_periods(double duration, double period) {
+  const double r = duration / period;
+  const double nearest = std::round(r);
+  return static_cast<long long>(std::abs(r - nearest) <= 1e-9 * nearest ? nearest : std::ceil(r));
+}
 
 Scenario load_scenario_string(const std::string& text, const std::string& filename, const std::string& base_dir,
                               std::span<const ExternalControllerType> extra) {

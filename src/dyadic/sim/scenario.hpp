@@ -89,6 +89,10 @@ struct Scenario {
   int csv_every = 1;                      ///< `output.csv_every`: a time-series row every N samples
 };
 
+/// K of Scenario::periods: the first whole number of periods whose end is >= duration (r = duration
+/// / period rounded to the nearest whole number when within 1e-9 of it).
+long long sampling_periods(double duration, double period);
+
 /// Reads the scenario file at `path` and the model file(s) it names (relative to its directory).
 Scenario load_scenario_file(const std::string& path, std::span<const ExternalControllerType> extra = {});
 
