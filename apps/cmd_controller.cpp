@@ -25,7 +25,7 @@ int run_controller_show(const ControllerShowOptions& o) {
   const std::unique_ptr<control::Graph> g = control::make_graph(sc);
   if (!g)
     throw std::invalid_argument(fmt::format("{}: the scenario's controller ({}) is not a controller graph; graphs: "
-                                            "cartpole_hierarchical", o.file, sim::to_string(sc.controller.type)));
+                                            "cartpole_hierarchical", o.file, sim::controller_name(sc.controller)));
   fmt::print("controller of {} ({}): {}\n{}", sc.name, o.file, sc.controller.external_type, g->describe());
   if (!o.dot.empty()) {
     const std::filesystem::path parent = std::filesystem::path(o.dot).parent_path();

@@ -131,37 +131,10 @@ struct RunResult {
 };
 
 RunResult run_case(const sim::Scenario& sc, const std::string& plant_name, const fs::path* dir) {
-  const std::unique_ptr<sim::Plant> plant = sim::make_plant(plant_name, sc);
-  const std::unique_ptr<sim::Controller> controller = control::make_controller(sc);
-  sim::Sensors sensors(sc.model, sc.measurement);
   control::SwingUpRecorder rec(sc.model);
-  struct Both final : sim::RunObserver {
-    std::vector<sim::RunObserver*> to;
-    void on_sample(const sim::Sample& s) override {
-      for (auto* o : to) o->on_sample(s);
-    }
-    void on_event(const sim::PlantEvent& e) override {
-      for (auto* o : to) o->on_event(e);
-    }
-  } both;
-  both.to.push_back(&rec);
-  std::ofstream ts, ev;
-  std::unique_ptr<sim::CsvRecorder> csv;
-  if (dir) {
-    fs::create_directories(*dir);
-    ts = open_for_writing(*dir / "timeseries.csv"), ev = open_for_writing(*dir / "events.csv");
-    csv = std::make_unique<sim::CsvRecorder>(sc.model, sensors, &ts, &ev, sc.csv_every, sc.periods);
-    both.to.push_back(csv.get());
-  }
   RunResult r;
-  r.summary = sim::run(*plant, *controller, sensors, sim::initial_state(sc), sim::run_setup(sc), &both);
+  r.summary = run_scenario(sc, plant_name, dir, &rec);
   r.score = score(rec);
-  if (dir) {
-    close_written(ts, *dir / "timeseries.csv"), close_written(ev, *dir / "events.csv");
-    std::ofstream js = open_for_writing(*dir / "summary.json");
-    js << sim::summary_json(sc, r.summary);
-    close_written(js, *dir / "summary.json");
-  }
   return r;
 }
 
@@ -207,12 +180,7 @@ json cycle_timing(const std::string& cases_dir) {
       if (y.size() < 200) y.push_back(*s.y);
     }
   } tap;
-  {
-    const auto plant = sim::make_plant("native", sc);
-    const auto c = control::make_controller(sc);
-    sim::Sensors sensors(sc.model, sc.measurement);
-    sim::run(*plant, *c, sensors, sim::initial_state(sc), sim::run_setup(sc), &tap);
-  }
+  run_scenario(sc, "native", nullptr, &tap);
   const auto g = control::make_graph(sc);
   g->reset();
   control::Signals& sig = g->signals();

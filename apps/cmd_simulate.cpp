@@ -78,32 +78,15 @@ class ProgressBar {
 
 int run_simulate(const SimulateOptions& o) {
   const sim::Scenario sc = control::load_scenario_file(o.file);
-  const std::unique_ptr<sim::Plant> plant = sim::make_plant(o.plant, sc);
-  const std::unique_ptr<sim::Controller> controller = control::make_controller(sc);
-  sim::Sensors sensors(sc.model, sc.measurement);
-
-  const fs::path dir(o.out);
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) throw std::runtime_error(o.out + ": cannot create the output directory");
-  const fs::path ts_path = dir / "timeseries.csv", ev_path = dir / "events.csv", sum_path = dir / "summary.json";
-  std::ofstream ts = open_for_writing(ts_path), ev = open_for_writing(ev_path);
-
-  sim::CsvRecorder recorder(sc.model, sensors, &ts, &ev, sc.csv_every, sc.periods);
-  sim::RunSetup setup = sim::run_setup(sc);
   ProgressBar bar(!o.quiet);
-  setup.progress = [&](long long k, long long periods) { bar.update(k, periods, sc.sampling_period); };
-  const sim::RunSummary r = sim::run(*plant, *controller, sensors, sim::initial_state(sc), setup, &recorder);
+  const fs::path dir(o.out);
+  const sim::RunSummary r = run_scenario(sc, o.plant, &dir, nullptr,
+                                         [&](long long k, long long periods) { bar.update(k, periods, sc.sampling_period); });
   bar.finish();
-  close_written(ts, ts_path);
-  close_written(ev, ev_path);
-  std::ofstream js = open_for_writing(sum_path);
-  js << sim::summary_json(sc, r);
-  close_written(js, sum_path);
 
   if (!o.quiet) {
     fmt::print("simulate {} ({}): {} plant, {} controller, {} samples of {} s to t = {} s\n", sc.name, o.file, r.plant,
-               sc.controller.type == sim::ControllerSpec::Type::external ? sc.controller.external_type : sim::to_string(sc.controller.type), r.samples, sc.sampling_period, r.t_end);
+               sim::controller_name(sc.controller), r.samples, sc.sampling_period, r.t_end);
     fmt::print("wall {:.3f} s (real-time factor {:.3g}), energy {:.6g} -> {:.6g} J (max drift {:.3g} J), {} event{}, "
                "max |u| {:.6g} (applied {:.6g}, clipped at {} samples)\n",
                r.wall_seconds, r.real_time_factor, r.energy_start, r.energy_end, r.energy_max_drift, r.events,

@@ -9,6 +9,8 @@
 
 #include <fmt/core.h>
 
+#include "dyadic/control/scenario_controllers.hpp"
+
 #ifndef DYADIC_PYTHON_DIR
 #define DYADIC_PYTHON_DIR "python"
 #endif
@@ -49,6 +51,43 @@ void run_python(const std::string& name, const std::string& dir, const std::stri
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
     throw std::runtime_error(fmt::format("{}: {} failed (exit status {}); the CSV files are in {}", what, script,
                                          WIFEXITED(status) ? WEXITSTATUS(status) : -1, dir));
+}
+
+sim::RunSummary run_scenario(const sim::Scenario& sc, const std::string& backend, const fs::path* dir,
+                             sim::RunObserver* extra, std::function<void(long long, long long)> progress) {
+  const std::unique_ptr<sim::Plant> plant = sim::make_plant(backend, sc);
+  const std::unique_ptr<sim::Controller> controller = control::make_controller(sc);
+  sim::Sensors sensors(sc.model, sc.measurement);
+  struct Fanout final : sim::RunObserver {
+    std::vector<sim::RunObserver*> to;
+    void on_sample(const sim::Sample& s) override {
+      for (auto* o : to) o->on_sample(s);
+    }
+    void on_event(const sim::PlantEvent& e) override {
+      for (auto* o : to) o->on_event(e);
+    }
+  } observers;
+  if (extra) observers.to.push_back(extra);
+  std::ofstream ts, ev;
+  std::unique_ptr<sim::CsvRecorder> csv;
+  if (dir) {
+    std::error_code ec;
+    fs::create_directories(*dir, ec);
+    if (ec || !fs::is_directory(*dir)) throw std::runtime_error(dir->string() + ": cannot create the output directory");
+    ts = open_for_writing(*dir / "timeseries.csv"), ev = open_for_writing(*dir / "events.csv");
+    csv = std::make_unique<sim::CsvRecorder>(sc.model, sensors, &ts, &ev, sc.csv_every, sc.periods);
+    observers.to.push_back(csv.get());
+  }
+  sim::RunSetup setup = sim::run_setup(sc);
+  setup.progress = std::move(progress);
+  const sim::RunSummary r = sim::run(*plant, *controller, sensors, sim::initial_state(sc), setup, &observers);
+  if (dir) {
+    close_written(ts, *dir / "timeseries.csv"), close_written(ev, *dir / "events.csv");
+    std::ofstream js = open_for_writing(*dir / "summary.json");
+    js << sim::summary_json(sc, r);
+    close_written(js, *dir / "summary.json");
+  }
+  return r;
 }
 
 }  // namespace dyadic::app

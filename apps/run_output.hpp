@@ -4,7 +4,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
+
+#include "dyadic/sim/run.hpp"
+#include "dyadic/sim/scenario.hpp"
 
 namespace dyadic::app {
 
@@ -13,5 +17,12 @@ void close_written(std::ofstream& out, const std::filesystem::path& p);
 /// Runs python/<script> DIR with /usr/bin/python3 (no shell). `what` names the caller in errors
 /// ("--plot"). Throws std::runtime_error if python3 or the script is missing or the script fails.
 void run_python(const std::string& script, const std::string& dir, const std::string& what);
+
+/// Runs a scenario on the plant `backend` with the controller control::make_controller builds.
+/// With `dir`, writes dir/timeseries.csv, events.csv and summary.json (dir is created); `extra`
+/// (may be null) also observes the run; `progress` as RunSetup::progress.
+sim::RunSummary run_scenario(const sim::Scenario& scenario, const std::string& backend, const std::filesystem::path* dir,
+                             sim::RunObserver* extra = nullptr,
+                             std::function<void(long long, long long)> progress = {});
 
 }  // namespace dyadic::app

@@ -301,7 +301,7 @@ std::string summary_json(const Scenario& sc, const RunSummary& r) {
   j["name"] = sc.name;
   j["model"] = sc.model_file;
   j["controller_model"] = sc.controller_model_file.empty() ? json() : json(sc.controller_model_file);
-  j["controller"] = sc.controller.type == ControllerSpec::Type::external ? sc.controller.external_type : to_string(sc.controller.type);
+  j["controller"] = controller_name(sc.controller);
   j["controller_delay"] = sc.controller.delay;
   j["plant"] = r.plant;
   j["duration"] = r.t_end;

@@ -26,6 +26,12 @@ const char* to_string(ControllerSpec::Type type) {
   return names[static_cast<int>(type)];
 }
 
+const std::string& controller_name(const ControllerSpec& c) {
+  static const std::string builtin[] = {to_string(ControllerSpec::Type::zero), to_string(ControllerSpec::Type::constant),
+                                        to_string(ControllerSpec::Type::pd)};
+  return c.type == ControllerSpec::Type::external ? c.external_type : builtin[static_cast<int>(c.type)];
+}
+
 namespace {
 
 using model::Model;

@@ -39,6 +39,8 @@ struct ControllerSpec {
 };
 
 const char* to_string(ControllerSpec::Type type);
+/// The type as the scenario file names it: to_string(type), or external_type for an external one.
+const std::string& controller_name(const ControllerSpec& spec);
 
 /// `plant.mujoco`: the options of the MuJoCo backend (MujocoPlantOptions) the file sets; the
 /// others keep the backend's defaults.
