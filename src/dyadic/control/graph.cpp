@@ -39,21 +39,21 @@ void Graph::finalize() {
     return v ? *v : std::vector<double>{};
   };
   for (const External& e : inputs_) {
-    if (find_in(producer_, e.name)) throw std::invalid_argument("graph: input '" + e.name + "' declared twice");
-    producer_.emplace_back(e.name, kInput), producer_pos_.emplace_back(e.name, -1);
+    if (find_in(producer_pos_, e.name)) throw std::invalid_argument("graph: input '" + e.name + "' declared twice");
+    producer_pos_.emplace_back(e.name, -1);
     signals_.declare(e.name, e.width, e.description, initial_of(e.name));
   }
   for (size_t i = 0; i < order_.size(); ++i) {
     const Node& n = *order_[i];
     for (const Port& p : n.outputs()) {
-      if (const auto* other = find_in(producer_, p.name))
-        throw std::invalid_argument("graph: signal '" + p.name + "' is produced by both '" + *other + "' and '" + n.name() + "'");
-      producer_.emplace_back(p.name, n.name()), producer_pos_.emplace_back(p.name, static_cast<int>(i));
+      if (find_in(producer_pos_, p.name))
+        throw std::invalid_argument("graph: signal '" + p.name + "' is produced by both '" + producer(p.name) + "' and '" + n.name() + "'");
+      producer_pos_.emplace_back(p.name, static_cast<int>(i));
       signals_.declare(p.name, p.width, p.description, initial_of(p.name));
     }
   }
   for (const auto& [name, v] : initial_)
-    if (!find_in(producer_, name)) throw std::invalid_argument("graph: initial value for unknown signal '" + name + "'");
+    if (!find_in(producer_pos_, name)) throw std::invalid_argument("graph: initial value for unknown signal '" + name + "'");
   for (const Node* n : order_)
     for (const Port& p : n->inputs()) {
       if (!signals_.has(p.name))
@@ -77,9 +77,9 @@ void Graph::cycle() {
 }
 
 const std::string& Graph::producer(const std::string& signal) const {
-  const auto* p = find_in(producer_, signal);
-  if (!p) throw std::invalid_argument("graph: unknown signal '" + signal + "'");
-  return *p;
+  const int* pos = find_in(producer_pos_, signal);
+  if (!pos) throw std::invalid_argument("graph: unknown signal '" + signal + "'");
+  return *pos < 0 ? kInput : order_[*pos]->name();
 }
 
 bool Graph::is_feedback(const Node& node, const std::string& signal) const {

@@ -53,7 +53,8 @@ class Graph {
   /// Human-readable description: levels, nodes, their inputs (feedback marked) and outputs, and
   /// each implicit node's n, m, nnz and flops.
   std::string describe() const;
-  /// The graph in Graphviz dot: one cluster per level, an edge per signal (feedback dashed).
+  /// The graph in Graphviz dot: one cluster per level, one edge per producer and reader labelled
+  /// with their signals (feedback dashed).
   std::string dot(const std::string& title = "controller") const;
 
  private:
@@ -65,8 +66,7 @@ class Graph {
   std::vector<std::pair<std::string, std::vector<double>>> initial_;
   std::vector<std::unique_ptr<Node>> nodes_;
   std::vector<Node*> order_;
-  std::vector<std::pair<std::string, std::string>> producer_;  ///< signal -> producer name
-  std::vector<std::pair<std::string, int>> producer_pos_;      ///< signal -> position in order (-1: input)
+  std::vector<std::pair<std::string, int>> producer_pos_;  ///< signal -> its producer's position in order (-1: input)
   Signals signals_;
   bool finalized_ = false;
 };
