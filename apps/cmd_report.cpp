@@ -143,9 +143,9 @@ RunResult run_case(const sim::Scenario& sc, const std::string& plant_name, const
 model::Model with_error(const model::Model& m, double e) {
   model::Model c = m;
   const auto beta_of = [&](const char* dof) {
-    for (const auto& d : m.dofs)
-      if (d.name == dof) return m.hinges[d.hinge].beta;
-    throw std::invalid_argument(std::string("report: the cart-pole model has no dof '") + dof + "'");
+    const int d = m.dof_index(dof);
+    if (d < 0) throw std::invalid_argument(std::string("report: the cart-pole model has no dof '") + dof + "'");
+    return m.hinges[m.dofs[d].hinge].beta;
   };
   const int cart = beta_of("x"), pole = beta_of("phi");
   c.bodies[cart].mass *= 1.0 - e;

@@ -143,11 +143,7 @@ model::State cartpole_state(const model::Model& m, double x, double phi, double 
   return s;
 }
 
-int dof(const model::Model& m, const std::string& name) {
-  for (size_t d = 0; d < m.dofs.size(); ++d)
-    if (m.dofs[d].name == name) return static_cast<int>(d);
-  return -1;
-}
+int dof(const model::Model& m, const std::string& name) { return m.dof_index(name); }
 
 TEST(UpdateExtrapolation, FusesMeasurementsAndExtrapolatesEachVariable) {
   const model::Model m = cartpole();

@@ -17,9 +17,9 @@ constexpr double kPi = std::numbers::pi;
 [[noreturn]] void bad(const std::string& what) { throw std::invalid_argument("AstromFurutaController: " + what); }
 
 int dof_by_name(const model::Model& m, const std::string& name) {
-  for (std::size_t d = 0; d < m.dofs.size(); ++d)
-    if (m.dofs[d].name == name) return static_cast<int>(d);
-  bad("the model has no dof named \"" + name + "\"");
+  const int d = m.dof_index(name);
+  if (d < 0) bad("the model has no dof named \"" + name + "\"");
+  return d;
 }
 
 std::size_t measurement_index(const std::vector<int>& measured, int dof, const std::string& name) {

@@ -27,9 +27,9 @@ CartpoleLaws CartpoleControllerOptions::default_laws() {
 
 namespace {
 int dof_index(const model::Model& m, const std::string& name) {
-  for (size_t d = 0; d < m.dofs.size(); ++d)
-    if (m.dofs[d].name == name) return static_cast<int>(d);
-  throw std::invalid_argument("cart-pole controller: the model has no dof '" + name + "'");
+  const int d = m.dof_index(name);
+  if (d < 0) throw std::invalid_argument("cart-pole controller: the model has no dof '" + name + "'");
+  return d;
 }
 }  // namespace
 

@@ -17,6 +17,7 @@
 
 #include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dyadic/ga/spinor.hpp"
@@ -101,6 +102,12 @@ struct Model {
 
   int num_bodies() const { return static_cast<int>(bodies.size()) - 1; }  ///< N (moving)
   int num_hinges() const { return static_cast<int>(hinges.size()); }
+  /// Index into dofs of the dof named `name`, or -1.
+  int dof_index(std::string_view name) const {
+    for (size_t d = 0; d < dofs.size(); ++d)
+      if (dofs[d].name == name) return static_cast<int>(d);
+    return -1;
+  }
   int num_translation_dofs() const { return static_cast<int>(dofs.size()) - num_rotation_dofs; }
   int n_rot() const { return model::n_rot(space); }
   int n_trans() const { return model::n_trans(space); }
