@@ -18,7 +18,9 @@ add_custom_command(OUTPUT ${gen_dir}/fixtures.cpp ${gen_dir}/dyadic_generated/fi
   COMMAND codegen_fixtures --registry ${gen_dir}/fixtures.cpp ${gen_dir}/dyadic_generated/fixtures.hpp
   DEPENDS codegen_fixtures COMMENT "Generating solver registry")
 foreach(f ${DYADIC_FIXTURES})
+  # Each rule makes the directory itself: under Make with -j it may run before the registry rule.
   add_custom_command(OUTPUT ${gen_dir}/solve_${f}.cpp
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_dir}
     COMMAND codegen_fixtures --fixture ${f} ${gen_dir}/solve_${f}.cpp
     DEPENDS codegen_fixtures COMMENT "Generating straight-line solver for ${f}")
   list(APPEND gen_sources ${gen_dir}/solve_${f}.cpp)
