@@ -56,7 +56,7 @@ void run_python(const std::string& name, const std::string& dir, const std::stri
 sim::RunSummary run_scenario(const sim::Scenario& sc, const std::string& backend, const fs::path* dir,
                              sim::RunObserver* extra, std::function<void(long long, long long)> progress) {
   const std::unique_ptr<sim::Plant> plant = sim::make_plant(backend, sc);
-  const std::unique_ptr<sim::Controller> controller = control::make_controller(sc);
+  const std::unique_ptr<sim::Controller> controller = sim::make_controller(sc);
   sim::Sensors sensors(sc.model, sc.measurement);
   struct Fanout final : sim::RunObserver {
     std::vector<sim::RunObserver*> to;

@@ -18,7 +18,7 @@ void close_written(std::ofstream& out, const std::filesystem::path& p);
 /// ("--plot"). Throws std::runtime_error if python3 or the script is missing or the script fails.
 void run_python(const std::string& script, const std::string& dir, const std::string& what);
 
-/// Runs a scenario on the plant `backend` with the controller control::make_controller builds.
+/// Runs a scenario on the plant `backend` with the controller sim::make_controller builds.
 /// With `dir`, writes dir/timeseries.csv, events.csv and summary.json (dir is created); `extra`
 /// (may be null) also observes the run; `progress` as RunSetup::progress.
 sim::RunSummary run_scenario(const sim::Scenario& scenario, const std::string& backend, const std::filesystem::path* dir,

@@ -152,7 +152,7 @@ void setup(Fixture& f) {
   Recorder r;
   {
     sim::NativePlant plant(f.sc.model, f.sc.plant);
-    auto ctl = control::make_controller(f.sc);
+    auto ctl = sim::make_controller(f.sc);
     sim::Sensors sensors(f.sc.model, f.sc.measurement);
     sim::run(plant, *ctl, sensors, sim::initial_state(f.sc), sim::run_setup(f.sc), &r);
   }

@@ -42,7 +42,7 @@ namespace {
 TEST(Allocation, AControlCycleAllocatesNothing) {
   using namespace dyadic;
   const sim::Scenario sc = control::load_scenario_file(std::string(DYADIC_EXAMPLES_DIR) + "/cartpole/cases/case3.yaml");
-  auto c = control::make_controller(sc);
+  auto c = sim::make_controller(sc);
   sim::Measurement y;
   y.q = {1.0, -1.5}, y.qdot = {0.0, 0.0};
   std::vector<double> u(1);

@@ -20,7 +20,7 @@ TEST_F(ControlCli, ControllerShowPrintsTheLevelsAndWritesDot) {
     EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
   const std::string dot = read_text(dir_ / "sub" / "g.dot");  // the directory is made
   EXPECT_EQ(dot.rfind("digraph", 0), 0u);
-  EXPECT_NE(dot.find("\"boundary test\" -> \"dynamical constraints\" [label=\"boundary weight\\nboundary demand\", style=dashed"), std::string::npos) << dot;
+  EXPECT_NE(dot.find("\"boundary test\" -> \"dynamical constraints\" [label=\"boundary active\\nboundary weight\\nboundary demand\\nboundary sliding\", style=dashed"), std::string::npos) << dot;
 }
 
 TEST_F(ControlCli, ControllerShowOfANonGraphControllerIsAClearError) {

@@ -287,7 +287,7 @@ struct Outcome {
 Outcome run_case(const std::string& file, const std::string& plant = "native") {
   const sim::Scenario sc = control::load_scenario_file(kExamples + "/cartpole/cases/" + file);
   auto p = sim::make_plant(plant, sc);
-  auto c = control::make_controller(sc);
+  auto c = sim::make_controller(sc);
   sim::Sensors sensors(sc.model, sc.measurement);
   control::SwingUpRecorder rec(sc.model);
   sim::run(*p, *c, sensors, sim::initial_state(sc), sim::run_setup(sc), &rec);
@@ -329,7 +329,7 @@ TEST(CartpoleController, TheTextsReadingOf610BalancesAndThePrintedOneDoesNot) {
     auto& o = std::any_cast<control::CartpoleControllerOptions&>(sc.controller.external);
     o.laws.coupling_as_printed = printed;
     auto p = sim::make_plant("native", sc);
-    auto c = control::make_controller(sc);
+    auto c = sim::make_controller(sc);
     sim::Sensors sensors(sc.model, sc.measurement);
     control::SwingUpRecorder rec(sc.model);
     sim::run(*p, *c, sensors, sim::initial_state(sc), sim::run_setup(sc), &rec);

@@ -37,17 +37,44 @@ ConstraintFit::ConstraintFit(const model::Model& model, mechanics::TaskKind kind
     d0[column_of(task_, col, name())] = w;
   }
   std::fill(lsq_.values().d1.begin(), lsq_.values().d1.end(), o_.d1);
+  d0_ = d0;
   inputs_ = {{o_.input, sv_.size(), "estimate"}};
+  if (!o_.d0_without_contact.empty()) {
+    if (o_.contact.empty()) throw std::invalid_argument(name() + ": d0_without_contact needs the contact switches' signal");
+    std::vector<int> normals;
+    for (size_t d = 0; d < model.dofs.size(); ++d)
+      if (model.dofs[d].contact_normal) normals.push_back(static_cast<int>(d));
+    for (const auto& [col, w] : o_.d0_without_contact) {
+      if (!(w >= 0)) throw std::invalid_argument(name() + ": weight of '" + col + "' must be >= 0");
+      const int c = column_of(task_, col, name());
+      int contact = -1;
+      for (size_t d = 0; d < model.dofs.size(); ++d) {
+        if (L.col_dof(model, static_cast<int>(d)) != c) continue;
+        for (size_t i = 0; i < normals.size(); ++i)
+          if (model.dofs[normals[i]].hinge == model.dofs[d].hinge) contact = static_cast<int>(i);
+      }
+      if (contact < 0) throw std::invalid_argument(name() + ": column '" + col + "' is not a dof of a contact hinge");
+      switched_.push_back({c, contact, w});
+    }
+    inputs_.push_back({o_.contact, static_cast<int>(normals.size()), "contact switches (6.19)"});
+  }
   outputs_ = {{o_.output, sv_.size(), pos ? "estimate with consistent positions (5.13)" : "estimate with consistent rates (5.18)"}};
 }
 
-void ConstraintFit::bind(const Signals& s) { in_ = s.id(o_.input), out_ = s.id(o_.output); }
+void ConstraintFit::bind(const Signals& s) {
+  in_ = s.id(o_.input), out_ = s.id(o_.output);
+  if (!switched_.empty()) contact_ = s.id(o_.contact);
+}
 
 void ConstraintFit::evaluate(Signals& sig) {
   sv_.unpack(sig[in_], s_);
   kin_.update(m_, s_);
   lsq::ProblemData& v = lsq_.values();
   task_.fill(s_, kin_, v.a, v.b);
+  if (!switched_.empty()) {
+    const auto c = sig[contact_];
+    for (const Switched& w : switched_) v.d0[w.column] = c[w.contact] > 0.5 ? d0_[w.column] : w.off;
+  }
   if (task_.kind() == mechanics::TaskKind::position) {
     lsq_.solve();  // one Gauss-Newton step per cycle, as the thesis' controller
     mechanics::apply_position_increment(m_, task_.layout(), lsq_.z(), s_);

@@ -27,6 +27,12 @@ struct ConstraintFitOptions {
   double dof_d0 = 1.0, body_d0 = 1e-8;
   std::map<std::string, double> d0;
   double d1 = 1.0;
+  /// Weights that hold only while a contact is off: by column name of a dof of a contact hinge
+  /// (one with a contact normal dof), the D0 used while that hinge's contact switch is off (e.g.
+  /// the slides of a foot in the air, which its chain determines, not their extrapolation). Needs
+  /// `contact`, the signal of the switches (one per contact normal dof of the model).
+  std::map<std::string, double> d0_without_contact;
+  std::string contact;
   /// Signals; empty: positions "extrapolated" -> "positions fitted", velocities
   /// "positions fitted" -> "estimate".
   std::string input, output;
@@ -50,7 +56,13 @@ class ConstraintFit final : public Node {
   mechanics::StateVector sv_;
   mechanics::Kinematics kin_;
   model::State s_;
-  SignalId in_, out_;
+  std::vector<double> d0_;  ///< D0 with every contact on
+  struct Switched {
+    int column, contact;
+    double off;
+  };
+  std::vector<Switched> switched_;
+  SignalId in_, out_, contact_;
 };
 
 }  // namespace dyadic::control

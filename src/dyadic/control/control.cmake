@@ -12,6 +12,12 @@ add_library(dyadic_control
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/boundary_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/cartpole_coordination.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/cartpole_controller.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/biped_parts.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/biped_state_detection.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/biped_feet_coordination.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/biped_contact_forces.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/biped_demanded_accelerations.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/biped_controller.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/scenario_controllers.cpp
 )
 add_library(dyadic::control ALIAS dyadic_control)

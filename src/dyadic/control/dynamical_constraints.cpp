@@ -16,7 +16,8 @@ DynamicalConstraints::DynamicalConstraints(const model::Model& model, DynamicalC
       sv_(model),
       kin_(model),
       s_(model),
-      z_fwd_(task_.n()) {
+      z_fwd_(task_.n()),
+      sliding_(model.dofs.size(), 0.0) {
   const int n = task_.n(), nd = static_cast<int>(model.dofs.size());
   d0_const_.assign(n, 0.0);
   std::vector<char> used(n, 0);
@@ -30,24 +31,38 @@ DynamicalConstraints::DynamicalConstraints(const model::Model& model, DynamicalC
     claim(c, "d0");
     d0_const_[c] = w;
   }
+  auto declare = [&](const std::string& signal, int width, const std::string& what) {
+    for (const Port& p : inputs_)
+      if (p.name == signal) {
+        if (p.width != width) throw std::invalid_argument(this->name() + ": signal '" + signal + "' read with two widths");
+        return;
+      }
+    inputs_.push_back({signal, width, what});
+  };
   for (const DemandRow& r : o_.demands) {
     const int c = column_of(task_, r.column, this->name());
     claim(c, "demand");
+    if (r.index < 0 || r.index >= r.width) throw std::invalid_argument(this->name() + ": demand on '" + r.column + "': index outside its signal");
     demand_col_.push_back(c);
-    inputs_.push_back({r.value, 1, "demanded " + r.column});
-    inputs_.push_back({r.weight, 1, "weight of " + r.column});
+    declare(r.value, r.width, r.width == 1 ? "demanded " + r.column : "demanded accelerations");
+    declare(r.weight, r.width, r.width == 1 ? "weight of " + r.column : "weights of the demands");
   }
   for (int d : o_.bounded) {
     if (d < 0 || d >= nd) throw std::invalid_argument(this->name() + ": bounded dof out of range");
+    // A bounded dof may also have a demand: an active bound replaces it (evaluate()).
     const int c = task_.layout().col_dof(model, d);
-    claim(c, "boundary test");
+    if (used[c] && std::find(demand_col_.begin(), demand_col_.end(), c) == demand_col_.end()) claim(c, "boundary test");
+    used[c] = 1;
     bound_col_.push_back(c);
+    demanded_.push_back(std::find(demand_col_.begin(), demand_col_.end(), c) != demand_col_.end());
   }
   const int nb = static_cast<int>(o_.bounded.size());
   inputs_.insert(inputs_.begin(), {o_.state, sv_.size(), "estimate"});
   if (nb > 0) {
+    inputs_.push_back({o_.bound_active, nb, "boundary test: active flags"});
     inputs_.push_back({o_.bound_weight, nb, "boundary test: weights"});
     inputs_.push_back({o_.bound_demand, nb, "boundary test: demanded accelerations"});
+    inputs_.push_back({o_.bound_sliding, nb, "boundary test: sliding contacts"});
   }
   outputs_ = {{o_.u, static_cast<int>(model.actuators.size()), "control vector (demanded)"},
               {o_.accelerations, accelerations_width(model), "predicted accelerations"},
@@ -61,7 +76,8 @@ void DynamicalConstraints::bind(const Signals& s) {
   hf_ = s.id(o_.hinge_forces);
   demand_value_.clear(), demand_weight_.clear();
   for (const DemandRow& r : o_.demands) demand_value_.push_back(s.id(r.value)), demand_weight_.push_back(s.id(r.weight));
-  if (!o_.bounded.empty()) bw_ = s.id(o_.bound_weight), bd_ = s.id(o_.bound_demand);
+  if (!o_.bounded.empty())
+    ba_ = s.id(o_.bound_active), bw_ = s.id(o_.bound_weight), bd_ = s.id(o_.bound_demand), bs_ = s.id(o_.bound_sliding);
 }
 
 void DynamicalConstraints::outputs_from(std::span<const double> z, Signals& sig) {
@@ -82,23 +98,34 @@ void DynamicalConstraints::outputs_from(std::span<const double> z, Signals& sig)
 }
 
 void DynamicalConstraints::evaluate(Signals& sig) {
-  sv_.unpack(sig[state_], s_);
-  kin_.update(m_, s_);
+  const model::State* st = &s_;
+  const mechanics::Kinematics* kin = &kin_;
+  if (o_.kinematics) {
+    st = &o_.kinematics->state(), kin = &o_.kinematics->kinematics();
+  } else {
+    sv_.unpack(sig[state_], s_);
+    kin_.update(m_, s_);
+  }
   lsq::ProblemData& v = lsq_.values();
-  task_.fill(s_, kin_, v.a, v.b);
+  if (!bound_col_.empty()) {
+    const auto sl = sig[bs_];
+    for (size_t i = 0; i < bound_col_.size(); ++i) sliding_[o_.bounded[i]] = sl[i];
+  }
+  task_.fill(*st, *kin, v.a, v.b, sliding_);
   std::copy(d0_const_.begin(), d0_const_.end(), v.d0.begin());
   std::fill(v.zd.begin(), v.zd.end(), 0.0);
   std::fill(v.d1.begin(), v.d1.end(), o_.d1);
   for (size_t i = 0; i < demand_col_.size(); ++i) {
-    v.zd[demand_col_[i]] = sig.scalar(demand_value_[i]);
-    v.d0[demand_col_[i]] = std::max(0.0, sig.scalar(demand_weight_[i]));
+    const int k = o_.demands[i].index;
+    v.zd[demand_col_[i]] = sig[demand_value_[i]][k];
+    v.d0[demand_col_[i]] = std::max(0.0, sig[demand_weight_[i]][k]);
   }
   if (!bound_col_.empty()) {
-    const auto w = sig[bw_], dem = sig[bd_];
+    const auto a = sig[ba_], w = sig[bw_], dem = sig[bd_];
     for (size_t i = 0; i < bound_col_.size(); ++i) {
-      const double wi = std::clamp(w[i], 0.0, 1.0);
-      v.d0[bound_col_[i]] = wi * o_.bound_d0, v.zd[bound_col_[i]] = dem[i];
-      v.d1[task_.joint_row(o_.bounded[i])] = (1.0 - wi) * o_.d1;
+      const double ai = std::clamp(a[i], 0.0, 1.0);
+      if (ai > 0 || !demanded_[i]) v.d0[bound_col_[i]] = std::max(0.0, w[i]), v.zd[bound_col_[i]] = dem[i];
+      v.d1[task_.joint_row(o_.bounded[i])] = (1.0 - ai) * o_.d1;
     }
   }
   lsq_.solve();

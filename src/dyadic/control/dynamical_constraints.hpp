@@ -5,10 +5,13 @@
 // constraints first, then the demanded accelerations, then small u, then small hinge forces).
 //
 //  * constant rows: D0 and z_d = 0 per column name (`d0`), e.g. "ddrot:cart.3" = 1;
-//  * signal rows (`demands`): z_d and D0 from signals the coordination level writes each cycle;
-//  * bounded dofs (`bounded`, Boundary Test): weight w in [0, 1] and demand from the boundary test
-//    of the previous cycle: D0 = w bound_d0 on the dof's acceleration with that demand, and the
-//    dof's joint-force row weighted (1 - w) d1 — w = 1 is the "active" constraint of Example 5.6.
+//  * signal rows (`demands`): z_d and D0 from signals the coordination level writes each cycle,
+//    a scalar signal or one element of a vector signal (many demands from one node);
+//  * bounded dofs (`bounded`, Boundary Test, Tables 6.2 and 6.16): from the boundary test of the
+//    previous cycle, per bounded dof a flag `active` a in [0, 1], the D0 `weight` w and the
+//    `demand` of its acceleration row, and `sliding` (sgn of a sliding contact's velocity, else 0):
+//    D0 = w with that demand, the dof's joint-force row weighted (1 - a) d1 — a = 1 is the
+//    "active" constraint of Example 5.6 — and a sliding contact's joint row is Coulomb's (Task::fill).
 //
 // Outputs: u (Model::actuators), the predicted accelerations (model_signals.hpp), the hinge torques
 // and forces tau_a, f_a (per hinge: n_rot then n_trans world components, Layout order) and, per
@@ -19,9 +22,11 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "dyadic/control/estimate_kinematics.hpp"
 #include "dyadic/control/node.hpp"
 #include "dyadic/mechanics/kinematics.hpp"
 #include "dyadic/mechanics/state_vector.hpp"
@@ -31,20 +36,23 @@ namespace dyadic::control {
 
 struct DemandRow {
   std::string column;  ///< Task::column_name of the dynamical task, e.g. "ddX:pole.2"
-  std::string value;   ///< signal [1]: z_d
-  std::string weight;  ///< signal [1]: D0 (>= 0)
+  std::string value;   ///< signal [width]: z_d is its element `index`
+  std::string weight;  ///< signal [width]: D0 (>= 0) is its element `index`
+  int index = 0, width = 1;
 };
 
 struct DynamicalConstraintsOptions {
   double d1 = 1.0;
   std::map<std::string, double> d0;  ///< constant explicit rows (z_d = 0) by column name
   std::vector<DemandRow> demands;
-  std::vector<int> bounded;          ///< Model::dofs with a boundary test (its signals, below)
-  double bound_d0 = 1.0;
+  std::vector<int> bounded;          ///< Model::dofs with a boundary test (bounded_dofs(), its signals below)
   bool predict_with_limits = true;
+  /// Optional: the kinematics of `state`, updated earlier in the cycle (saves this node's own).
+  std::shared_ptr<const EstimateKinematics> kinematics;
   std::string state = "estimate", u = "u", accelerations = "accelerations", constraint_forces = "constraint forces";
   std::string hinge_forces = "hinge forces";
-  std::string bound_weight = "boundary weight", bound_demand = "boundary demand";
+  std::string bound_active = "boundary active", bound_weight = "boundary weight", bound_demand = "boundary demand",
+              bound_sliding = "boundary sliding";
 };
 
 class DynamicalConstraints final : public Node {
@@ -68,9 +76,11 @@ class DynamicalConstraints final : public Node {
   model::State s_;
   std::vector<double> d0_const_;   ///< D0 of the constant rows
   std::vector<int> demand_col_, bound_col_;
+  std::vector<char> demanded_;     ///< per bounded dof: its column also has a demand row
   std::vector<double> fwd_d0_, fwd_zd_;  ///< explicit rows of the forward solve with clipped u (same A, b, D1)
   std::vector<double> z_fwd_;
-  SignalId state_, u_, acc_, cf_, hf_, bw_, bd_;
+  std::vector<double> sliding_;          ///< per dof: Task::fill's Coulomb signs
+  SignalId state_, u_, acc_, cf_, hf_, ba_, bw_, bd_, bs_;
   std::vector<SignalId> demand_value_, demand_weight_;
 };
 

@@ -1,5 +1,7 @@
 // A controller graph as the controller of the sampled-data loop (sim/controller.hpp): each
 // sampling instant writes the measurement into the graph's inputs, runs one cycle and reads u.
+// The graph's inputs: "meas.q", "meas.qdot" (required), and, if the graph declares them,
+// "meas.contact" (the contact switches (6.19), 1 or 0 per contact normal dof) and "time" [s].
 #pragma once
 
 #include <memory>
@@ -23,7 +25,7 @@ class GraphController final : public sim::Controller {
 
  private:
   std::unique_ptr<Graph> graph_;
-  SignalId q_, qdot_, u_;
+  SignalId q_, qdot_, u_, contact_, time_;
 };
 
 }  // namespace dyadic::control

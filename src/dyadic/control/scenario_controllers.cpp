@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "dyadic/control/astrom_furuta.hpp"
+#include "dyadic/control/biped_controller.hpp"
 #include "dyadic/control/cartpole_controller.hpp"
 #include "dyadic/control/graph_controller.hpp"
 #include "dyadic/sim/run.hpp"
@@ -114,9 +115,89 @@ std::any read_astrom_furuta(const Reader& r, const Field& f, const sim::Scenario
   return params;
 }
 
+// ---- biped_hierarchical: the biped controller of section 6.2.2 (biped_controller.hpp) ----------
+
+std::any read_biped(const Reader& r, const Field& f, const sim::Scenario& sc) {
+  const Map m(r, f, "a biped_hierarchical controller", {"type", "delay", "velocity", "height", "lead", "step_height", "contact_eps"});
+  BipedControllerOptions o;
+  o.period = sc.sampling_period;
+  if (auto v = m.optional("velocity")) {
+    // A number, or [[t0, v0], [t1, v1], ...] piecewise linear in t (strictly increasing t).
+    if (v->node.IsSequence()) {
+      o.velocity.clear();
+      for (const Field& item : r.list(*v)) {
+        const auto tv = r.list(item);
+        if (tv.size() != 2) r.fail(item, fmt::format("expected [t, velocity], got {} values", tv.size()));
+        o.velocity.emplace_back(r.number(tv[0]), r.number(tv[1]));
+      }
+      if (o.velocity.empty()) r.fail(*v, "the schedule needs at least one [t, velocity] point");
+      try {
+        Interp check(o.velocity);
+      } catch (const std::invalid_argument& e) {
+        r.fail(*v, std::string(e.what()) + " (times must increase)");
+      }
+    } else {
+      o.velocity = {{0.0, r.number(*v)}};
+    }
+  }
+  if (auto v = m.optional("height")) o.height = r.number(*v);
+  if (auto v = m.optional("lead")) o.lead = r.nonnegative(*v);
+  if (auto v = m.optional("step_height")) o.step_height = r.nonnegative(*v);
+  if (auto v = m.optional("contact_eps")) o.contact_eps = r.nonnegative(*v);
+  try {
+    build_biped_controller(sc.controller_model(), sc.measurement.dofs, o);
+  } catch (const std::invalid_argument& e) {
+    r.fail(f, e.what());
+  }
+  return o;
+}
+
+/// One controller type of this library: its reader, and its graph (graph types) or its controller.
+struct ControlType {
+  std::string name;
+  decltype(sim::ExternalControllerType::read) read;
+  std::function<std::unique_ptr<Graph>(const sim::Scenario&)> graph;     ///< graph controllers
+  std::function<std::unique_ptr<sim::Controller>(const sim::Scenario&)> controller;  ///< the others
+};
+
+const std::vector<ControlType>& control_types() {
+  static const std::vector<ControlType> t{
+      {"cartpole_hierarchical", read_cartpole,
+       [](const sim::Scenario& sc) {
+         // The extrapolation horizon of (6.6) is the scenario's sampling period, whatever it is now.
+         CartpoleControllerOptions o = std::any_cast<const CartpoleControllerOptions&>(sc.controller.external);
+         o.period = sc.sampling_period;
+         return build_cartpole_controller(sc.controller_model(), sc.measurement.dofs, o);
+       },
+       nullptr},
+      {"biped_hierarchical", read_biped,
+       [](const sim::Scenario& sc) {
+         BipedControllerOptions o = std::any_cast<const BipedControllerOptions&>(sc.controller.external);
+         o.period = sc.sampling_period;
+         return build_biped_controller(sc.controller_model(), sc.measurement.dofs, o);
+       },
+       nullptr},
+      {"astrom_furuta", read_astrom_furuta, nullptr,
+       [](const sim::Scenario& sc) -> std::unique_ptr<sim::Controller> {
+         return std::make_unique<AstromFurutaController>(sc.controller_model(), sc.measurement.dofs, sc.sampling_period,
+                                                         std::any_cast<const AstromFurutaParams&>(sc.controller.external));
+       }},
+  };
+  return t;
+}
+
 const std::vector<sim::ExternalControllerType>& types() {
-  static const std::vector<sim::ExternalControllerType> t{{"cartpole_hierarchical", read_cartpole},
-                                                          {"astrom_furuta", read_astrom_furuta}};
+  static const std::vector<sim::ExternalControllerType> t = [] {
+    std::vector<sim::ExternalControllerType> out;
+    for (const ControlType& c : control_types()) {
+      auto build = c.graph ? decltype(sim::ExternalControllerType::build)([g = c.graph](const sim::Scenario& sc) {
+        return std::unique_ptr<sim::Controller>(std::make_unique<GraphController>(g(sc)));
+      })
+                           : c.controller;
+      out.push_back({c.name, c.read, build});
+    }
+    return out;
+  }();
   return t;
 }
 
@@ -132,22 +213,9 @@ sim::Scenario load_scenario_string(const std::string& yaml, const std::string& f
 
 std::unique_ptr<Graph> make_graph(const sim::Scenario& sc) {
   if (sc.controller.type != sim::ControllerSpec::Type::external) return nullptr;
-  if (sc.controller.external_type == "cartpole_hierarchical") {
-    // The extrapolation horizon of (6.6) is the scenario's sampling period, whatever it is now.
-    CartpoleControllerOptions o = std::any_cast<const CartpoleControllerOptions&>(sc.controller.external);
-    o.period = sc.sampling_period;
-    return build_cartpole_controller(sc.controller_model(), sc.measurement.dofs, o);
-  }
+  for (const ControlType& c : control_types())
+    if (c.name == sc.controller.external_type && c.graph) return c.graph(sc);
   return nullptr;
-}
-
-std::unique_ptr<sim::Controller> make_controller(const sim::Scenario& sc) {
-  if (sc.controller.type != sim::ControllerSpec::Type::external) return sim::make_controller(sc);
-  if (auto g = make_graph(sc)) return std::make_unique<GraphController>(std::move(g));
-  if (sc.controller.external_type == "astrom_furuta")
-    return std::make_unique<AstromFurutaController>(sc.controller_model(), sc.measurement.dofs, sc.sampling_period,
-                                                    std::any_cast<const AstromFurutaParams&>(sc.controller.external));
-  throw std::invalid_argument("make_controller: unknown controller type '" + sc.controller.external_type + "'");
 }
 
 }  // namespace dyadic::control

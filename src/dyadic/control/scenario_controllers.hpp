@@ -1,8 +1,9 @@
 // The controller types of dyadic::control in scenario files (docs/scenario-format.md):
 //   cartpole_hierarchical   the cart-pole controller of section 6.1.2 (cartpole_controller.hpp)
+//   biped_hierarchical      the biped controller of section 6.2.2 (biped_controller.hpp)
 //   astrom_furuta           the baseline: energy swing-up + LQR catch (astrom_furuta.hpp)
-// registered with the scenario loader of sim (which does not know them), and the factory that
-// builds any scenario's controller — these and sim's basic ones.
+// each registered once (its options reader and its builder) with the scenario loader of sim, which
+// does not know them; sim::make_controller then builds any scenario's controller.
 #pragma once
 
 #include <memory>
@@ -22,9 +23,6 @@ std::span<const sim::ExternalControllerType> controller_types();
 sim::Scenario load_scenario_file(const std::string& path);
 sim::Scenario load_scenario_string(const std::string& yaml, const std::string& filename = "<string>",
                                    const std::string& base_dir = ".");
-
-/// The scenario's controller, built for its controller model.
-std::unique_ptr<sim::Controller> make_controller(const sim::Scenario& scenario);
 
 /// The controller graph of a scenario with a graph controller (nullptr for other types).
 std::unique_ptr<Graph> make_graph(const sim::Scenario& scenario);

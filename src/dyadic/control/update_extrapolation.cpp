@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "dyadic/control/model_signals.hpp"
+#include "dyadic/mechanics/position_increment.hpp"
 #include "dyadic/sim/sensors.hpp"
 
 namespace dyadic::control {
@@ -17,6 +18,10 @@ UpdateExtrapolation::UpdateExtrapolation(const model::Model& model, UpdateExtrap
       tree_(mechanics::spanning_tree(model)),
       kin_(model),
       s_(model),
+      pos_task_(model, mechanics::TaskKind::position),
+      vel_task_(model, mechanics::TaskKind::velocity),
+      pos_lsq_(pos_task_.pattern()),
+      vel_lsq_(vel_task_.pattern()),
       link_of_dof_(pin_spinors(model)) {
   const size_t nm = o_.measured.size();
   if (o_.p_q.empty()) o_.p_q.assign(nm, 1.0);
@@ -36,11 +41,72 @@ UpdateExtrapolation::UpdateExtrapolation(const model::Model& model, UpdateExtrap
   const int nmi = static_cast<int>(nm);
   inputs_ = {{o_.q, nmi, "measured coordinates"}, {o_.qdot, nmi, "measured rates"},
              {o_.estimate, sv_.size(), "estimate at t"}, {o_.accelerations, accelerations_width(model), "predicted accelerations"}};
+  if (!o_.contact.empty()) {
+    for (size_t d = 0; d < model.dofs.size(); ++d) {
+      if (!model.dofs[d].contact_normal) continue;
+      contact_normal_.push_back(static_cast<int>(d));
+      int t = -1;
+      for (size_t e = 0; e < model.dofs.size(); ++e)
+        if (model.dofs[e].friction_normal == static_cast<int>(d)) t = static_cast<int>(e);
+      contact_tangent_.push_back(t);
+    }
+    was_on_.assign(contact_normal_.size(), 0);
+    inputs_.push_back({o_.contact, static_cast<int>(contact_normal_.size()), "contact switches (6.19)"});
+  }
   outputs_ = {{o_.output, sv_.size(), "state extrapolated to t + dt (6.6)"}};
 }
 
 void UpdateExtrapolation::bind(const Signals& s) {
   q_ = s.id(o_.q), qdot_ = s.id(o_.qdot), est_ = s.id(o_.estimate), acc_ = s.id(o_.accelerations), out_ = s.id(o_.output);
+  if (!o_.contact.empty()) contact_ = s.id(o_.contact);
+}
+
+void UpdateExtrapolation::apply_contacts(std::span<const double> c) {
+  for (size_t i = 0; i < contact_normal_.size(); ++i) {
+    const model::Dof& n = m_.dofs[contact_normal_[i]];
+    const double surface = std::isfinite(n.lower) ? n.lower : 0.0;
+    double& s = s_.s[n.index_in_kind];
+    const bool on = c[i] > 0.5;
+    if (on) {
+      s = surface, s_.sdot[n.index_in_kind] = 0.0;
+      if (contact_tangent_[i] >= 0) s_.sdot[m_.dofs[contact_tangent_[i]].index_in_kind] = 0.0;
+    } else {
+      s = std::max(s, surface);
+    }
+    was_on_[i] = on;
+  }
+}
+
+void UpdateExtrapolation::make_consistent(std::span<const double> c) {
+  const mechanics::Layout& Lp = pos_task_.layout();
+  const mechanics::Layout& Lv = vel_task_.layout();
+  for (LsqTask* t : {&pos_lsq_, &vel_lsq_}) {
+    std::fill(t->values().d0.begin(), t->values().d0.end(), 1e-6);
+    std::fill(t->values().d1.begin(), t->values().d1.end(), 1.0);
+  }
+  for (int d : o_.measured) pos_lsq_.values().d0[Lp.col_dof(m_, d)] = 1.0, vel_lsq_.values().d0[Lv.col_dof(m_, d)] = 1.0;
+  for (size_t i = 0; i < contact_normal_.size(); ++i)
+    if (c[i] > 0.5) {
+      pos_lsq_.values().d0[Lp.col_dof(m_, contact_normal_[i])] = 1.0;
+      vel_lsq_.values().d0[Lv.col_dof(m_, contact_normal_[i])] = 1.0;
+      if (contact_tangent_[i] >= 0) vel_lsq_.values().d0[Lv.col_dof(m_, contact_tangent_[i])] = 1.0;
+    }
+  for (int it = 0; it < 30; ++it) {
+    kin_.update(m_, s_);
+    lsq::ProblemData& v = pos_lsq_.values();
+    pos_task_.fill(s_, kin_, v.a, v.b);
+    pos_lsq_.solve();
+    mechanics::apply_position_increment(m_, Lp, pos_lsq_.z(), s_);
+    double step = 0.0;
+    for (double z : pos_lsq_.z()) step = std::max(step, std::abs(z));
+    if (step < 1e-13) break;
+  }
+  kin_.update(m_, s_);
+  lsq::ProblemData& v = vel_lsq_.values();
+  vel_task_.fill(s_, kin_, v.a, v.b);
+  mechanics::rates_to_z(m_, Lv, s_, v.zd);
+  vel_lsq_.solve();
+  mechanics::z_to_rates(m_, Lv, vel_lsq_.z(), s_);
 }
 
 void UpdateExtrapolation::initialize(std::span<const double> q, std::span<const double> qdot) {
@@ -60,6 +126,7 @@ void UpdateExtrapolation::initialize(std::span<const double> q, std::span<const 
     }
   }
   mechanics::complete_state(m_, tree_, s_, kin_);
+  std::fill(was_on_.begin(), was_on_.end(), 0);
   initialized_ = true;
 }
 
@@ -67,6 +134,10 @@ void UpdateExtrapolation::evaluate(Signals& sig) {
   const auto q = sig[q_], qdot = sig[qdot_];
   if (!initialized_) {
     initialize(q, qdot);
+    if (contact_.valid()) apply_contacts(sig[contact_]);
+    // Trees are consistent as built; loops and contacts are closed here.
+    if (static_cast<int>(tree_.size()) < m_.num_hinges() || contact_.valid())
+      make_consistent(contact_.valid() ? sig[contact_] : std::span<const double>{});
   } else {
     sv_.unpack(sig[est_], s_);
     // Update: the measured variables move towards their measurements by p (6.6).
@@ -83,6 +154,7 @@ void UpdateExtrapolation::evaluate(Signals& sig) {
       }
     }
   }
+  if (contact_.valid()) apply_contacts(sig[contact_]);
   // Extrapolation to t + dt: positions with the rates, rates with the predicted accelerations.
   const double dt = o_.dt;
   const auto acc = sig[acc_];

@@ -8,9 +8,22 @@
 // Positions are extrapolated with the (corrected) rates, rates with the accelerations the
 // dynamical constraints predicted in the previous cycle; body and link spinors by (3.47). On the
 // first cycle (or after reset) the estimate is built from the measurement alone: measured hinge
-// coordinates and rates, the others zero, the bodies along a spanning tree.
+// coordinates and rates, the others zero, the bodies along a spanning tree, and then made
+// consistent with every constraint (loops, contacts that are on) by Gauss-Newton steps of the
+// positional task and one solve of the velocity task in which the measurements and the contacts
+// weigh 1 and everything else 1e-6 — so unmeasured coordinates (the feet's slides) start where the
+// measured ones put them.
 //
-// Inputs:  <measurement q> [measured dofs], <measurement qdot> [measured dofs],
+// Contact switches (6.19), if `contact` names their signal: a switch that is on measures s' = 0 of
+// its contact normal dof (the surface: the dof's lower bound) and, since impacts are plastic and a
+// held contact does not move, its rate 0, and the tangential rate of that contact 0 too: the
+// estimate assumes a point on the ground sticks (the coordination level keeps the contact forces
+// inside the friction cone, Table 6.13; a sliding foot is misestimated). A switch that is off keeps
+// s' above the surface.
+// This is how the feet make the floating torso observable (section 6.2.2): the positional and
+// velocity fits then move the bodies to these contacts.
+//
+// Inputs:  <measurement q> [measured dofs], <measurement qdot> [measured dofs], <contact> [contacts],
 //          <estimate> [state] (previous cycle: the estimate at t), <accelerations> (previous cycle)
 // Outputs: <extrapolated> [state] (the estimate at t + dt, not yet consistent)
 #pragma once
@@ -21,6 +34,7 @@
 #include "dyadic/control/node.hpp"
 #include "dyadic/mechanics/forward_kinematics.hpp"
 #include "dyadic/mechanics/state_vector.hpp"
+#include "dyadic/mechanics/task.hpp"
 #include "dyadic/model/model.hpp"
 
 namespace dyadic::control {
@@ -30,6 +44,7 @@ struct UpdateExtrapolationOptions {
   std::vector<double> p_q, p_qdot;      ///< (6.6) per measured dof, in [0, 1]; empty: all 1
   double dt = 0.01;                     ///< extrapolation horizon [s] (the sampling period)
   std::string q = "meas.q", qdot = "meas.qdot";
+  std::string contact;                  ///< the contact switches' signal (one per contact normal dof), or none
   std::string estimate = "estimate", accelerations = "accelerations", output = "extrapolated";
 };
 
@@ -49,8 +64,14 @@ class UpdateExtrapolation final : public Node {
   std::vector<mechanics::TreeHinge> tree_;
   mechanics::Kinematics kin_;
   model::State s_;
+  void apply_contacts(std::span<const double> c);
+  void make_consistent(std::span<const double> c);
+  mechanics::Task pos_task_, vel_task_;
+  LsqTask pos_lsq_, vel_lsq_;
   std::vector<int> link_of_dof_;  ///< pin dofs: Link::spinor of their link, else -1
-  SignalId q_, qdot_, est_, acc_, out_;
+  std::vector<int> contact_normal_, contact_tangent_;  ///< per switch: its normal dof, its tangential dof or -1
+  std::vector<char> was_on_;
+  SignalId q_, qdot_, est_, acc_, out_, contact_;
   bool initialized_ = false;
 };
 

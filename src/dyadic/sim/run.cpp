@@ -227,8 +227,8 @@ std::unique_ptr<Controller> make_controller(const Scenario& sc) {
     case ControllerSpec::Type::pd:
       return std::make_unique<JointPdController>(sc.controller_model(), sc.measurement.dofs, sc.controller.gains);
     case ControllerSpec::Type::external:
-      throw std::invalid_argument("make_controller: controller type '" + sc.controller.external_type +
-                                  "' is built by the library that registered it (control::make_controller)");
+      if (!sc.controller.build) throw std::invalid_argument("make_controller: controller type '" + sc.controller.external_type + "' has no builder");
+      return sc.controller.build(sc);
   }
   throw std::invalid_argument("make_controller: unknown controller type");
 }

@@ -99,8 +99,8 @@ class CsvRecorder final : public RunObserver {
 
 // ---- assembling a run from a scenario --------------------------------------------------------
 
-/// The controller the scenario names, built for its controller model (zero, constant, pd; an
-/// external type throws std::invalid_argument: its library builds it, e.g. control::make_controller).
+/// The controller the scenario names, built for its controller model: zero, constant, pd, or a
+/// registered type by its ExternalControllerType::build (e.g. the types of dyadic::control).
 std::unique_ptr<Controller> make_controller(const Scenario& scenario);
 
 /// Whether this build has the plant backend ("native", "mujoco").

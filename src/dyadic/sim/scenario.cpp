@@ -349,6 +349,7 @@ void ScenarioLoader::read_controller(const Field& f) {
         c.type = ControllerSpec::Type::external;
         c.external_type = x.name;
         c.external = x.read(*this, f, sc_);
+        c.build = x.build;
         return;
       }
   const Map any(*this, f, "a controller", kControllerKeys);

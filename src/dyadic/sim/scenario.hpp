@@ -10,6 +10,7 @@
 
 #include <any>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -18,10 +19,13 @@
 #include "dyadic/model/model.hpp"
 #include "dyadic/model/yaml_fields.hpp"
 #include "dyadic/sim/basic_controllers.hpp"
+#include "dyadic/sim/controller.hpp"
 #include "dyadic/sim/native_plant.hpp"
 #include "dyadic/sim/sensors.hpp"
 
 namespace dyadic::sim {
+
+struct Scenario;
 
 /// The controller a scenario names (`controller:`).
 struct ControllerSpec {
@@ -31,6 +35,8 @@ struct ControllerSpec {
   Type type = Type::zero;
   std::string external_type;  ///< external: the type's name
   std::any external;          ///< external: what its reader returned
+  /// external: the type's builder (ExternalControllerType::build), called by make_controller.
+  std::function<std::unique_ptr<Controller>(const Scenario&)> build;
   /// `delay`: samples between a measurement and the input computed from it taking effect (0: at
   /// once; 1: at the next sampling instant, as a controller whose computation takes one period).
   int delay = 0;
@@ -51,15 +57,15 @@ struct MujocoSpec {
   std::optional<bool> contacts;             ///< ground-contact hinges as MuJoCo contacts
 };
 
-struct Scenario;
-
-/// A controller type the scenario loader accepts besides zero, constant and pd. `read` gets the
-/// controller map (its keys: "type", "delay" and its own; check them with yaml::Map) and the
-/// scenario as loaded so far (models, timing, limits, measurement); it reports problems with
-/// reader.fail(...) and returns the parsed options (stored in ControllerSpec::external).
+/// A controller type the scenario loader accepts besides zero, constant and pd, registered in one
+/// place by the library that defines it: `read` gets the controller map (its keys: "type", "delay"
+/// and its own; check them with yaml::Map) and the scenario as loaded so far (models, timing,
+/// limits, measurement); it reports problems with reader.fail(...) and returns the parsed options
+/// (stored in ControllerSpec::external). `build` makes the controller of a loaded scenario.
 struct ExternalControllerType {
   std::string name;
   std::function<std::any(const model::yaml::Reader& reader, const model::yaml::Field& f, const Scenario& scenario)> read;
+  std::function<std::unique_ptr<Controller>(const Scenario& scenario)> build;
 };
 
 struct Scenario {

@@ -1,0 +1,121 @@
+#include "dyadic/control/biped_controller.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "dyadic/control/biped_contact_forces.hpp"
+#include "dyadic/control/biped_demanded_accelerations.hpp"
+#include "dyadic/control/biped_feet_coordination.hpp"
+#include "dyadic/control/biped_state_detection.hpp"
+#include "dyadic/control/boundary_test.hpp"
+#include "dyadic/control/constraint_fits.hpp"
+#include "dyadic/control/dynamical_constraints.hpp"
+#include "dyadic/control/update_extrapolation.hpp"
+#include "dyadic/control/weights.hpp"
+#include "dyadic/mechanics/task.hpp"
+
+namespace dyadic::control {
+
+std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::vector<int>& measured,
+                                              const BipedControllerOptions& o) {
+  // The parts live as long as the graph: the nodes hold a reference, the graph owns them via a node.
+  auto parts = std::make_shared<const BipedParts>(m, o.names);
+  const BipedParts& p = *parts;
+  for (const model::Actuator& a : m.actuators)
+    for (const auto& drive : a.drives)
+      if (std::find(measured.begin(), measured.end(), drive.dof) == measured.end())
+        throw std::invalid_argument("biped controller: the actuated dof '" + m.dofs[drive.dof].name + "' must be measured");
+  if (o.velocity.empty()) throw std::invalid_argument("biped controller: the demanded velocity needs at least one point");
+  const Interp velocity(o.velocity);
+
+  auto g = std::make_unique<Graph>();
+  const int nm = static_cast<int>(measured.size());
+  g->input("meas.q", nm, "measured joint angles");
+  g->input("meas.qdot", nm, "measured joint rates");
+  g->input("meas.contact", p.num_switches, "contact switches (6.19)");
+  g->input("time", 1, "t [s]");
+
+  // ---- information processing -------------------------------------------------------------
+  UpdateExtrapolationOptions ue;
+  ue.measured = measured, ue.dt = o.period, ue.contact = "meas.contact";
+  g->add(std::make_unique<UpdateExtrapolation>(m, ue));
+  const auto body_name = [&](int b) { return m.bodies[b].name; };
+  ConstraintFitOptions pos, vel;  // Tables G.1, G.2
+  pos.body_d0 = 1e-4, vel.body_d0 = 1e-10, pos.dof_d0 = 1e-2, vel.dof_d0 = 1e-8;
+  for (int foot : {p.foot_r, p.foot_l}) pos.d0["drot:" + body_name(foot) + ".z"] = pos.d0["dX:" + body_name(foot) + ".x"] =
+                                            pos.d0["dX:" + body_name(foot) + ".y"] = 1e-8;
+  vel.d0["rot:" + body_name(p.torso) + ".z"] = vel.d0["X:" + body_name(p.torso) + ".x"] = vel.d0["X:" + body_name(p.torso) + ".y"] = 1e-8;
+  pos.contact = vel.contact = "meas.contact";
+  for (const BipedContact& c : p.contacts) {
+    const std::string pin = m.dofs[c.pin].name, t = m.dofs[c.tangent].name, n = m.dofs[c.normal].name;
+    pos.d0["dq:" + pin] = 0.0, pos.d0["dq:" + t] = 1.0, pos.d0["dq:" + n] = 1e-2;
+    vel.d0["q:" + pin] = 1e-10, vel.d0["q:" + t] = 1.0;
+    // Ours: a contact switch that is on measures sdot' = 0 (update & extrapolation), so the normal
+    // rate is held like the tangential one (G.2 has 1e-8); a point in the air follows its chain.
+    vel.d0["q:" + n] = 1.0;
+    pos.d0_without_contact["dq:" + t] = pos.d0_without_contact["dq:" + n] = 1e-10;
+    vel.d0_without_contact["q:" + t] = vel.d0_without_contact["q:" + n] = 1e-10;
+  }
+  g->add(std::make_unique<ConstraintFit>(m, mechanics::TaskKind::position, pos));
+  g->add(std::make_unique<ConstraintFit>(m, mechanics::TaskKind::velocity, vel));
+
+  // ---- coordination -------------------------------------------------------------------------
+  auto est = std::make_shared<EstimateKinematics>(m);
+  g->add(std::make_unique<EstimateKinematicsNode>(est));
+  g->add(std::make_unique<FunctionNode>(
+      "demanded velocity", Level::coordination, std::vector<Port>{{"time", 1}}, std::vector<Port>{{"velocity demand", 1, "Xdot_d1_1 [m/s]"}},
+      [velocity, parts](Signals& s, const std::vector<SignalId>& in, const std::vector<SignalId>& out) {
+        s.scalar(out[0]) = velocity(s.scalar(in[0]));
+      }));
+  BoundaryTestOptions bt;
+  bt.dofs = {p.knee_r, p.ankle_r, p.knee_l, p.ankle_l, p.arm_dofs[1], p.arm_dofs[3]};
+  for (const BipedContact& c : p.contacts) bt.contacts.push_back(c.normal);
+  bt.k = 1.0 / o.period, bt.contact_eps = o.contact_eps, bt.contact_weight = "contact weights";
+  const std::vector<int> bounded = bounded_dofs(m, bt);
+  StateDetectionOptions sd;
+  sd.boundary_width = static_cast<int>(bounded.size());
+  for (int i = 0; i < 4; ++i)
+    sd.tb_index[i] = static_cast<int>(std::find(bounded.begin(), bounded.end(), p.contacts[i].normal) - bounded.begin());
+  g->add(std::make_unique<StateDetection>(m, p, est, sd));
+  FeetCoordinationOptions fc;
+  fc.lead = o.lead, fc.step_height = o.step_height;
+  g->add(std::make_unique<FeetCoordination>(p, est, fc));
+  ContactForcesOptions cf;
+  cf.height = o.height, cf.mu0 = m.dofs[p.contacts[0].tangent].friction;
+  g->add(std::make_unique<DemandedContactForces>(m, p, est, cf));
+  auto& acc = g->add(std::make_unique<DemandedAccelerations>(m, p, est, DemandedAccelerationsOptions{}));
+
+  // ---- execution ----------------------------------------------------------------------------
+  DynamicalConstraintsOptions dyn;  // Table G.3
+  dyn.kinematics = est;
+  const mechanics::Task task(m, mechanics::TaskKind::dynamics);
+  const mechanics::Layout& L = task.layout();
+  for (size_t a = 0; a < m.actuators.size(); ++a) dyn.d0[task.column_name(L.col_u(static_cast<int>(a)))] = 1e-19;
+  for (int b : {p.shank_r, p.shank_l, p.arms[0], p.arms[1], p.arms[2], p.arms[3]})
+    dyn.d0["ddX:" + body_name(b) + ".x"] = dyn.d0["ddX:" + body_name(b) + ".y"] = 1e-19;
+  for (const BipedContact& c : p.contacts) dyn.d0["ddq:" + m.dofs[c.pin].name] = 1e-19;
+  const int count = acc.count();
+  for (int i = 0; i < count; ++i)
+    dyn.demands.push_back({acc.demand_columns()[i], "acceleration demand", "acceleration weights", i, count});
+  const std::string torso = body_name(p.torso);
+  const std::string torso_cols[] = {"ddrot:" + torso + ".z", "ddX:" + torso + ".x", "ddX:" + torso + ".y"};
+  for (int i = 0; i < 3; ++i) dyn.demands.push_back({torso_cols[i], "torso demand", "torso weights", i, 3});
+  for (int c = 0; c < 4; ++c)
+    for (int k = 0; k < 2; ++k)
+      dyn.demands.push_back({"f:" + m.hinges[p.contacts[c].hinge].name + (k == 0 ? ".x" : ".y"), "contact force demand",
+                             "contact force weights", 2 * c + k, 8});
+  dyn.bounded = bounded;
+  dyn.predict_with_limits = true;
+  g->add(std::make_unique<DynamicalConstraints>(m, dyn));
+  g->add(std::make_unique<BoundaryTest>(m, bt));
+  // Before the first boundary test the contacts count as active (a standing start): the first
+  // cycle's dynamics then predict a supported robot; a contact that is off is released at once.
+  std::vector<double> active(bounded.size(), 0.0);
+  for (size_t i = bt.dofs.size(); i < bounded.size(); ++i) active[i] = 1.0;
+  g->initial("boundary active", active);
+  g->initial("boundary weight", active);
+  g->finalize();
+  return g;
+}
+
+}  // namespace dyadic::control

@@ -1,0 +1,43 @@
+// The hierarchical controller of the biped (section 6.2.2, Fig. 6.27) as a controller graph:
+//   information processing: Update & Extrapolation (6.6) with the contact switches (6.19),
+//                           Positional and Velocity Constraints with D0 of Tables G.1, G.2;
+//   coordination:           the estimate's kinematics (shared), the demanded velocity Xdot_d1_1
+//                           (the only feed-forward signal), State Detection (Tables 6.8-6.10),
+//                           Feet Coordination (6.23), Demanded Contact Forces (6.25)-(6.33),
+//                           Demanded Accelerations (Tables 6.14, 6.15);
+//   execution:              Dynamical Constraints (5.29) with D0 of Table G.3 -> u, Boundary Test
+//                           (Table 6.16) of the knees, ankles, elbows and the four foot contacts.
+// The controller sees only the measured angles and rates of the actuated joints and the contact
+// switches of the heels and balls; the torso's pose, the feet and every absolute velocity are
+// estimated. Our choices where the text cannot be read are in docs/biped.md.
+#pragma once
+
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "dyadic/control/biped_parts.hpp"
+#include "dyadic/control/graph.hpp"
+#include "dyadic/model/model.hpp"
+
+namespace dyadic::control {
+
+struct BipedControllerOptions {
+  double period = 0.01;  ///< [s] sampling period = extrapolation horizon of (6.6)
+  /// The demanded horizontal torso velocity Xdot_d1_1 [m/s]: (t, v) points, piecewise linear in t,
+  /// constant before the first and after the last.
+  std::vector<std::pair<double, double>> velocity{{0.0, 0.5}};
+  double height = 1.19;        ///< [m] X_d1_2 of (6.30)
+  double lead = 0.8;           ///< [s] Table 6.11 rule 7
+  double step_height = 0.14;   ///< [m] Table 6.11 rules 9, 10
+  double contact_eps = 0.01;   ///< [m/s^2] Table 6.16's epsilon for contacts (ours: above the solve's residual)
+  BipedNames names;
+};
+
+/// The graph for `model` (the controller's model) with inputs "meas.q", "meas.qdot" of the dofs
+/// `measured` (which must be the ten actuated joints), "meas.contact" (one switch per contact
+/// normal dof), "time", and output "u". Throws std::invalid_argument on a model of another shape.
+std::unique_ptr<Graph> build_biped_controller(const model::Model& model, const std::vector<int>& measured,
+                                              const BipedControllerOptions& options);
+
+}  // namespace dyadic::control

@@ -1,0 +1,103 @@
+#include "dyadic/control/biped_demanded_accelerations.hpp"
+
+#include <cmath>
+
+#include "dyadic/control/biped_state_detection.hpp"
+#include "dyadic/control/weights.hpp"
+#include "dyadic/sim/sensors.hpp"
+
+namespace dyadic::control {
+
+namespace {
+// Entries of the demand signal.
+enum : int {
+  W_BODY = 0,       // omegadot of bodies 2..11 (10 entries, Model::bodies order after the torso)
+  X_THIGH_R = 10, X_THIGH_L, X_FOOT_R, Y_FOOT_R, X_FOOT_L, Y_FOOT_L,
+  KNEE_R, ANKLE_R, KNEE_L, ANKLE_L, HIP_R, HIP_L, SHOULDER_1, ELBOW_1, SHOULDER_2, ELBOW_2, COUNT
+};
+double sgn(double x) { return x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0); }
+}  // namespace
+
+DemandedAccelerations::DemandedAccelerations(const model::Model& model, const BipedParts& parts,
+                                             std::shared_ptr<const EstimateKinematics> estimate, DemandedAccelerationsOptions o,
+                                             std::string name)
+    : Node(std::move(name), Level::coordination), m_(model), p_(parts), est_(std::move(estimate)), o_(std::move(o)) {
+  if (model.num_bodies() != 11) throw std::invalid_argument(this->name() + ": the biped has 11 bodies");
+  columns_.resize(COUNT);
+  for (int b = 2; b <= 11; ++b) columns_[W_BODY + b - 2] = "ddrot:" + model.bodies[b].name + ".z";
+  columns_[X_THIGH_R] = "ddX:" + model.bodies[p_.thigh_r].name + ".x";
+  columns_[X_THIGH_L] = "ddX:" + model.bodies[p_.thigh_l].name + ".x";
+  columns_[X_FOOT_R] = "ddX:" + model.bodies[p_.foot_r].name + ".x";
+  columns_[Y_FOOT_R] = "ddX:" + model.bodies[p_.foot_r].name + ".y";
+  columns_[X_FOOT_L] = "ddX:" + model.bodies[p_.foot_l].name + ".x";
+  columns_[Y_FOOT_L] = "ddX:" + model.bodies[p_.foot_l].name + ".y";
+  const int joints[] = {p_.knee_r, p_.ankle_r, p_.knee_l, p_.ankle_l, p_.hip_r, p_.hip_l,
+                        p_.arm_dofs[0], p_.arm_dofs[1], p_.arm_dofs[2], p_.arm_dofs[3]};
+  for (int i = 0; i < 10; ++i) columns_[KNEE_R + i] = "ddq:" + model.dofs[joints[i]].name;
+  inputs_ = {{o_.fuzzy, fuzzy::count, "state detection"},
+             {o_.feet, 6, "feet coordination (6.23)"},
+             {o_.forces, 8, "demanded contact forces (6.32), (6.33)"},
+             {o_.contact, p_.num_switches, "contact switches (6.19)"}};
+  outputs_ = {{o_.demand, COUNT, "Table 6.14"}, {o_.weights, COUNT, "Table 6.15, G.3"},
+              {o_.contact_weights, 4, "Table 6.15: d_sddot' of the contacts"}};
+}
+
+void DemandedAccelerations::bind(const Signals& s) {
+  fuzzy_ = s.id(o_.fuzzy), feet_ = s.id(o_.feet), forces_ = s.id(o_.forces), contact_ = s.id(o_.contact);
+  demand_ = s.id(o_.demand), weights_ = s.id(o_.weights), cw_ = s.id(o_.contact_weights);
+}
+
+void DemandedAccelerations::evaluate(Signals& sig) {
+  using namespace fuzzy;
+  const model::State& s = est_->state();
+  const auto f = sig[fuzzy_], feet = sig[feet_], forces = sig[forces_], sw = sig[contact_];
+  auto dem = sig[demand_], w = sig[weights_], cw = sig[cw_];
+  const double c4 = sw[p_.contacts[0].switch_index], c5 = sw[p_.contacts[1].switch_index];
+  const double c9 = sw[p_.contacts[2].switch_index], c10 = sw[p_.contacts[3].switch_index];
+  // Bodies' rotations: damped to rest, the feet levelled (Table 6.14).
+  for (int b = 2; b <= 11; ++b) {
+    const double om = s.omega[b].z;
+    const bool foot = b == p_.foot_r || b == p_.foot_l;
+    dem[W_BODY + b - 2] = foot ? (0.0 - 2.0 * std::atan2(s.R[b].b.z, s.R[b].a)) - om : -om;
+    w[W_BODY + b - 2] = b <= 7 ? 1e-8 : 1e-6;
+  }
+  // Feet to the feet coordination's demands while in the air.
+  const double air_r = 1.0 - limit(0.0, 1.0, c4 + c5), air_l = 1.0 - limit(0.0, 1.0, c9 + c10);
+  const auto foot_x = [&](int b, double xd, double vd) {
+    return limit(-50.0, 50.0, 20.0 * (xd - s.X[b].x) + 2.0 * std::sqrt(20.0) * (vd - s.Xdot[b].x));
+  };
+  const auto foot_y = [&](int b, double yd) { return 200.0 * (yd - s.X[b].y) + 2.0 * std::sqrt(200.0) * (0.0 - s.Xdot[b].y); };
+  dem[X_FOOT_R] = foot_x(p_.foot_r, feet[0], feet[4]), dem[Y_FOOT_R] = foot_y(p_.foot_r, feet[1]);
+  dem[X_FOOT_L] = foot_x(p_.foot_l, feet[2], feet[5]), dem[Y_FOOT_L] = foot_y(p_.foot_l, feet[3]);
+  w[X_FOOT_R] = 1e-5 * air_r, w[Y_FOOT_R] = 1e-4 * air_r;
+  w[X_FOOT_L] = 1e-5 * air_l, w[Y_FOOT_L] = 1e-4 * air_l;
+  // Thighs follow their feet while behind the torso (Table 6.15).
+  static const Interp behind{{-0.2, 1e-10}, {0.0, 1e-10}, {0.02, 1.0}, {0.07, 2.0}, {0.1, 2.0}};
+  const double dir = sgn(s.Xdot[p_.torso].x), x1 = s.X[p_.torso].x;
+  dem[X_THIGH_R] = 0.3 * dem[X_FOOT_R], w[X_THIGH_R] = w[X_FOOT_R] * behind(dir * (x1 - s.X[p_.thigh_r].x));
+  dem[X_THIGH_L] = 0.3 * dem[X_FOOT_L], w[X_THIGH_L] = w[X_FOOT_L] * behind(dir * (x1 - s.X[p_.thigh_l].x));
+  // Joints (Table 6.14): phi' the pin angle, theta' its rate.
+  const auto phi = [&](int d) { return sim::dof_coordinate(m_, s, d); };
+  const auto rate = [&](int d) { return s.theta[m_.dofs[d].index_in_kind]; };
+  const double k10 = M_PI / 18.0, k5 = -M_PI / 36.0;
+  const auto knee = [&](int d, double step) {
+    const double q = phi(d), v = rate(d);
+    return step * (200.0 * (k10 - q) - 2.0 * std::sqrt(200.0) * v) + (1.0 - step) * (50.0 * (k10 - q) - 2.0 * std::sqrt(50.0) * v);
+  };
+  static const Interp knee_w{{0.0, 1e-10}, {5.0, 1e-10}, {10.0, 1e-6}, {15.0, 1e-8}, {20.0, 1e-4}, {50.0, 1e-4}};
+  dem[KNEE_R] = knee(p_.knee_r, f[SR]), w[KNEE_R] = f[SR] * knee_w(dem[KNEE_R]) + 1e-6 * (1.0 - f[SR]);
+  dem[KNEE_L] = knee(p_.knee_l, f[SL]), w[KNEE_L] = f[SL] * knee_w(dem[KNEE_L]) + 1e-6 * (1.0 - f[SL]);
+  const auto ankle = [&](int d) { return 50.0 * (k5 - phi(d)) - 2.0 * std::sqrt(50.0) * rate(d); };
+  dem[ANKLE_R] = ankle(p_.ankle_r), w[ANKLE_R] = 1e-5 * f[SR] + 1e-10 * (1.0 - f[SR]);
+  dem[ANKLE_L] = ankle(p_.ankle_l), w[ANKLE_L] = 1e-5 * f[SL] + 1e-10 * (1.0 - f[SL]);
+  const auto level = [&](int d, double target) { return (target - phi(d)) - 2.0 * rate(d); };
+  dem[HIP_R] = level(p_.hip_r, 0.0), dem[HIP_L] = level(p_.hip_l, 0.0), w[HIP_R] = w[HIP_L] = 1e-19;
+  dem[SHOULDER_1] = level(p_.arm_dofs[0], 0.0), dem[SHOULDER_2] = level(p_.arm_dofs[2], 0.0);
+  dem[ELBOW_1] = level(p_.arm_dofs[1], k10), dem[ELBOW_2] = level(p_.arm_dofs[3], k10);
+  w[SHOULDER_1] = w[SHOULDER_2] = w[ELBOW_1] = w[ELBOW_2] = 1e-9;
+  // Contacts: how firmly an active contact is held, by its demanded normal force.
+  static const Interp contact_w{{0.0, 0.1}, {2.0, 0.1}, {3.0, 1.0}, {400.0, 1.0}, {600.0, 100.0}, {1000.0, 100.0}};
+  for (int c = 0; c < 4; ++c) cw[c] = contact_w(forces[2 * c + 1]);
+}
+
+}  // namespace dyadic::control

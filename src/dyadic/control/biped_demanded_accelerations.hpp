@@ -1,0 +1,67 @@
+// Demanded Accelerations (coordination level of the biped, section 6.2.2, Tables 6.14, 6.15): the
+// demanded accelerations of the limbs and joints and their weights for the dynamical constraints,
+// chosen for critical damping:
+//   omegadot_d_alpha = -omega_alpha3                               alpha in {2, 3, 5, 6, 8, 9, 10, 11}
+//   omegadot_d_alpha3 = (0 - phi_alpha3) - omega_alpha3            alpha in {4, 7} (feet level)
+//   Xddot_d_alpha_1 = 0.3 Xddot_d(alpha+2)_1                       alpha in {2, 5} (thigh follows its foot)
+//   Xddot_d_alpha_1 = limit_[-50,50](20 (X_d_alpha_1 - X_alpha_1) + 2 sqrt(20) (Xdot_d_alpha_1 - Xdot_alpha_1))   feet
+//   Xddot_d_alpha_2 = 200 (X_d_alpha_2 - X_alpha_2) + 2 sqrt(200) (0 - Xdot_alpha_2)                              feet
+//   thetadot'_d_a = (0 - phi'_a) + 2 (0 - theta'_a)                a in {1, 6, 11, 13} (hips, shoulders)
+//   thetadot'_d_2 = SR (200 (pi/18 - phi'_2) - 2 sqrt(200) theta'_2) + (1 - SR)(50 (pi/18 - phi'_2) - 2 sqrt(50) theta'_2)
+//   thetadot'_d_7 = the same with SL                               (knees)
+//   thetadot'_d_a = 50 (-pi/36 - phi'_a) - 2 sqrt(50) theta'_a    a in {3, 8} (ankles)
+//   thetadot'_d_a = (pi/18 - phi'_a) - 2 theta'_a                  a in {12, 14} (elbows)
+// Weights (Table 6.15; G.3 for the constant ones):
+//   d_xddot4_1 = 1e-5 (1 - limit_[0,1](c4 + c5)), d_xddot4_2 = 1e-4 (1 - ...): only a foot in the air
+//   d_xddot2_1 = d_xddot4_1 X, X = interp{(-0.2,1e-10),(0,1e-10),(0.02,1),(0.07,2),(0.1,2)}(sgn(Xdot1_1)(X1_1 - X2_1))
+//   d_thetadot'_knee = SR X_a + 1e-6 (1 - SR), X_a = interp{(0,1e-10),(5,1e-10),(10,1e-6),(15,1e-8),(20,1e-4),(50,1e-4)}(thetadot'_d)
+//   d_thetadot'_ankle = 1e-5 SR + 1e-10 (1 - SR);  left leg with SL
+//   d_sddot'_a = interp{(0,0.1),(2,0.1),(3,1),(400,1),(600,100),(1000,100)}(f_da2)   (contacts: `contact weights`)
+//   omegadot: 1e-8 legs, 1e-6 arms; thetadot' hips 1e-19, arms 1e-9 (Table G.3).
+// Readings of the OCR: Table 6.14's "Xddot_d_alpha_2 = 0.3 Xddot_d_alpha+2" is the thigh's
+// horizontal demand (its weight in Table 6.15 is horizontal) coupled to its own foot (alpha + 2),
+// and Table 6.15's d_xddot2_1 = d_xddot5_1 X is the same leg's foot weight d_xddot4_1 X; the feet's
+// horizontal law damps towards Xdot_d_alpha_1 of the feet coordination (6.23) — which it computes
+// for this use — where the OCR shows 0; the left leg's weights use SL where the text repeats SR.
+//
+// Inputs: `fuzzy`, `feet demand` [6], `contact force demand` [8], the contact switches; the
+// estimate through a shared EstimateKinematics. Outputs: `acceleration demand` [count],
+// `acceleration weights` [count] (entries: demand_column()), `contact weights` [4].
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dyadic/control/biped_parts.hpp"
+#include "dyadic/control/estimate_kinematics.hpp"
+#include "dyadic/control/node.hpp"
+
+namespace dyadic::control {
+
+struct DemandedAccelerationsOptions {
+  std::string fuzzy = "fuzzy", feet = "feet demand", forces = "contact force demand", contact = "meas.contact";
+  std::string demand = "acceleration demand", weights = "acceleration weights", contact_weights = "contact weights";
+};
+
+class DemandedAccelerations final : public Node {
+ public:
+  DemandedAccelerations(const model::Model& model, const BipedParts& parts, std::shared_ptr<const EstimateKinematics> estimate,
+                        DemandedAccelerationsOptions options, std::string name = "demanded accelerations");
+  void bind(const Signals& signals) override;
+  void evaluate(Signals& signals) override;
+
+  /// The dynamical task's column (Task::column_name) of each entry of the demand signal.
+  const std::vector<std::string>& demand_columns() const { return columns_; }
+  int count() const { return static_cast<int>(columns_.size()); }
+
+ private:
+  const model::Model& m_;
+  const BipedParts& p_;
+  std::shared_ptr<const EstimateKinematics> est_;
+  DemandedAccelerationsOptions o_;
+  std::vector<std::string> columns_;
+  SignalId fuzzy_, feet_, forces_, contact_, demand_, weights_, cw_;
+};
+
+}  // namespace dyadic::control

@@ -1,0 +1,74 @@
+#include "dyadic/control/biped_state_detection.hpp"
+
+#include <cmath>
+
+namespace dyadic::control {
+
+namespace fuzzy {
+const char* name(int i) {
+  static const char* n[] = {"IS", "RL", "ER", "EL", "CR", "CL", "ST", "BP", "SR_d", "SL_d", "SR", "SL",
+                            "TB_d4_2", "TB_d5_2", "TB_d9_2", "TB_d10_2"};
+  return i >= 0 && i < count ? n[i] : "?";
+}
+}  // namespace fuzzy
+
+namespace {
+double sgn(double x) { return x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0); }
+double lim01(double x) { return limit(0.0, 1.0, x); }
+}  // namespace
+
+StateDetection::StateDetection(const model::Model&, const BipedParts& parts, std::shared_ptr<const EstimateKinematics> estimate,
+                               StateDetectionOptions o, std::string name)
+    : Node(std::move(name), Level::coordination), p_(parts), est_(std::move(estimate)), o_(std::move(o)) {
+  inputs_ = {{o_.contact, p_.num_switches, "contact switches (6.19)"},
+             {o_.boundary_active, o_.boundary_width, "boundary flags TB_a2 (previous cycle)"},
+             {o_.output, fuzzy::count, "TB_d of the previous cycle (Table 6.10)"}};
+  outputs_ = {{o_.output, fuzzy::count, "IS RL ER EL CR CL ST BP SR_d SL_d SR SL TB_d4_2 TB_d5_2 TB_d9_2 TB_d10_2"}};
+}
+
+void StateDetection::bind(const Signals& s) { contact_ = s.id(o_.contact), tb_ = s.id(o_.boundary_active), out_ = s.id(o_.output); }
+
+void StateDetection::compute(double x1, double v1, double v1y, double x4, double v4, double x7, double v7,
+                             const std::array<double, 4>& c, const std::array<double, 4>& tb,
+                             const std::array<double, 4>& tbd, std::span<double> out) {
+  using namespace fuzzy;
+  // Table 6.8. IS steps from 0 to 1 at x = 0.02 (the text's 0.02 + 1e-20 is 0.02 in doubles).
+  static const Interp is_f{{0.0, 0.0}, {0.02, 0.0}, {std::nextafter(0.02, 1.0), 1.0}, {0.03, 1.0}};
+  static const Interp rl_f{{-0.1, 0.0}, {-0.05, 0.0}, {0.05, 1.0}, {0.1, 1.0}};
+  static const Interp end_f{{0.0, 0.0}, {0.4, 0.0}, {0.6, 1.0}, {1.0, 1.0}};
+  static const Interp st_f{{-1.5, 1.0}, {-1.0, 1.0}, {-0.7, 0.0}, {0.0, 0.0}};
+  out[IS] = is_f(2.0 * (x1 + 0.18 * v1) - (x4 + x7) - sgn(v1) * std::abs(x4 - x7));
+  out[RL] = rl_f(std::abs(x1 - x4) - std::abs(x1 - x7));
+  out[ER] = end_f(sgn(v1) * (x4 + 0.05 * v4 - (x7 + 0.05 * v7)));
+  out[EL] = end_f(sgn(v1) * (x7 + 0.05 * v7 - (x4 + 0.05 * v4)));
+  out[CR] = lim01(c[0] + c[1]);
+  out[CL] = lim01(c[2] + c[3]);
+  out[ST] = st_f(v1y);
+  // Table 6.9.
+  out[BP] = lim01(2.0 - out[CR] - out[CL]);
+  out[SR_d] = lim01((out[IS] * out[RL] + 1.0 - out[CR]) * (1.0 - out[ER]) * out[CL]);
+  out[SL_d] = lim01((out[IS] * (1.0 - out[RL]) + 1.0 - out[CL]) * (1.0 - out[EL]) * out[CR]);
+  out[SR] = lim01(out[SR_d] + 1.0 - out[CR]);
+  out[SL] = lim01(out[SL_d] + 1.0 - out[CL]);
+  // Table 6.10 (the balls add c_4 c_5, c_9 c_10: a flat foot keeps its ball's contact demanded).
+  out[TB_d4] = lim01((1.0 - out[SR]) * tb[0] + 10.0 * tbd[0] * out[ER] * (1.0 - tb[0]) + c[0] * c[1]);
+  out[TB_d5] = lim01((1.0 - out[SR]) * tb[1] + 10.0 * tbd[1] * out[ER] * (1.0 - tb[1]));
+  out[TB_d9] = lim01((1.0 - out[SL]) * tb[2] + 10.0 * tbd[2] * out[EL] * (1.0 - tb[2]) + c[2] * c[3]);
+  out[TB_d10] = lim01((1.0 - out[SL]) * tb[3] + 10.0 * tbd[3] * out[EL] * (1.0 - tb[3]));
+}
+
+void StateDetection::evaluate(Signals& sig) {
+  const model::State& s = est_->state();
+  const auto sw = sig[contact_], tbs = sig[tb_];
+  auto out = sig[out_];
+  std::array<double, 4> c{}, tb{}, tbd{};
+  for (int i = 0; i < 4; ++i) {
+    c[i] = sw[p_.contacts[i].switch_index];
+    tb[i] = tbs[o_.tb_index[i]];
+    tbd[i] = out[fuzzy::TB_d4 + i];
+  }
+  compute(s.X[p_.torso].x, s.Xdot[p_.torso].x, s.Xdot[p_.torso].y, s.X[p_.foot_r].x, s.Xdot[p_.foot_r].x,
+          s.X[p_.foot_l].x, s.Xdot[p_.foot_l].x, c, tb, tbd, out);
+}
+
+}  // namespace dyadic::control

@@ -1,0 +1,69 @@
+// State Detection (coordination level of the biped, section 6.2.2, Tables 6.8-6.10): the binary
+// and fuzzy variables that describe the biped's situation, from the estimate, the contact switches
+// (6.19) and the boundary flags TB_a2 of the previous cycle.
+//
+//   IS  "initialize step": interp{(0,0),(0.02,0),(0.02+,1),(0.03,1)}(x),
+//       x = 2 (X1_1 + 0.18 Xdot1_1) - (X4_1 + X7_1) - sgn(Xdot1_1) |X4_1 - X7_1|        (Table 6.8)
+//   RL  right foot farther from the torso: interp{(-0.1,0),(-0.05,0),(0.05,1),(0.1,1)}(|X1_1 - X4_1| - |X1_1 - X7_1|)
+//   ER, EL  end of a step: interp{(0,0),(0.4,0),(0.6,1),(1,1)}(sgn(Xdot1_1) (X4_1 + 0.05 Xdot4_1 - X7_1 - 0.05 Xdot7_1)), EL mirrored
+//   CR, CL  limit_[0,1](c_4 + c_5), limit_[0,1](c_9 + c_10);  ST  stumbling: interp{(-1.5,1),(-1,1),(-0.7,0),(0,0)}(Xdot1_2)
+//   BP = limit_[0,1](2 - CR - CL)                                                     (Table 6.9)
+//   SR_d = limit_[0,1]((IS RL + 1 - CR)(1 - ER) CL),  SL_d = limit_[0,1]((IS (1 - RL) + 1 - CL)(1 - EL) CR)
+//   SR = limit_[0,1](SR_d + 1 - CR),  SL = limit_[0,1](SL_d + 1 - CL)
+//   TB_d4_2 = limit_[0,1]((1 - SR) TB_4_2 + 10 TB_d4_2 ER (1 - TB_4_2) + c_4 c_5)      (Table 6.10)
+//   TB_d5_2 = limit_[0,1]((1 - SR) TB_5_2 + 10 TB_d5_2 ER (1 - TB_5_2)), TB_d9_2, TB_d10_2 alike with SL, EL
+// The OCR lost the absolute-value bars of IS and RL (read as above; Example 6.5 fixes RL's sign),
+// writes limit_{0,1} for limit_[0,1], and Table 6.10 has TB_d on both sides: the right side is the
+// previous cycle's value (feedback). X_alpha_1 is body alpha's centre, horizontal; bodies 4, 7
+// are the feet.
+//
+// Inputs: the contact switches [model's contacts], the boundary flags [bounded dofs] (TB_a2 at
+// the contacts' normal dofs), its own output (previous cycle); the estimate through a shared
+// EstimateKinematics. Output: `fuzzy` [Fuzzy::count].
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+
+#include "dyadic/control/biped_parts.hpp"
+#include "dyadic/control/estimate_kinematics.hpp"
+#include "dyadic/control/node.hpp"
+#include "dyadic/control/weights.hpp"
+
+namespace dyadic::control {
+
+/// Indices into the `fuzzy` signal.
+namespace fuzzy {
+enum : int { IS, RL, ER, EL, CR, CL, ST, BP, SR_d, SL_d, SR, SL, TB_d4, TB_d5, TB_d9, TB_d10, count };
+const char* name(int i);
+}  // namespace fuzzy
+
+struct StateDetectionOptions {
+  std::string contact = "meas.contact", boundary_active = "boundary active", output = "fuzzy";
+  int boundary_width = 0;             ///< width of the boundary flags' signal
+  std::array<int, 4> tb_index{};      ///< where TB_a2 of ball_r, heel_r, ball_l, heel_l sit in it
+};
+
+class StateDetection final : public Node {
+ public:
+  StateDetection(const model::Model& model, const BipedParts& parts, std::shared_ptr<const EstimateKinematics> estimate,
+                 StateDetectionOptions options, std::string name = "state detection");
+  void bind(const Signals& signals) override;
+  void evaluate(Signals& signals) override;
+
+  /// Tables 6.8-6.10 as a pure function (tested on constructed cases): x1, v1 torso x and xdot,
+  /// v1y torso ydot, x4, v4, x7, v7 the feet's x and xdot, c = switches of ball_r, heel_r, ball_l,
+  /// heel_l, tb = TB_a2 of the same, tb_d_prev = last cycle's TB_d; writes out[fuzzy::count].
+  static void compute(double x1, double v1, double v1y, double x4, double v4, double x7, double v7,
+                      const std::array<double, 4>& c, const std::array<double, 4>& tb,
+                      const std::array<double, 4>& tb_d_prev, std::span<double> out);
+
+ private:
+  const BipedParts& p_;
+  std::shared_ptr<const EstimateKinematics> est_;
+  StateDetectionOptions o_;
+  SignalId contact_, tb_, out_;
+};
+
+}  // namespace dyadic::control
