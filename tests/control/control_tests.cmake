@@ -22,3 +22,9 @@ target_compile_definitions(control_cli_tests PRIVATE DYADIC_EXE="$<TARGET_FILE:d
   DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 add_dependencies(control_cli_tests dyadic)
 gtest_discover_tests(control_cli_tests TEST_PREFIX "control." DISCOVERY_TIMEOUT 60)
+
+# The biped controller of section 6.2.2 (biped_test.cpp).
+add_executable(biped_tests ${CMAKE_CURRENT_SOURCE_DIR}/control/biped_test.cpp)
+target_link_libraries(biped_tests PRIVATE dyadic::control dyadic::sim GTest::gtest_main)
+target_compile_definitions(biped_tests PRIVATE DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+gtest_discover_tests(biped_tests TEST_PREFIX "control." DISCOVERY_TIMEOUT 60)

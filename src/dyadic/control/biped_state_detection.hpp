@@ -16,6 +16,10 @@
 // writes limit_{0,1} for limit_[0,1], and Table 6.10 has TB_d on both sides: the right side is the
 // previous cycle's value (feedback). X_alpha_1 is body alpha's centre, horizontal; bodies 4, 7
 // are the feet.
+// Ours (`rl_hysteresis` > 0): RL is binary, 1 once the right foot is farther than the left by more
+// than the band, 0 once the left is, and unchanged inside the band (the right foot first from
+// level feet). The thesis' fuzzy RL is 0.5 for level feet, so SR_d = SL_d = IS / 2: both feet are
+// half released at once and a start from feet side by side falls (docs/biped.md).
 //
 // Inputs: the contact switches [model's contacts], the boundary flags [bounded dofs] (TB_a2 at
 // the contacts' normal dofs), its own output (previous cycle); the estimate through a shared
@@ -43,6 +47,7 @@ struct StateDetectionOptions {
   std::string contact = "meas.contact", boundary_active = "boundary active", output = "fuzzy";
   int boundary_width = 0;             ///< width of the boundary flags' signal
   std::array<int, 4> tb_index{};      ///< where TB_a2 of ball_r, heel_r, ball_l, heel_l sit in it
+  double rl_hysteresis = 0.02;        ///< [m] binary RL with this band; 0: the thesis' fuzzy RL
 };
 
 class StateDetection final : public Node {
@@ -51,18 +56,21 @@ class StateDetection final : public Node {
                  StateDetectionOptions options, std::string name = "state detection");
   void bind(const Signals& signals) override;
   void evaluate(Signals& signals) override;
+  void reset() override { right_ = true; }
 
   /// Tables 6.8-6.10 as a pure function (tested on constructed cases): x1, v1 torso x and xdot,
   /// v1y torso ydot, x4, v4, x7, v7 the feet's x and xdot, c = switches of ball_r, heel_r, ball_l,
   /// heel_l, tb = TB_a2 of the same, tb_d_prev = last cycle's TB_d; writes out[fuzzy::count].
+  /// rl >= 0 replaces Table 6.8's RL (the hysteresis decision).
   static void compute(double x1, double v1, double v1y, double x4, double v4, double x7, double v7,
                       const std::array<double, 4>& c, const std::array<double, 4>& tb,
-                      const std::array<double, 4>& tb_d_prev, std::span<double> out);
+                      const std::array<double, 4>& tb_d_prev, std::span<double> out, double rl = -1.0);
 
  private:
   const BipedParts& p_;
   std::shared_ptr<const EstimateKinematics> est_;
   StateDetectionOptions o_;
+  bool right_ = true;
   SignalId contact_, tb_, out_;
 };
 

@@ -1,0 +1,304 @@
+// The biped controller of section 6.2.2: its coordination nodes against the thesis' Examples
+// 6.5-6.8 and hand-computed cases, the contact states of Table 6.16 on constructed states, the
+// estimate of the information processing level, and the standing biped in closed loop.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "dyadic/control/biped_contact_forces.hpp"
+#include "dyadic/control/biped_controller.hpp"
+#include "dyadic/control/biped_feet_coordination.hpp"
+#include "dyadic/control/biped_state_detection.hpp"
+#include "dyadic/control/boundary_test.hpp"
+#include "dyadic/control/graph_controller.hpp"
+#include "dyadic/control/model_signals.hpp"
+#include "dyadic/control/scenario_controllers.hpp"
+#include "dyadic/model/load_model.hpp"
+#include "dyadic/sim/run.hpp"
+
+namespace {
+
+using namespace dyadic;
+namespace fz = control::fuzzy;
+const std::string kExamples = DYADIC_EXAMPLES_DIR;
+
+model::Model biped() { return model::load_model_file(kExamples + "/biped/biped.yaml"); }
+
+std::array<double, fz::count> detect(double x1, double v1, double x4, double x7, std::array<double, 4> c,
+                                     std::array<double, 4> tb = {1, 1, 1, 1}, std::array<double, 4> tbd = {1, 1, 1, 1},
+                                     double rl = -1.0, double v1y = 0.0) {
+  std::array<double, fz::count> out{};
+  control::StateDetection::compute(x1, v1, v1y, x4, 0.0, x7, 0.0, c, tb, tbd, out, rl);
+  return out;
+}
+
+// ---- State Detection (Tables 6.8-6.10)
+
+TEST(BipedStateDetection, Example65RightFootFartherGivesRlOne) {
+  // Right foot 0.06 m farther from the torso than the left: RL = 1.
+  EXPECT_DOUBLE_EQ(detect(0.0, 0.0, -0.36, 0.30, {1, 1, 1, 1})[fz::RL], 1.0);
+  // Left foot 0.025 m farther: RL = 0.25 (the example's "-0.25" lost nothing but the sign's reading:
+  // interp from (-0.05, 0) to (0.05, 1) at x = -0.025).
+  EXPECT_NEAR(detect(0.0, 0.0, -0.2, 0.225, {1, 1, 1, 1})[fz::RL], 0.25, 1e-12);
+}
+
+TEST(BipedStateDetection, IsStepsWhenTheCapturePointPassesTheFrontFoot) {
+  // Walking forward (v1 = 0.5): x = 2 (X1 + 0.09) - (X4 + X7) - |X4 - X7| = 2 (X1 + 0.09 - front foot).
+  EXPECT_EQ(detect(0.0, 0.5, -0.2, 0.08, {1, 1, 1, 1})[fz::IS], 0.0);   // x = 0.02: still stable
+  EXPECT_EQ(detect(0.0, 0.5, -0.2, 0.079, {1, 1, 1, 1})[fz::IS], 1.0);  // x = 0.022: step
+  EXPECT_EQ(detect(0.0, 0.0, 0.0, 0.0, {1, 1, 1, 1})[fz::IS], 0.0);     // standing over both feet
+}
+
+TEST(BipedStateDetection, Example66RightStepNeedsInstabilityAndTheLeftFootDown) {
+  // Unstable, right foot farther (RL = 1), not at the end of a step, left foot down: SR_d = 1, SL_d = 0.
+  auto f = detect(0.3, 0.5, -0.3, 0.0, {1, 1, 1, 1});
+  EXPECT_EQ(f[fz::IS], 1.0);
+  EXPECT_EQ(f[fz::RL], 1.0);
+  EXPECT_EQ(f[fz::SR_d], 1.0);
+  EXPECT_EQ(f[fz::SL_d], 0.0);
+  EXPECT_EQ(f[fz::BP], 0.0);
+  // The left foot in the air: no right step (CL = 0), and the left one goes on (SL = 1).
+  f = detect(0.3, 0.5, -0.3, 0.0, {1, 1, 0, 0});
+  EXPECT_EQ(f[fz::SR_d], 0.0);
+  EXPECT_EQ(f[fz::SL], 1.0);
+  EXPECT_EQ(f[fz::BP], 1.0);
+  // The right foot in the air and not yet far enough ahead: its step goes on (1 - CR = 1).
+  f = detect(0.3, 0.5, 0.1, 0.0, {0, 0, 1, 1});
+  EXPECT_EQ(f[fz::SR_d], 1.0);
+  // ... and ends once it is 0.6 m ahead of the left (ER = 1).
+  f = detect(0.3, 0.5, 0.65, 0.0, {0, 0, 1, 1});
+  EXPECT_EQ(f[fz::ER], 1.0);
+  EXPECT_EQ(f[fz::SR_d], 0.0);
+}
+
+TEST(BipedStateDetection, Example67HeelContactKeptAtTheEndOfAStep) {
+  // Heel on the ground (TB_5 = 1), no step: TB_d5 = TB_5 = 1.
+  EXPECT_EQ(detect(0.0, 0.0, 0.0, 0.0, {1, 1, 1, 1})[fz::TB_d5], 1.0);
+  // A right step (SR = 1): the heel's demanded contact goes to 0.
+  EXPECT_EQ(detect(0.3, 0.5, -0.3, 0.0, {1, 1, 1, 1})[fz::TB_d5], 0.0);
+  // End of a step (ER = 0.15 > 0.1), the heel lost by an impact (TB_5 = 0) but demanded before:
+  // still demanded, 10 * 1 * 0.15 >= 1.
+  const auto f = detect(0.25, 0.5, 0.43, 0.0, {0, 1, 1, 1}, {0, 0, 1, 1}, {1, 1, 1, 1});
+  EXPECT_NEAR(f[fz::ER], 0.15, 1e-12);
+  EXPECT_EQ(f[fz::TB_d5], 1.0);
+}
+
+TEST(BipedStateDetection, StumblingFromTheTorsoFallingSpeed) {
+  EXPECT_EQ(detect(0, 0, 0, 0, {1, 1, 1, 1}, {1, 1, 1, 1}, {1, 1, 1, 1}, -1, -0.5)[fz::ST], 0.0);
+  EXPECT_NEAR(detect(0, 0, 0, 0, {1, 1, 1, 1}, {1, 1, 1, 1}, {1, 1, 1, 1}, -1, -0.85)[fz::ST], 0.5, 1e-12);
+  EXPECT_EQ(detect(0, 0, 0, 0, {1, 1, 1, 1}, {1, 1, 1, 1}, {1, 1, 1, 1}, -1, -1.2)[fz::ST], 1.0);
+}
+
+TEST(BipedStateDetection, LevelFeetHalveBothStepsUnlessRlIsDecided) {
+  // The thesis' fuzzy RL for level feet is 0.5: both feet half released (docs/biped.md).
+  auto f = detect(0.3, 0.5, 0.0, 0.0, {1, 1, 1, 1});
+  EXPECT_DOUBLE_EQ(f[fz::SR_d], 0.5);
+  EXPECT_DOUBLE_EQ(f[fz::SL_d], 0.5);
+  // Ours decides (RL = 1): one step at a time.
+  f = detect(0.3, 0.5, 0.0, 0.0, {1, 1, 1, 1}, {1, 1, 1, 1}, {1, 1, 1, 1}, 1.0);
+  EXPECT_EQ(f[fz::SR_d], 1.0);
+  EXPECT_EQ(f[fz::SL_d], 0.0);
+}
+
+// ---- Feet Coordination (Table 6.11)
+
+struct FeetFixture {
+  model::Model m = biped();
+  control::BipedParts parts{m};
+  std::shared_ptr<control::EstimateKinematics> est = std::make_shared<control::EstimateKinematics>(m);
+  control::FeetCoordination feet{parts, est, {}};
+};
+
+TEST(BipedFeetCoordination, Example68StepStartsByLiftingAndThenGuidesTheFoot) {
+  FeetFixture f;
+  std::array<double, fz::count> fuzzy{};
+  std::array<double, 6> z{};
+  // Both feet down (BP = 0), right step demanded (SR_d = 1), no stumbling: rule 2 off, rule 9 on.
+  fuzzy[fz::SR_d] = 1.0;
+  f.feet.solve(0.1, 0.5, -0.2, 0.3, fuzzy, z);
+  EXPECT_NEAR(z[0], -0.2, 1e-12);   // rule 1: the right foot stays where it is
+  EXPECT_NEAR(z[1], 0.14, 1e-12);   // rule 9: lifted to 0.14
+  EXPECT_NEAR(z[2], 0.3, 1e-12);    // rule 3
+  EXPECT_NEAR(z[3], -0.02, 1e-12);  // rule 4: the left foot pressed down
+  EXPECT_NEAR(z[4], 0.0, 1e-12);
+  // The right foot off the ground (BP = 1): rules 1, 5 off, 7, 8 on; the left foot stays (rule 3),
+  // so the right is placed at 2 (X1 + 0.8 Xdot1) - X_d7_1 and moves at 2 Xdot1 - Xdot_d7_1.
+  fuzzy[fz::BP] = 1.0;
+  f.feet.solve(0.1, 0.5, -0.2, 0.3, fuzzy, z);
+  EXPECT_NEAR(z[2], 0.3, 1e-9);
+  EXPECT_NEAR(z[0], 2.0 * (0.1 + 0.8 * 0.5) - 0.3, 1e-9);
+  EXPECT_NEAR(z[4], 2.0 * 0.5, 1e-9);
+  EXPECT_NEAR(z[5], 0.0, 1e-9);
+  // Stumbling (ST = 1): the step height rule is off, the foot is put down again.
+  fuzzy[fz::ST] = 1.0;
+  f.feet.solve(0.1, 0.5, -0.2, 0.3, fuzzy, z);
+  EXPECT_NEAR(z[1], -0.02, 1e-12);
+}
+
+// ---- Demanded Contact Forces (6.25)-(6.33)
+
+model::State standing_state(const model::Model& m) {
+  const sim::Scenario sc = control::load_scenario_file(kExamples + "/biped/cases/stand.yaml");
+  auto plant = sim::make_plant("native", sc);
+  plant->reset(sim::initial_state(sc), 0.0);
+  return plant->state();
+}
+
+TEST(BipedContactForces, BalancesHoldAndThePostProcessingKeepsForcesPushingAndInTheCone) {
+  const model::Model m = biped();
+  const control::BipedParts parts(m);
+  auto est = std::make_shared<control::EstimateKinematics>(m);
+  control::DemandedContactForces node(m, parts, est, {});
+  model::State s = standing_state(m);
+  s.Xdot[parts.torso].x = -0.4;  // the demanded velocity is 0.5: Xddot_d1_1 = limit(2 sqrt 5 * 0.9) = 2
+  std::array<double, fz::count> fuzzy{};
+  fuzzy[fz::CR] = fuzzy[fz::CL] = 1.0;
+  for (int i = 0; i < 4; ++i) fuzzy[fz::TB_d4 + i] = 1.0;
+  std::array<double, 3> torso{}, torso_w{};
+  std::array<double, 8> f{}, fw{};
+  node.compute(s, fuzzy, 0.5, torso, torso_w, f, fw);
+  const auto z = node.z();
+  const double g = 9.81, m1 = 47.0;
+  double fx = 0, fy = 0;
+  for (int c = 0; c < 4; ++c) fx += z[3 + 2 * c], fy += z[4 + 2 * c];
+  // (6.26), (6.27) carry weight 1 against 1e-4 on the demands: they hold to a small residual.
+  EXPECT_NEAR(fx - m1 * z[1], 0.0, 1e-3);
+  EXPECT_NEAR(fy - parts.total_mass * g - m1 * z[2], 0.0, 1e-3);
+  // (6.29) clipped at 2 m/s^2; the realisable value trades it against the torso's rotation (6.25).
+  EXPECT_GT(z[1], 1.5);
+  EXPECT_LE(z[1], 2.0);
+  for (int c = 0; c < 4; ++c) {
+    EXPECT_GE(f[2 * c + 1], 2.0);                          // (6.33)
+    EXPECT_LE(std::abs(f[2 * c]), 0.5 * f[2 * c + 1] + 1e-12);  // (6.32), mu0 = 0.5
+  }
+  // Both feet stand and nobody steps: Table 6.13 doubles the torso weights.
+  EXPECT_DOUBLE_EQ(torso_w[0], 2e-4);
+  EXPECT_DOUBLE_EQ(torso_w[2], 3e-5);
+}
+
+// ---- Boundary Test of contacts (Table 6.16)
+
+TEST(BipedBoundaryTest, AHeelLandsSticksSlidesAndLifts) {
+  const model::Model m = biped();
+  const control::BipedParts parts(m);
+  const mechanics::StateVector sv(m);
+  control::BoundaryTestOptions o;
+  const control::BipedContact& heel = parts.contacts[1];
+  o.contacts = {heel.normal}, o.k = 100, o.contact_eps = 0.01;
+  control::Graph g;
+  g.input("estimate", sv.size()), g.input("accelerations", control::accelerations_width(m)),
+      g.input("constraint forces", static_cast<int>(m.dofs.size())), g.input("meas.contact", parts.num_switches);
+  g.add(std::make_unique<control::BoundaryTest>(m, o));
+  g.finalize();
+  g.reset();
+  auto& s = g.signals();
+  model::State st = standing_state(m);
+  sv.pack(st, s[s.id("estimate")]);
+  const auto active = s[s.id("boundary active")], sliding = s[s.id("boundary sliding")];
+  auto acc = s[s.id("accelerations")], cf = s[s.id("constraint forces")], sw = s[s.id("meas.contact")];
+  const int N = m.num_bodies();
+  // In the air: free.
+  g.cycle();
+  EXPECT_EQ(active[0], 0.0);
+  // Lands: the switch comes on and the predicted motion goes into the ground -> active, static.
+  sw[heel.switch_index] = 1.0, acc[6 * N + heel.normal] = -1.0;
+  g.cycle();
+  EXPECT_EQ(active[0], 1.0);
+  EXPECT_EQ(active[1], 1.0);
+  // Pushing with 200 N and 50 N sideways: inside the cone (mu0 200 = 100), sticks.
+  acc[6 * N + heel.normal] = 0.0, cf[heel.normal] = 200.0, cf[heel.tangent] = 50.0;
+  g.cycle();
+  EXPECT_EQ(active[1], 1.0);
+  // 150 N sideways: outside the cone, slides (Coulomb row) in the direction of its velocity.
+  cf[heel.tangent] = 150.0;
+  model::State moving = st;
+  moving.sdot[m.dofs[heel.tangent].index_in_kind] = -0.2;
+  sv.pack(moving, s[s.id("estimate")]);
+  g.cycle();
+  EXPECT_EQ(active[0], 1.0);
+  EXPECT_EQ(active[1], 0.0);
+  EXPECT_EQ(sliding[1], -1.0);
+  // The demanded motion lifts the heel (predicted acceleration above eps): released (Remark 6.2).
+  sv.pack(st, s[s.id("estimate")]);
+  cf[heel.tangent] = 0.0, acc[6 * N + heel.normal] = 0.05;
+  g.cycle();
+  EXPECT_EQ(active[0], 0.0);
+  // Down again, then the switch goes off: released.
+  acc[6 * N + heel.normal] = -1.0;
+  g.cycle();
+  EXPECT_EQ(active[0], 1.0);
+  sw[heel.switch_index] = 0.0;
+  g.cycle();
+  EXPECT_EQ(active[0], 0.0);
+}
+
+// ---- the estimate (information processing level)
+
+TEST(BipedEstimate, RecoversTheTorsoPitchAndHeightFromJointAnglesAndContacts) {
+  const sim::Scenario sc = control::load_scenario_file(kExamples + "/biped/cases/stand.yaml");
+  auto plant = sim::make_plant("native", sc);
+  plant->reset(sim::initial_state(sc), 0.0);
+  sim::Sensors sensors(sc.model, sc.measurement);
+  sensors.reset(plant->state());
+  const sim::Measurement& y = sensors.measure(0.0, plant->state(), plant->dof_held());
+  auto g = control::make_graph(sc);
+  auto& s = g->signals();
+  const mechanics::StateVector sv(sc.model);
+  model::State e(sc.model);
+  const model::State& truth = plant->state();
+  const auto pitch = [](const model::State& x) { return 2.0 * std::atan2(x.R[1].b.z, x.R[1].a); };
+  for (int k = 0; k < 40; ++k) {
+    std::copy(y.q.begin(), y.q.end(), s[s.id("meas.q")].begin());
+    std::copy(y.qdot.begin(), y.qdot.end(), s[s.id("meas.qdot")].begin());
+    for (size_t i = 0; i < y.contact.size(); ++i) s[s.id("meas.contact")][i] = y.contact[i];
+    for (control::Node* n : g->order())
+      if (n->level() == control::Level::information) n->evaluate(s);
+  }
+  sv.unpack(s[s.id("estimate")], e);
+  EXPECT_NEAR(pitch(e), pitch(truth), 1e-6);
+  EXPECT_NEAR(e.X[1].y, truth.X[1].y, 1e-6);
+  // The horizontal position is only known through the feet: the estimate's torso stands over its feet as the true one does.
+  EXPECT_NEAR(e.X[1].x - e.X[4].x, truth.X[1].x - truth.X[4].x, 1e-6);
+}
+
+// ---- closed loop
+
+TEST(BipedController, StandsTenSecondsOnTheNativePlant) {
+  sim::Scenario sc = control::load_scenario_file(kExamples + "/biped/cases/stand.yaml");
+  sc.periods = sim::sampling_periods(10.0, sc.sampling_period);
+  auto plant = sim::make_plant("native", sc);
+  auto c = sim::make_controller(sc);
+  sim::Sensors sensors(sc.model, sc.measurement);
+  const sim::RunSummary r = sim::run(*plant, *c, sensors, sim::initial_state(sc), sim::run_setup(sc));
+  EXPECT_GT(r.final_state.X[1].y, 1.15);
+  EXPECT_LT(std::abs(2.0 * std::atan2(r.final_state.R[1].b.z, r.final_state.R[1].a)), 0.05);
+  EXPECT_LT(std::abs(r.final_state.X[1].x), 0.05);
+  EXPECT_LT(r.max_abs_u_applied, 200.0);
+}
+
+TEST(BipedScenario, VelocityScheduleAndItsErrors) {
+  const std::string head = "version: 1\nmodel: " + kExamples + "/biped/biped.yaml\nduration: 1\nsampling_period: 0.01\n"
+                           "measurement: {dofs: [hip_r, knee_r, ankle_r, hip_l, knee_l, ankle_l, shoulder_1, elbow_1, shoulder_2, elbow_2]}\n";
+  const sim::Scenario sc = control::load_scenario_string(head + "controller: {type: biped_hierarchical, velocity: [[0, 0], [2, 0.5]]}\n");
+  const auto& o = std::any_cast<const control::BipedControllerOptions&>(sc.controller.external);
+  ASSERT_EQ(o.velocity.size(), 2u);
+  EXPECT_EQ(o.velocity[1].second, 0.5);
+  try {
+    control::load_scenario_string(head + "controller: {type: biped_hierarchical, velocity: [[1, 0], [0, 0.5]]}\n", "walk.yaml");
+    FAIL() << "a decreasing schedule must be rejected";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("walk.yaml:6"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("velocity"), std::string::npos) << e.what();
+  }
+  try {
+    control::load_scenario_string(head.substr(0, head.find("measurement")) + "measurement: {dofs: [hip_r]}\n"
+                                  "controller: {type: biped_hierarchical}\n", "walk.yaml");
+    FAIL() << "unmeasured actuated joints must be rejected";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("must be measured"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
