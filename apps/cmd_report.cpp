@@ -49,7 +49,7 @@ struct Case {
   std::string note = {};  ///< where and why ours differs, when it does
 };
 
-// The report's cases: the thesis' (section 6.1.3, DESIGN.md section 9), the baseline, MuJoCo.
+// The report's cases: the thesis' (section 6.1.3, Table 6.3; docs/cartpole.md), the baseline, MuJoCo.
 std::vector<Case> cases() {
   std::vector<Case> c = {
       {"nominal", "nominal", "Nominal (Table 6.3), start A", "hierarchical", "native", "A", "tuning", {}, "tuned case"},

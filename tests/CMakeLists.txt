@@ -107,3 +107,7 @@ gtest_discover_tests(native_vs_mujoco_tests DISCOVERY_TIMEOUT 60)
 # control/: the controller framework and the cart-pole controllers.
 include(${CMAKE_CURRENT_SOURCE_DIR}/control/control_tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/control/baseline_tests.cmake OPTIONAL)
+
+# The repository stands on its own: relative links in README.md and docs/*.md resolve (file and
+# heading), and no tracked file mentions the design brief or paths outside the checkout.
+add_test(NAME repo.standalone COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/repo/check_repo.py ${PROJECT_SOURCE_DIR})

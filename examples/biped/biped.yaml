@@ -7,8 +7,8 @@
 # e3 with offset s'_a2 (attached to alpha) and, for the feet, two slides.
 #
 # Structure. Fig. 6.26 (the interconnection graph) is missing from the text; this is our reading
-# of Table 6.5 and of the worked check of DESIGN.md section 3 (hip: alpha = thigh, beta = torso,
-# so the torso centre is 0.32 above the hip and the hip 0.225 above the thigh centre):
+# of Table 6.5, checked on the hip (hinge 1: s'_11 = 0.32 e2, s'_12 = 0.225 e2, alpha = thigh,
+# beta = torso, so the torso centre is 0.32 above the hip and the hip 0.225 above the thigh centre):
 #   body 1 torso; 2, 3, 4 right thigh, shank, foot; 5, 6, 7 left thigh, shank, foot;
 #   8, 9 upper arm and forearm of one arm, 10, 11 of the other.
 #   hinge 1 hip r      alpha = thigh_r (2)  beta = torso (1)
@@ -25,7 +25,7 @@
 # expressed in the ground frame: the contact point is at (s'_a2_1 - 0.1, s'_a2_2) in the world,
 # so s'_a2_2 is its height above the ground.
 #
-# Limits (Table 6.6; DESIGN.md section 10: the table's bounds are on b'_a2_3 = sin(phi/2)) are
+# Limits (Table 6.6, whose bounds are on b'_a2_3 = sin(phi/2), not on phi) are
 # written here as the angles phi and stored by the loader as sin(phi/2).
 # Hips and shoulders: Table 6.6 gives sin(-pi/2)..sin(pi/2), i.e. phi in [-pi, pi]: unlimited.
 name: biped

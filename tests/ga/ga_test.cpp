@@ -1,5 +1,5 @@
 // Numerical verification of the geometric-algebra kernel (src/dyadic/ga) and of its conventions
-// (docs/notation.md, DESIGN.md section 3) against
+// (docs/notation.md) against
 //  * an independent implementation of the full algebra G3 (namespace g3 below), whose geometric
 //    product is derived from nothing but the axioms e_k e_k = 1, e_j e_k = -e_k e_j (2.37);
 //  * an independent Hamilton quaternion algebra (i^2 = j^2 = k^2 = ijk = -1);
@@ -492,7 +492,8 @@ TEST(ProductMatrix, ColumnFormOfTheProduct_2_113) {
 }
 
 // Column 0 is R1 = [a; b], columns 1..3 are rbar_column(R1, k) = R1 i e_k, which is the Rbar of
-// DESIGN.md section 3: [[-b1,-b2,-b3],[a,b3,-b2],[-b3,a,b1],[b2,-b1,a]] (written out here).
+// docs/notation.md (the OCR of (2.112) is garbled):
+// [[-b1,-b2,-b3],[a,b3,-b2],[-b3,a,b1],[b2,-b1,a]] (written out here).
 // For unit R, Rbar^T R = 0 and Rbar^T Rbar = 1 (the 4x4 matrix is orthogonal).
 TEST(ProductMatrix, ColumnsAreRAndRbar_2_112) {
   std::mt19937_64 rng(2112);

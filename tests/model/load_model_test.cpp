@@ -158,7 +158,7 @@ TEST(LoadModelExamples, Biped) {
     EXPECT_EQ(m.hinges[a].links[1].rotation_dofs, std::vector<int>{a});
     EXPECT_EQ(m.dofs[a].axis, ga::unit(2));
   }
-  // Table 6.5: the hip (DESIGN.md section 3 worked check) and the ball of the right foot
+  // Table 6.5: the hip (torso centre 0.32 above it, it 0.225 above the thigh centre) and the ball of the right foot
   EXPECT_EQ(m.hinges[0].links[0].offset, (ga::Vec3{0, 0.32, 0}));
   EXPECT_EQ(m.hinges[0].links[1].offset, (ga::Vec3{0, 0.225, 0}));
   EXPECT_EQ(m.hinges[2].links[1].offset, (ga::Vec3{-0.1, 0, 0}));

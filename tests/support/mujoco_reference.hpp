@@ -1,5 +1,5 @@
-// MuJoCo as an independent reference engine for our kinematics and dynamics (DESIGN.md section 6;
-// docs/mjcf.md, "The MuJoCo reference"): a sim::MujocoModel (the exported model compiled in
+// MuJoCo as an independent reference engine for our kinematics and dynamics (docs/mjcf.md,
+// "The MuJoCo reference"): a sim::MujocoModel (the exported model compiled in
 // MuJoCo, and the maps to our coordinates, src/dyadic/sim/mujoco_model.hpp) with one mjData, set
 // from MuJoCo's own vectors, plus random MuJoCo states for the tests.
 //

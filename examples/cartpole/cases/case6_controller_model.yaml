@@ -8,7 +8,7 @@
 name: cartpole_case6_controller_model
 version: 1
 space: planar
-gravity: [0, -9.81]                # e1 horizontal, e2 up (DESIGN.md section 3)
+gravity: [0, -9.81]                # e1 horizontal, e2 up (docs/notation.md, "Units and gravity")
 
 bodies:
   - name: cart                     # Table 6.1, alpha = 1

@@ -1,6 +1,6 @@
 // The coordination level of the cart-pole controller (section 6.1.2): explicit PD-type laws in
 // Cartesian space for the demanded accelerations (6.10)-(6.13), the damping terms on velocities
-// (DESIGN.md section 10),
+// (not the OCR's accelerations: docs/cartpole.md),
 //   Xddot_d1  = p11 (X21 - X11) + p12 (Xdot21 - Xdot11) + p13 h Xddot_d21                   (6.10)
 //   omegadot_d = p21 (0 - 2 atan(b_23 / a_2)) + p22 (0 - omega_23)                          (6.11)
 //   Xddot_d21 = p31 (x_d - X21) + p32 (0 - Xdot21)                                          (6.12)

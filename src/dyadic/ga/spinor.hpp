@@ -1,13 +1,13 @@
 // Unitary spinors R = a + i b of E3 (2.62)-(2.70), the rotations of the kinematics.
 //
-// Conventions (docs/notation.md, DESIGN.md section 3):
+// Conventions (docs/notation.md):
 //  * R maps body coordinates to world coordinates: r = R^dagger r' R (rotate(R, r')).
 //  * Product (2.70): R1 R2 = a1 a2 - b1.b2 + i (a1 b2 + a2 b1 - b1 x b2); applying R1 first and then
 //    R2 is the spinor R1 R2, so Mat(R1 R2) = Mat(R2) Mat(R1).
 //  * Mat(R) (2.110) equals the standard (Hamilton) matrix of the quaternion q = (a, b);
 //    R = cos(phi/2) + i sin(phi/2) n is the rotation by +phi about n (right hand).
 //  * World angular velocity omega: dR/dt = 1/2 R i omega = 1/2 Rbar omega (the 4x4 column form
-//    [a; b] of spinors, Rbar the 4x3 matrix of DESIGN.md section 3).
+//    [a; b] of spinors, Rbar the 4x3 matrix of docs/notation.md; the OCR of (2.112) is garbled).
 //  * R and -R are the same rotation (double cover): compare rotations with same_rotation().
 #pragma once
 

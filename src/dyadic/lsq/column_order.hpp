@@ -1,5 +1,5 @@
 // Fill-reducing orders of the unknowns (columns of A) for dyadic reduction. U is the unit upper
-// factor of D0 + A^T D1 A (DESIGN.md 4), so the orderings of sparse Cholesky/QR apply: COLAMD on A
+// factor of D0 + A^T D1 A (docs/solver.md), so the orderings of sparse Cholesky/QR apply: COLAMD on A
 // and AMD on the pattern of A^T A, both from SuiteSparse.
 #pragma once
 

@@ -2,7 +2,7 @@
 // (Remark 5.4). The task is planned once (lsq::analyze); every call fills values, weights and
 // demanded values and runs the sparse program: no allocation per call.
 //
-// Weights (docs/dynamics.md):
+// Weights (docs/mechanics.md, "Dynamics"):
 //  * every implicit row (Newton-Euler, acceleration and joint-force constraints): D1 = 1;
 //  * forward: u_p is prescribed, D0 = 1 with z_d = u; accelerations and hinge forces are free
 //    (D0 = 0). Given u, the rows determine the accelerations (and, for trees, the forces)

@@ -13,7 +13,7 @@
 //   dynamics  [(3.92) per body; (3.93) per body; (3.63) per hinge; (3.64) per hinge;
 //              (3.73) per rotational dof; (3.74) per translational dof]                (5.30)
 // Signs follow the recursions and are checked numerically (tests/mechanics): the acceleration
-// rows carry +g_a and +h_a (the OCR of (3.64) shows -h_a; DESIGN.md section 10).
+// rows carry +g_a and +h_a (the OCR of (3.64) shows -h_a; docs/mechanics.md).
 #pragma once
 
 #include <span>

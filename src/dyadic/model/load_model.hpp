@@ -1,4 +1,4 @@
-// The model file loader (DESIGN.md section 5; format: docs/model-format.md).
+// The model file loader (format: docs/model-format.md).
 //
 // A YAML model file is read, validated and compiled into the frozen Model of model.hpp: ground as
 // bodies[0], rotational dofs before translational ones in (hinge, link, k) order, pin limits as

@@ -1,4 +1,4 @@
-// Export of a Model to MJCF, MuJoCo's XML model format (DESIGN.md section 5; docs/mjcf.md), to view
+// Export of a Model to MJCF, MuJoCo's XML model format (docs/mjcf.md), to view
 // a model in MuJoCo and to cross-simulate it. This file only writes text: nothing here depends on
 // MuJoCo (src/dyadic/sim/mujoco_model.hpp loads the result).
 //

@@ -48,7 +48,7 @@ struct Dof {
   int index_in_kind = 0;   ///< i_r (rotation) or i_t (translation) of (3.30), 0-based
   ga::Vec3 axis;           ///< b'_ajk or s'_ajk direction, unit, in the frame of link j+1
   /// Bounds (3.48)-(3.49). Rotation: on b'_ajk = sin(phi/2) of the link spinor with a' >= 0
-  /// (Table 6.6, DESIGN.md section 10); translation: on s'_ajk [m]. -inf/+inf = none.
+  /// (Table 6.6's bounds are on sin(phi/2)); translation: on s'_ajk [m]. -inf/+inf = none.
   double lower = -kInf, upper = kInf;
   /// Unilateral contact normal: the bound `lower` is a contact (the constraint force may only
   /// push, f >= 0), released when the force would pull. Otherwise bounds are end stops.

@@ -1,4 +1,4 @@
-// ODE integrators of the plant simulator (DESIGN.md section 8): variable-step Kutta-Merson
+// ODE integrators of the plant simulator (docs/integrators.md): variable-step Kutta-Merson
 // (the thesis' integrator, 6.1.3) and fixed-step classical Runge-Kutta for comparison, with a
 // projection hook and located, terminal events. They know nothing of models: a system is
 // dy/dt = f(t, y) on a flat state of fixed dimension n (docs/integrators.md).

@@ -1,6 +1,6 @@
 // The MuJoCo plant: the same model simulated by MuJoCo from the exported MJCF, behind the Plant
 // interface of the sampled-data loop, so that a controller can be run against an engine nobody
-// here wrote (DESIGN.md section 8; docs/mujoco-plant.md).
+// here wrote (docs/mujoco-plant.md).
 //
 //  * model: export_mjcf with stiff joint limits and, with contacts, every ground-contact hinge
 //    (alpha = ground, a contact-normal dof) replaced by a sphere on the foot, a ground plane and a

@@ -1,4 +1,4 @@
-// The sampled-data loop (DESIGN.md section 8; docs/scenario-format.md): a Plant and a Controller
+// The sampled-data loop (docs/scenario-format.md): a Plant and a Controller
 // meet here and nowhere else.
 //
 // At every sampling instant t_k = k T (k = 0..K, computed as k * T, never accumulated):
