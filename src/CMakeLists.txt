@@ -70,7 +70,7 @@ target_link_libraries(dyadic_sim_native PUBLIC dyadic::mechanics dyadic::sim_int
 add_library(dyadic_sim_mujoco dyadic/sim/mujoco_model.cpp dyadic/sim/mujoco_plant.cpp)
 add_library(dyadic::sim_mujoco ALIAS dyadic_sim_mujoco)
 target_include_directories(dyadic_sim_mujoco PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dyadic_sim_mujoco PUBLIC dyadic::model dyadic_mujoco PRIVATE dyadic::mechanics dyadic::lsq)
+target_link_libraries(dyadic_sim_mujoco PUBLIC dyadic::model dyadic_mujoco PRIVATE dyadic::mechanics dyadic::lsq fmt::fmt)
 
 # dyadic::sim — the sampled-data loop: scenario files, sensors (measurement model, noise), the basic
 # controllers, the loop and its CSV/JSON outputs. The plant backends are linked when their targets

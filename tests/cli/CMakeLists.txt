@@ -3,6 +3,7 @@
 add_executable(cli_tests
   cli_test.cpp
   matrix_market_test.cpp
+  simulate_mujoco_cli_test.cpp
 )
 target_link_libraries(cli_tests PRIVATE dyadic::io GTest::gtest_main Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE DYADIC_EXE="$<TARGET_FILE:dyadic>")

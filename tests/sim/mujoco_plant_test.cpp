@@ -1,14 +1,19 @@
 // The MuJoCo plant (src/dyadic/sim/mujoco_plant.hpp): our state in and out of MuJoCo, exact
 // landing on the sampling instants, a passive pendulum against its closed-form period, inputs,
-// joint limits, and ground contacts (MuJoCo's, soft) against Coulomb's law.
+// joint limits, ground contacts (MuJoCo's, soft) against Coulomb's law, and MuJoCo's warnings
+// (an instability stops the run with the time and the dof, or is counted; nothing is logged).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <string>
+#include <thread>
 
 #include "dyadic/mechanics/forward_kinematics.hpp"
 #include "dyadic/model/load_model.hpp"
@@ -364,6 +369,187 @@ TEST(MujocoPlant, BipedStandsOnItsFeet) {
               plant.penetration());
   EXPECT_NEAR(fn, weight, 0.02 * weight);
   EXPECT_LT(plant.penetration(), 1e-5);
+}
+
+// ---- MuJoCo's warnings ----------------------------------------------------------------------
+
+// A pendulum on a spring of 1e6 N m/rad (omega = 1732 rad/s) stepped by semi-implicit Euler at
+// 10 ms (omega dt = 17, far beyond Euler's 2): |phi| grows about 300-fold per step, and MuJoCo
+// finds a huge qacc after a few steps.
+const std::string kStiffPendulum =
+    "name: stiff\nspace: planar\nbodies:\n  - {name: rod, mass: 1.0, inertia: 1/12}\nhinges:\n"
+    "  - name: pivot\n    alpha: ground\n    beta: rod\n    links:\n      - offset: [0, -0.5]\n"
+    "      - {rotation: pin, dof: {name: swing, spring: {stiffness: 1e6}}}\n";
+MujocoPlantOptions unstable_options(MujocoPlantOptions::OnWarning on_warning) {
+  MujocoPlantOptions o;
+  o.timestep = 0.01, o.integrator = "Euler", o.on_warning = on_warning;
+  return o;
+}
+
+// Runs f with the working directory a fresh temp dir; returns whether MUJOCO_LOG.TXT appeared.
+template <class F>
+bool wrote_mujoco_log(F f) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("dyadic_mujoco_log_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path cwd = fs::current_path();
+  fs::current_path(dir);
+  try {
+    f();
+  } catch (...) {
+    fs::current_path(cwd);
+    throw;
+  }
+  fs::current_path(cwd);
+  const bool wrote = fs::exists(dir / "MUJOCO_LOG.TXT");
+  fs::remove_all(dir);
+  return wrote;
+}
+
+TEST(MujocoPlant, InstabilityStopsTheRunNamingTheTimeAndTheDof) {
+  const model::Model m = model::load_model_string(kStiffPendulum);
+  std::string message;
+  double t_last = 0.0;  // the last instant the plant reached
+  long warnings = -1, bad_qacc = -1;
+  EXPECT_FALSE(wrote_mujoco_log([&] {
+    MujocoPlant plant(m, unstable_options(MujocoPlantOptions::OnWarning::stop));
+    model::State s(m);
+    set_pin(m, s, "swing", 0.1);
+    complete(m, s);
+    plant.reset(s);
+    try {
+      for (int k = 1; k <= 100; ++k) plant.advance(0.01 * k), t_last = plant.time();
+    } catch (const std::runtime_error& e) {
+      message = e.what();
+    }
+    warnings = plant.warning_count(), bad_qacc = plant.warnings()[mjWARN_BADQACC];
+  }));
+  std::printf("%s\n", message.c_str());
+  ASSERT_FALSE(message.empty()) << "the run went on after t = " << t_last;
+  EXPECT_LT(t_last, 0.2);  // it blows up within a few steps
+  EXPECT_NE(message.find("unstable"), std::string::npos) << message;
+  EXPECT_NE(message.find("dof 'swing'"), std::string::npos) << message;
+  EXPECT_NE(message.find("[bad_qacc]"), std::string::npos) << message;
+  // The time is the start of the step MuJoCo failed in: the instant the plant last reached.
+  const std::size_t at = message.find("t = ");
+  ASSERT_NE(at, std::string::npos) << message;
+  EXPECT_NEAR(std::stod(message.substr(at + 4)), t_last, 1e-9) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos);
+  EXPECT_EQ(warnings, 1);
+  EXPECT_EQ(bad_qacc, 1);
+}
+
+TEST(MujocoPlant, CountedInstabilityGoesOnAsMuJoCoDoes) {
+  const model::Model m = model::load_model_string(kStiffPendulum);
+  long warnings = 0, bad_qacc = 0;
+  EXPECT_FALSE(wrote_mujoco_log([&] {
+    MujocoPlant plant(m, unstable_options(MujocoPlantOptions::OnWarning::count));
+    model::State s(m);
+    set_pin(m, s, "swing", 0.1);
+    complete(m, s);
+    plant.reset(s);
+    for (int k = 1; k <= 100; ++k) plant.advance(0.01 * k);
+    EXPECT_EQ(plant.time(), 1.0);
+    warnings = plant.warning_count(), bad_qacc = plant.warnings()[mjWARN_BADQACC];
+  }));
+  // Released from 0.1 rad it blows up once: MuJoCo's reset leaves it at rest at qpos0, the
+  // spring's rest, where it stays.
+  EXPECT_EQ(bad_qacc, 1);
+  EXPECT_EQ(warnings, bad_qacc);
+  // Released again every 20 steps: five resets, each counted (MuJoCo's own count restarts at
+  // every reset, so the plant sums them).
+  MujocoPlant plant(m, unstable_options(MujocoPlantOptions::OnWarning::count));
+  model::State s(m);
+  set_pin(m, s, "swing", 0.1);
+  complete(m, s);
+  for (int k = 0; k < 5; ++k) {
+    plant.reset(s, 0.2 * k);
+    for (int j = 1; j <= 20; ++j) plant.advance(0.2 * k + 0.01 * j);
+  }
+  EXPECT_EQ(plant.warnings()[mjWARN_BADQACC], 5);
+}
+
+TEST(MujocoPlant, NormalRunsHaveNoWarningsAndLogNothing) {
+  long warnings = -1;
+  EXPECT_FALSE(wrote_mujoco_log([&] {
+    const model::Model m = example("biped/biped.yaml");
+    MujocoPlant plant(m);
+    model::State s(m);
+    complete(m, s);
+    plant.reset(s);
+    for (int k = 1; k <= 20; ++k) plant.advance(0.01 * k);
+    warnings = plant.warning_count();
+  }));
+  EXPECT_EQ(warnings, 0);
+}
+
+TEST(MujocoPlant, NanInputStopsTheRun) {
+  const model::Model m = example("pendulum.yaml");
+  MujocoPlant plant(m);
+  model::State s(m);
+  complete(m, s);
+  plant.reset(s);
+  plant.advance(0.01);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  plant.set_input(std::vector<double>{nan});
+  try {
+    plant.advance(0.02);
+    ADD_FAILURE() << "a NaN torque went unnoticed";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    std::printf("%s\n", what.c_str());
+    EXPECT_NE(what.find("t = 0.01 s"), std::string::npos) << what;
+    EXPECT_NE(what.find("actuator 'tau'"), std::string::npos) << what;
+  }
+  // MuJoCo raises it at each of RK4's four evaluations of the step: all counted, nothing else.
+  EXPECT_GE(plant.warnings()[mjWARN_BADCTRL], 1);
+  EXPECT_EQ(plant.warning_count(), plant.warnings()[mjWARN_BADCTRL]);
+}
+
+// The handlers are MuJoCo's global function pointers: a plant leaves them as it found them, and
+// plants on two threads at once each get their own warnings.
+int caller_warnings = 0;
+void count_warning(const char*) { ++caller_warnings; }
+TEST(MujocoPlant, HandlersAreRestoredAndPerThread) {
+  void (*const before)(const char*) = mju_user_warning;
+  mju_user_warning = count_warning;
+  const model::Model stiff = model::load_model_string(kStiffPendulum), pendulum = example("pendulum.yaml");
+  std::string unstable_error, stable_error = "none";
+  long stable_warnings = -1;
+  std::thread a([&] {
+    MujocoPlant plant(stiff, unstable_options(MujocoPlantOptions::OnWarning::stop));
+    model::State s(stiff);
+    set_pin(stiff, s, "swing", 0.1);
+    complete(stiff, s);
+    plant.reset(s);
+    try {
+      for (int k = 1; k <= 100; ++k) plant.advance(0.01 * k);
+    } catch (const std::runtime_error& e) {
+      unstable_error = e.what();
+    }
+  });
+  std::thread b([&] {
+    try {
+      MujocoPlant plant(pendulum);
+      model::State s(pendulum);
+      set_pin(pendulum, s, "phi", 1.0);
+      complete(pendulum, s);
+      plant.reset(s);
+      for (int k = 1; k <= 50; ++k) plant.advance(0.01 * k);
+      stable_warnings = plant.warning_count();
+    } catch (const std::exception& e) {
+      stable_error = e.what();
+    }
+  });
+  a.join(), b.join();
+  EXPECT_NE(unstable_error.find("dof 'swing'"), std::string::npos) << unstable_error;
+  EXPECT_EQ(stable_warnings, 0) << stable_error;
+  EXPECT_EQ(mju_user_warning, count_warning);  // restored
+  EXPECT_EQ(caller_warnings, 0);               // the plants' warnings stayed with the plants
+  mju_warning("outside any plant call");
+  EXPECT_EQ(caller_warnings, 1);
+  mju_user_warning = before;
 }
 
 }  // namespace

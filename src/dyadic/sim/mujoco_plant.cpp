@@ -1,8 +1,12 @@
 // The MuJoCo plant (mujoco_plant.hpp, docs/mujoco-plant.md).
 #include "dyadic/sim/mujoco_plant.hpp"
 
+#include <fmt/core.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <mutex>
 #include <stdexcept>
 
 #include "dyadic/mechanics/energy.hpp"
@@ -37,6 +41,58 @@ void add_row(const mjModel* m, const mjData* d, int i, double f, mjtNum* out) {
   }
 }
 
+// ---- MuJoCo's message handlers ----------------------------------------------------------------
+// mju_user_warning / mju_user_error are process-global function pointers; unset, MuJoCo prints a
+// warning and appends it to MUJOCO_LOG.TXT in the working directory (an error also exits). A
+// HandlerScope lives on the stack of every plant call that runs MuJoCo: the first scope in the
+// process installs the trampolines below (saving the handlers found), the last one restores them.
+// The trampolines route what MuJoCo raises on a thread with an open scope to that scope (MuJoCo
+// calls the handler on the thread that calls it) and anything else to the saved handlers, or to
+// stderr: so plants on several threads work, each on its own thread, as long as nobody else
+// changes the pointers meanwhile. The plant itself reads the kind and dof of a warning from
+// mjData::warning (check_warnings); the handler only keeps MuJoCo from logging it.
+std::mutex handler_mutex;
+int open_scopes = 0;                              // guarded by handler_mutex
+void (*saved_warning)(const char*) = nullptr;     // written before the trampolines go in
+void (*saved_error)(const char*) = nullptr;
+thread_local int scopes_on_this_thread = 0;
+
+void warning_trampoline(const char* msg) {
+  if (scopes_on_this_thread > 0) return;  // the plant reads it from mjData::warning
+  if (saved_warning) saved_warning(msg);
+  else std::fprintf(stderr, "MuJoCo warning: %s\n", msg);
+}
+
+// MuJoCo's errors (arena overflow, invalid arguments) must not return into MuJoCo: throw. MuJoCo's
+// C frames carry unwind tables (.eh_frame), so the exception reaches the plant's caller; the
+// plant's mjData is left as it was and must be reset() before further use.
+void error_trampoline(const char* msg) {
+  if (scopes_on_this_thread == 0 && saved_error) saved_error(msg);
+  throw std::runtime_error(std::string("MuJoCo error: ") + msg);
+}
+
+class HandlerScope {
+ public:
+  HandlerScope() {
+    std::lock_guard lock(handler_mutex);
+    if (open_scopes++ == 0) {
+      saved_warning = mju_user_warning, saved_error = mju_user_error;
+      mju_user_warning = warning_trampoline, mju_user_error = error_trampoline;
+    }
+    ++scopes_on_this_thread;
+  }
+  ~HandlerScope() {
+    std::lock_guard lock(handler_mutex);
+    --scopes_on_this_thread;
+    if (--open_scopes == 0) mju_user_warning = saved_warning, mju_user_error = saved_error;
+  }
+  HandlerScope(const HandlerScope&) = delete;
+  HandlerScope& operator=(const HandlerScope&) = delete;
+};
+
+// MuJoCo's own test for a bad number (mju_isBad): NaN, Inf or beyond mjMAXVAL.
+bool bad(mjtNum x) { return !(x >= -mjMAXVAL && x <= mjMAXVAL); }
+
 }  // namespace
 
 struct MujocoPlant::Tree {
@@ -45,7 +101,8 @@ struct MujocoPlant::Tree {
 };
 
 MujocoPlant::MujocoPlant(const model::Model& model, const MujocoPlantOptions& options)
-    : mj_(model, mjcf_options(options)), timestep_(options.timestep) {
+    : mj_(model, mjcf_options(options)), timestep_(options.timestep), on_warning_(options.on_warning) {
+  HandlerScope handlers;
   const mjModel* m = mj_.mj_model();
   const model::Model& our = mj_.model();
   d_ = mj_makeData(m);
@@ -65,6 +122,7 @@ MujocoPlant::MujocoPlant(const model::Model& model, const MujocoPlantOptions& op
   row_velocity_.assign(our.dofs.size(), 0.0);
   row_force_.assign(our.dofs.size(), 0.0);
   mj_forward(m, d_);
+  check_warnings(0.0);
   refresh();
   events_.clear();
 }
@@ -150,6 +208,7 @@ void MujocoPlant::refresh() {
 }
 
 void MujocoPlant::reset(const model::State& state, double t) {
+  HandlerScope handlers;
   const mjModel* m = mj_.mj_model();
   model::State st = state;
   if (tree_) mechanics::complete_state(mj_.model(), tree_->hinges, st, tree_->kin);
@@ -158,6 +217,7 @@ void MujocoPlant::reset(const model::State& state, double t) {
   mj_.set_controls(d_, u_);
   d_->time = t_ = t;
   mj_forward(m, d_);
+  check_warnings(t);
   refresh();
   events_.clear();
 }
@@ -171,6 +231,7 @@ void MujocoPlant::set_input(std::span<const double> u) {
 void MujocoPlant::advance(double t_end) {
   if (!(t_end >= t_)) throw std::invalid_argument("MujocoPlant::advance: t_end is before time()");
   if (t_end == t_) return;
+  HandlerScope handlers;
   mjModel* m = mj_.mj_model();
   const double span = t_end - t_;
   const long n = std::max(1L, static_cast<long>(std::ceil(span / timestep_ * (1 - 1e-12))));
@@ -179,12 +240,100 @@ void MujocoPlant::advance(double t_end) {
   for (long k = 1; k <= n; ++k) {
     mj_step(m, d_);
     ++steps_;
+    // MuJoCo tests qpos, qvel at the step's start and qacc at its first evaluation (d->time: the
+    // step's start, or 0 if MuJoCo reset the data).
+    check_warnings(t_ + static_cast<double>(k - 1) * m->opt.timestep);
     classify(now);  // constraints of the step's last evaluation (RK4: its 4th stage)
     record(now, k == n ? t_end : t_ + static_cast<double>(k) * m->opt.timestep);
   }
+  if (on_warning_ == MujocoPlantOptions::OnWarning::stop) {
+    // MuJoCo would see a bad qpos/qvel the last step made only at the next step: report it at
+    // t_end rather than sample a NaN state.
+    for (int i = 0; i < m->nq; ++i)
+      if (bad(d_->qpos[i])) mj_warning(d_, mjWARN_BADQPOS, i);
+    for (int i = 0; i < m->nv; ++i)
+      if (bad(d_->qvel[i])) mj_warning(d_, mjWARN_BADQVEL, i);
+    check_warnings(t_end);
+  }
   d_->time = t_ = t_end;
   mj_forward(m, d_);  // positions, constraints and forces at t_end itself
+  check_warnings(t_end);
   refresh();
+}
+
+// Takes the warnings MuJoCo raised since the last call out of mjData::warning (zeroing its counts:
+// MuJoCo's reset keeps only the last warning's count, so they are summed here) and, with
+// on_warning = stop, throws for the first.
+void MujocoPlant::check_warnings(double at) {
+  int first = -1;
+  for (int k = 0; k < mjNWARNING; ++k) {
+    if (d_->warning[k].number <= 0) continue;
+    warnings_[k] += d_->warning[k].number;
+    d_->warning[k].number = 0;
+    if (first < 0) first = k;
+  }
+  if (first < 0 || on_warning_ != MujocoPlantOptions::OnWarning::stop) return;
+  const int info = d_->warning[first].lastinfo;
+  const char* what = "";
+  switch (first) {
+    case mjWARN_BADQPOS: what = "the simulation is unstable: NaN, Inf or huge position (qpos)"; break;
+    case mjWARN_BADQVEL: what = "the simulation is unstable: NaN, Inf or huge velocity (qvel)"; break;
+    case mjWARN_BADQACC: what = "the simulation is unstable: NaN, Inf or huge acceleration (qacc)"; break;
+    case mjWARN_BADCTRL: what = "NaN, Inf or huge control (ctrl)"; break;
+    case mjWARN_INERTIA: what = "the inertia matrix is (nearly) singular"; break;
+    case mjWARN_CONTACTFULL: what = "MuJoCo's contact buffer is full"; break;
+    case mjWARN_CNSTRFULL: what = "MuJoCo's constraint buffer is full"; break;
+    default: what = "warning"; break;
+  }
+  throw std::runtime_error(fmt::format("MuJoCo plant stopped at t = {:.6g} s: {} {} [{}]", at, what,
+                                       where(first, info), warning_name(first)));
+}
+
+// Where MuJoCo's warning `kind` with its info (a MuJoCo dof, qpos index, actuator or size) points,
+// in our names: "at dof 'phi' (MuJoCo DOF 0)".
+std::string MujocoPlant::where(int kind, int info) const {
+  const mjModel* m = mj_.mj_model();
+  const model::Model& our = mj_.model();
+  auto at_joint = [&](int jnt, const std::string& mj_index) {
+    std::string names;
+    for (int f = 0; f < static_cast<int>(our.dofs.size()); ++f)
+      if (mj_.joint_id(f) == jnt) names += (names.empty() ? "'" : ", '") + our.dofs[f].name + "'";
+    if (!names.empty())
+      return fmt::format("at {} {} ({})", names.find(',') == std::string::npos ? "dof" : "dofs", names, mj_index);
+    const char* body = mj_id2name(m, mjOBJ_BODY, m->jnt_bodyid[jnt]);
+    return fmt::format("at the floating root of body '{}' ({})", body ? body : "?", mj_index);
+  };
+  switch (kind) {
+    case mjWARN_INERTIA:
+    case mjWARN_BADQVEL:
+    case mjWARN_BADQACC:
+      if (info >= 0 && info < m->nv) return at_joint(m->dof_jntid[info], fmt::format("MuJoCo DOF {}", info));
+      break;
+    case mjWARN_BADQPOS:  // MuJoCo's message says DOF, but it is the qpos index
+      for (int j = m->njnt - 1; j >= 0; --j)
+        if (info >= m->jnt_qposadr[j]) return at_joint(j, fmt::format("MuJoCo qpos {}", info));
+      break;
+    case mjWARN_BADCTRL:
+      if (info >= 0 && info < m->nu) {
+        const char* name = mj_id2name(m, mjOBJ_ACTUATOR, info);
+        return fmt::format("at actuator '{}' (MuJoCo actuator {})", name ? name : "?", info);
+      }
+      break;
+    default: return fmt::format("(size {})", info);
+  }
+  return fmt::format("(MuJoCo index {})", info);
+}
+
+long MujocoPlant::warning_count() const {
+  long n = 0;
+  for (long w : warnings_) n += w;
+  return n;
+}
+
+const char* MujocoPlant::warning_name(int kind) {
+  static const char* const names[mjNWARNING] = {"inertia",  "contact_full", "constraint_full", "vgeom_full",
+                                                "bad_qpos", "bad_qvel",     "bad_qacc",        "bad_ctrl"};
+  return kind >= 0 && kind < mjNWARNING ? names[kind] : "unknown";
 }
 
 double MujocoPlant::energy() const {

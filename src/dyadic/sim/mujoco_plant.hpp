@@ -22,8 +22,16 @@
 //    reached" / "bound released" (limits and contact normals), "stick" / "slip" (tangents).
 //  * energy: from our State, as the native plant: sum of 1/2 m |Xdot|^2 + 1/2 w'.I w' (w' in the
 //    body frame) - m g.X, plus the linear springs MuJoCo simulates, 1/2 k (q - rest)^2.
+//  * warnings: MuJoCo meets an instability (NaN, Inf or |x| > 1e10 in qpos, qvel or qacc) by a
+//    warning, mj_resetData and carrying on from qpos0 at time 0; unhandled, it also appends the
+//    warning to MUJOCO_LOG.TXT in the working directory. While a plant calls MuJoCo it routes
+//    MuJoCo's warning and error handlers (process-global function pointers) to itself, so nothing
+//    is logged, and checks mjData::warning after every mj_step: with on_warning = stop (default)
+//    the first warning throws std::runtime_error naming the time and our dof; with count the
+//    run goes on as MuJoCo does and warnings() counts them. See docs/mujoco-plant.md, "Warnings".
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 #include <utility>
@@ -43,6 +51,13 @@ struct MujocoPlantOptions {
   /// stiffest). 1 ms: a box sliding at 1 m/s hops 0.1 mm (1.7 mm at the stiffest) and is braked at
   /// mu g to 2e-4 (4e-2); a 1 m/s impact sinks in 0.4 mm (0.09 mm); at rest 3e-10 m (1e-11 m).
   double contact_timeconst = 1e-3;
+  /// What a MuJoCo warning (mjtWarning: an instability and MuJoCo's reset, a singular inertia, a
+  /// full contact or constraint buffer) does. stop: advance/reset throw std::runtime_error naming
+  /// the time, the kind and our dof. count: the run continues as MuJoCo leaves it (after an
+  /// instability: reset to qpos0 at rest), counted in MujocoPlant::warnings(). Either way nothing
+  /// is printed or written to MUJOCO_LOG.TXT.
+  enum class OnWarning { stop, count };
+  OnWarning on_warning = OnWarning::stop;
 };
 
 class MujocoPlant final : public Plant {
@@ -78,6 +93,15 @@ class MujocoPlant final : public Plant {
   double penetration() const;
   long steps() const { return steps_; }  ///< mj_step calls since construction
 
+  /// MuJoCo warnings since construction, per kind (mjtWarning, indexed by mjWARN_*), each time
+  /// MuJoCo raised one (a bad ctrl: at every evaluation of the step). With on_warning = stop:
+  /// those of the step that stopped the run.
+  const std::array<long, mjNWARNING>& warnings() const { return warnings_; }
+  long warning_count() const;  ///< sum of warnings()
+  /// Short name of a mjtWarning kind: "inertia", "contact_full", "constraint_full", "vgeom_full",
+  /// "bad_qpos", "bad_qvel", "bad_qacc", "bad_ctrl".
+  static const char* warning_name(int kind);
+
  private:
   struct Tree;  // body coordinates from hinge coordinates (mechanics::complete_state)
 
@@ -85,10 +109,14 @@ class MujocoPlant final : public Plant {
   void classify(std::vector<char>& held);
   void record(const std::vector<char>& now, double at);
   void refresh();
+  void check_warnings(double at);
+  std::string where(int kind, int info) const;
 
   MujocoModel mj_;
   mjData* d_ = nullptr;
   double timestep_;
+  MujocoPlantOptions::OnWarning on_warning_;
+  std::array<long, mjNWARNING> warnings_{};
   std::unique_ptr<Tree> tree_;
   std::vector<int> dof_of_joint_;     // MuJoCo joint id -> our dof (pin/slide tree joints), -1
   std::vector<int> contact_of_geom_;  // MuJoCo geom id -> layout contact, -1

@@ -1,0 +1,51 @@
+// `dyadic simulate SCENARIO --plant mujoco` on a scenario MuJoCo cannot integrate (a pendulum on a
+// spring far too stiff for its 10 ms Euler step): exit 1 with one error line naming the time and
+// the dof, instead of MuJoCo's silent reset; and no MUJOCO_LOG.TXT in the working directory.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "dyadic_process.hpp"
+
+namespace {
+
+using dyadic::testing::lines_of;
+
+class SimulateMujoco : public dyadic::testing::DyadicProcessTest {
+ protected:
+  void write_scenario(const std::string& mujoco) {
+    write("stiff.yaml",
+          "name: stiff\nspace: planar\nbodies:\n  - {name: rod, mass: 1.0, inertia: 1/12}\nhinges:\n"
+          "  - name: pivot\n    alpha: ground\n    beta: rod\n    links:\n      - offset: [0, -0.5]\n"
+          "      - {rotation: pin, dof: {name: swing, spring: {stiffness: 1e6}}}\n");
+    write("stiff_run.yaml",
+          "model: stiff.yaml\nduration: 1\nsampling_period: 0.01\ninitial: {swing: 0.1}\n"
+          "measurement: {dofs: [swing]}\ncontroller: {type: zero}\nplant: {mujoco: " + mujoco + "}\n");
+  }
+};
+
+TEST_F(SimulateMujoco, InstabilityIsOneErrorLineWithTheTimeAndTheDof) {
+  write_scenario("{timestep: 0.01, integrator: Euler}");
+  const auto r = run("simulate stiff_run.yaml --out out --plant mujoco --quiet");
+  if (r.err.find("not part of this build") != std::string::npos) GTEST_SKIP() << r.err;
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const auto lines = lines_of(r.err);
+  ASSERT_EQ(lines.size(), 1u) << r.err;
+  EXPECT_EQ(lines[0].rfind("error: MuJoCo plant stopped at t = ", 0), 0u) << lines[0];
+  EXPECT_NE(lines[0].find("unstable"), std::string::npos) << lines[0];
+  EXPECT_NE(lines[0].find("dof 'swing'"), std::string::npos) << lines[0];
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "MUJOCO_LOG.TXT"));
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "out" / "MUJOCO_LOG.TXT"));
+}
+
+TEST_F(SimulateMujoco, AStableStepRunsThrough) {
+  write_scenario("{timestep: 1e-4, integrator: RK4}");  // omega dt = 0.17
+  const auto r = run("simulate stiff_run.yaml --out out --plant mujoco --quiet");
+  if (r.err.find("not part of this build") != std::string::npos) GTEST_SKIP() << r.err;
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "MUJOCO_LOG.TXT"));
+}
+
+}  // namespace
