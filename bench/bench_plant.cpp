@@ -3,17 +3,19 @@
 // under joint PDs (examples/scenarios/biped_standing.yaml), on the native plant and on MuJoCo,
 // in one run. Accuracy is matched by measuring it: before timing, every configuration's final
 // dof coordinates are compared with a reference run (native plant, rtol = atol = 1e-12); the error
-// is reported next to the speed (counter err, max over the dofs, rad or m).
+// is reported next to the speed (counter err, max over the dofs, rad or m). MuJoCo at the coarsest
+// step goes unstable on the biped: its plants tolerate MuJoCo's warnings (on_warning = count, so
+// MuJoCo resets and goes on), and their number is reported (counter warnings).
 //
 //   taskset -c 0 ./build/bench/bench_plant
 #include <benchmark/benchmark.h>
 #include <fmt/core.h>
-#include <mujoco/mujoco.h>
-
 #include <cmath>
 #include <map>
+#include <memory>
 #include <string>
 
+#include "dyadic/sim/mujoco_plant.hpp"
 #include "dyadic/sim/run.hpp"
 #include "dyadic/sim/scenario.hpp"
 #include "dyadic/sim/sensors.hpp"
@@ -35,19 +37,35 @@ sim::Scenario scenario_with(const std::string& file, const Config& c) {
   return sc;
 }
 
-sim::RunSummary run_once(const sim::Scenario& sc, const std::string& backend) {
-  auto plant = sim::make_plant(backend, sc);
+// make_plant, except that a MuJoCo plant counts MuJoCo's warnings instead of stopping: an unstable
+// setting is a result here (its error column shows it), not a failure of the benchmark.
+std::unique_ptr<sim::Plant> make_bench_plant(const std::string& backend, const sim::Scenario& sc) {
+  if (backend != "mujoco") return sim::make_plant(backend, sc);
+  sim::MujocoPlantOptions o;
+  if (sc.mujoco.timestep) o.timestep = *sc.mujoco.timestep;
+  if (sc.mujoco.integrator) o.integrator = *sc.mujoco.integrator;
+  if (!sc.mujoco.drop_hinges.empty()) o.drop_hinges = sc.mujoco.drop_hinges;
+  if (sc.mujoco.contacts) o.contacts = *sc.mujoco.contacts;
+  o.on_warning = sim::MujocoPlantOptions::OnWarning::count;
+  return std::make_unique<sim::MujocoPlant>(sc.model, o);
+}
+
+sim::RunSummary run_once(const sim::Scenario& sc, const std::string& backend, long* warnings = nullptr) {
+  auto plant = make_bench_plant(backend, sc);
   auto controller = sim::make_controller(sc);
   sim::Sensors sensors(sc.model, sc.measurement);
   sim::RunSetup setup = sim::run_setup(sc);
-  return sim::run(*plant, *controller, sensors, sim::initial_state(sc), setup);
+  sim::RunSummary r = sim::run(*plant, *controller, sensors, sim::initial_state(sc), setup);
+  if (warnings) *warnings = backend == "mujoco" ? static_cast<const sim::MujocoPlant&>(*plant).warning_count() : 0;
+  return r;
 }
 
-std::map<std::string, double> rtf, err;
+std::map<std::string, double> rtf, err, warns;
 
 void BM_closed_loop(benchmark::State& st, std::string file, std::string label, Config c, std::vector<double> ref_q) {
   const sim::Scenario sc = scenario_with(file, c);
-  const sim::RunSummary check = run_once(sc, c.backend);
+  long warnings = 0;
+  const sim::RunSummary check = run_once(sc, c.backend, &warnings);
   double e = 0;
   for (size_t d = 0; d < ref_q.size(); ++d) e = std::max(e, std::abs(check.final_q[d] - ref_q[d]));
   double simulated = 0, wall = 0;
@@ -57,15 +75,13 @@ void BM_closed_loop(benchmark::State& st, std::string file, std::string label, C
   }
   st.counters["rtf"] = simulated / wall;
   st.counters["err"] = e;
-  rtf[label + "/" + c.name] = simulated / wall, err[label + "/" + c.name] = e;
+  st.counters["warnings"] = static_cast<double>(warnings);
+  rtf[label + "/" + c.name] = simulated / wall, err[label + "/" + c.name] = e, warns[label + "/" + c.name] = warnings;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  // MuJoCo at the coarsest step goes unstable on the biped (the error column shows it); its
-  // per-step "simulation is unstable" warnings would bury the report.
-  mju_user_warning = [](const char*) {};
   const std::vector<std::pair<std::string, std::string>> scenarios = {
       {"cartpole", std::string(DYADIC_SOURCE_DIR) + "/bench/scenarios/cartpole_pd.yaml"},
       {"biped", std::string(DYADIC_SOURCE_DIR) + "/examples/scenarios/biped_standing.yaml"}};
@@ -81,12 +97,12 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   fmt::print("\n## Real-time factor (simulated s / wall s) and final-state error against the reference\n\n");
-  fmt::print("| scenario | plant | setting | real-time factor | error vs reference |\n| :-- | :-- | :-- | --: | --: |\n");
+  fmt::print("| scenario | plant | setting | real-time factor | error vs reference | MuJoCo warnings |\n| :-- | :-- | :-- | --: | --: | --: |\n");
   for (const auto& [label, file] : scenarios)
     for (const Config& c : configs) {
       const std::string k = label + "/" + c.name;
       if (rtf.count(k))
-        fmt::print("| {} | {} | {} | {:.0f} | {:.1e} |\n", label, c.backend, c.backend == "native" ? fmt::format("rtol = atol = {:g}", c.tol) : fmt::format("RK4, dt = {:g} s", c.tol), rtf[k], err[k]);
+        fmt::print("| {} | {} | {} | {:.0f} | {:.1e} | {} |\n", label, c.backend, c.backend == "native" ? fmt::format("rtol = atol = {:g}", c.tol) : fmt::format("RK4, dt = {:g} s", c.tol), rtf[k], err[k], c.backend == "mujoco" ? fmt::format("{:.0f}", warns[k]) : "");
     }
   benchmark::Shutdown();
   return 0;
