@@ -139,7 +139,7 @@ TEST(BipedFeetCoordination, Example68StepStartsByLiftingAndThenGuidesTheFoot) {
 
 // ---- Demanded Contact Forces (6.25)-(6.33)
 
-model::State standing_state(const model::Model& m) {
+model::State standing_state() {
   const sim::Scenario sc = control::load_scenario_file(kExamples + "/biped/cases/stand.yaml");
   auto plant = sim::make_plant("native", sc);
   plant->reset(sim::initial_state(sc), 0.0);
@@ -151,7 +151,7 @@ TEST(BipedContactForces, BalancesHoldAndThePostProcessingKeepsForcesPushingAndIn
   const control::BipedParts parts(m);
   auto est = std::make_shared<control::EstimateKinematics>(m);
   control::DemandedContactForces node(m, parts, est, {});
-  model::State s = standing_state(m);
+  model::State s = standing_state();
   s.Xdot[parts.torso].x = -0.4;  // the demanded velocity is 0.5: Xddot_d1_1 = limit(2 sqrt 5 * 0.9) = 2
   std::array<double, fz::count> fuzzy{};
   fuzzy[fz::CR] = fuzzy[fz::CL] = 1.0;
@@ -194,7 +194,7 @@ TEST(BipedBoundaryTest, AHeelLandsSticksSlidesAndLifts) {
   g.finalize();
   g.reset();
   auto& s = g.signals();
-  model::State st = standing_state(m);
+  model::State st = standing_state();
   sv.pack(st, s[s.id("estimate")]);
   const auto active = s[s.id("boundary active")], sliding = s[s.id("boundary sliding")];
   auto acc = s[s.id("accelerations")], cf = s[s.id("constraint forces")], sw = s[s.id("meas.contact")];

@@ -8,6 +8,7 @@
 
 #include "dyadic/control/graph_controller.hpp"
 #include "dyadic/control/scenario_controllers.hpp"
+#include "dyadic/sim/run.hpp"
 
 namespace {
 std::atomic<long> g_news{0};
