@@ -18,7 +18,7 @@
 
 #include "command.hpp"
 #include "run_output.hpp"
-#include "dyadic/control/astrom_furuta.hpp"
+#include "dyadic/sim/swing_up_metrics.hpp"
 #include "dyadic/control/cartpole_controller.hpp"
 #include "dyadic/control/scenario_controllers.hpp"
 #include "dyadic/sim/run.hpp"
@@ -90,13 +90,13 @@ std::vector<Case> cases() {
 }
 
 struct Score {
-  control::SwingUpRecorder::Metrics m;
+  sim::SwingUpRecorder::Metrics m;
   int swings = 0, falls = 0;
   bool success = false;
   double in_band_last = 0.0, rms_deg_last = 0.0;  ///< over the last kHold seconds: fraction within the band, rms angle
 };
 
-Score score(const control::SwingUpRecorder& rec) {
+Score score(const sim::SwingUpRecorder& rec) {
   Score s;
   s.m = rec.metrics();
   s.success = std::isfinite(s.m.time_to_upright) && s.m.time_to_upright + kHold <= s.m.t_end;
@@ -106,9 +106,9 @@ Score score(const control::SwingUpRecorder& rec) {
   bool in_band = false;
   for (size_t k = 1; k < rec.t.size(); ++k) {
     if (rec.t[k] > s.m.time_to_upright) break;
-    const double h0 = std::cos(control::angle_from_upright(rec.phi[k - 1])), h1 = std::cos(control::angle_from_upright(rec.phi[k]));
+    const double h0 = std::cos(sim::angle_from_upright(rec.phi[k - 1])), h1 = std::cos(sim::angle_from_upright(rec.phi[k]));
     if (h0 < 0 && h1 >= 0) ++s.swings;
-    const bool now = std::abs(control::angle_from_upright(rec.phi[k])) <= band;
+    const bool now = std::abs(sim::angle_from_upright(rec.phi[k])) <= band;
     if (in_band && !now) ++s.falls;
     in_band = now;
   }
@@ -117,7 +117,7 @@ Score score(const control::SwingUpRecorder& rec) {
   double sum2 = 0.0;
   for (size_t k = 0; k < rec.t.size(); ++k) {
     if (rec.t[k] < s.m.t_end - kHold) continue;
-    const double a = control::angle_from_upright(rec.phi[k]);
+    const double a = sim::angle_from_upright(rec.phi[k]);
     ++n, in += std::abs(a) <= band, sum2 += a * a;
   }
   s.in_band_last = n ? static_cast<double>(in) / n : 0.0;
@@ -131,7 +131,7 @@ struct RunResult {
 };
 
 RunResult run_case(const sim::Scenario& sc, const std::string& plant_name, const fs::path* dir) {
-  control::SwingUpRecorder rec(sc.model);
+  sim::SwingUpRecorder rec(sc.model);
   RunResult r;
   r.summary = run_scenario(sc, plant_name, dir, &rec);
   r.score = score(rec);

@@ -4,6 +4,7 @@
 // from the benchmark's starts A and B, nominal and with model errors. The DISABLED_ tests are the
 // measurements of docs/baseline.md (run with --gtest_also_run_disabled_tests).
 #include "dyadic/control/astrom_furuta.hpp"
+#include "dyadic/sim/swing_up_metrics.hpp"
 
 #include <gtest/gtest.h>
 
@@ -32,7 +33,7 @@ model::Model cartpole() { return model::load_model_file(kExamples + "/cartpole/c
 
 /// The cart-pole with the cart mass, pole mass and pole length scaled (a controller's wrong model).
 model::Model scaled(model::Model m, double f_m1, double f_m2, double f_l) {
-  const CartPoleDofs d = find_cartpole_dofs(m);
+  const sim::CartPoleDofs d = sim::find_cartpole_dofs(m);
   const model::Hinge& track = m.hinges[m.dofs[d.x].hinge];
   model::Hinge& pivot = m.hinges[m.dofs[d.phi].hinge];
   m.bodies[track.beta].mass *= f_m1;
@@ -50,7 +51,7 @@ struct Start {
 constexpr Start kA{"A", 1.0}, kB{"B", 0.0};
 
 struct Outcome {
-  SwingUpRecorder::Metrics metrics;
+  sim::SwingUpRecorder::Metrics metrics;
   double catch_time = 0.0;
   int switches = 0;
 };
@@ -58,10 +59,10 @@ struct Outcome {
 /// One run of `duration` on the native plant (plant model = the example), sampled with T, the
 /// controller built for `controller_model`. Starts at rest, hanging, at x = start.x.
 Outcome swing_up(const AstromFurutaParams& prm, const Start& start, const model::Model& controller_model,
-                 double T = 0.01, double duration = 10.0, SwingUpRecorder* keep = nullptr) {
+                 double T = 0.01, double duration = 10.0, sim::SwingUpRecorder* keep = nullptr) {
   sim::Scenario sc;
   sc.model = cartpole();
-  const CartPoleDofs d = find_cartpole_dofs(sc.model);
+  const sim::CartPoleDofs d = sim::find_cartpole_dofs(sc.model);
   sc.initial_q.assign(sc.model.dofs.size(), 0.0);
   sc.initial_qdot.assign(sc.model.dofs.size(), 0.0);
   sc.initial_q[d.x] = start.x;
@@ -79,7 +80,7 @@ Outcome swing_up(const AstromFurutaParams& prm, const Start& start, const model:
   setup.u_lower = {-20.0};
   setup.u_upper = {20.0};
   setup.q_hint = sc.initial_q;
-  SwingUpRecorder rec(sc.model);
+  sim::SwingUpRecorder rec(sc.model);
   sim::run(plant, controller, sensors, initial, setup, &rec);
   if (keep) *keep = rec;
   return {rec.metrics(), controller.catch_time(), controller.mode_switches()};
@@ -92,7 +93,7 @@ Outcome swing_up(const AstromFurutaParams& prm, const Start& start, double T = 0
 
 TEST(CartPoleParams, ComeFromTheModel) {
   const model::Model m = cartpole();
-  const CartPoleDofs d = find_cartpole_dofs(m);
+  const sim::CartPoleDofs d = sim::find_cartpole_dofs(m);
   EXPECT_EQ(m.dofs[d.x].name, "x");
   EXPECT_EQ(m.dofs[d.phi].name, "phi");
   const CartPoleParams p = cartpole_params(m, d);
@@ -105,7 +106,7 @@ TEST(CartPoleParams, ComeFromTheModel) {
   EXPECT_DOUBLE_EQ(q.m1, 0.8);
   EXPECT_DOUBLE_EQ(q.m2, 0.12);
   EXPECT_DOUBLE_EQ(q.l, 1.2);
-  EXPECT_THROW(find_cartpole_dofs(m, "y"), std::invalid_argument);
+  EXPECT_THROW(sim::find_cartpole_dofs(m, "y"), std::invalid_argument);
   EXPECT_THROW(AstromFurutaController(m, {d.x}, 0.01, AstromFurutaParams::fragile()), std::invalid_argument);
 }
 
@@ -172,7 +173,7 @@ TEST(Lqr, DiscretisationMatchesIntegration) {
 // recomputed here, not taken from the solver.
 TEST(Lqr, GainSolvesTheDiscreteRiccatiEquationAndStabilises) {
   const model::Model m = cartpole();
-  const CartPoleDofs d = find_cartpole_dofs(m);
+  const sim::CartPoleDofs d = sim::find_cartpole_dofs(m);
   for (const AstromFurutaParams& prm : {AstromFurutaParams::fragile(), AstromFurutaParams::robust()})
     for (double T : {0.01, 0.03, 0.06}) {
       const AstromFurutaController c(m, {d.x, d.phi}, T, prm);
@@ -200,7 +201,7 @@ TEST(Lqr, GainSolvesTheDiscreteRiccatiEquationAndStabilises) {
 // the cart at rest the plant's energy minus m2 g l; moving, minus the cart-frame terms as well.
 TEST(Energy, ControllerEnergyEqualsThePlantsPoleEnergy) {
   const model::Model m = cartpole();
-  const CartPoleDofs d = find_cartpole_dofs(m);
+  const sim::CartPoleDofs d = sim::find_cartpole_dofs(m);
   const AstromFurutaController c(m, {d.x, d.phi}, 0.01, AstromFurutaParams::fragile());
   const CartPoleParams p{};
   for (double xdot : {0.0, 1.3})
@@ -224,18 +225,6 @@ TEST(Energy, ControllerEnergyEqualsThePlantsPoleEnergy) {
   // Hanging at rest: -2 m2 g l; upright at rest: 0.
   EXPECT_NEAR(c.energy(-0.5 * kPi, 0.0), -2 * 0.1 * 9.81, 1e-12);
   EXPECT_NEAR(c.energy(0.5 * kPi + 2 * kPi, 0.0), 0.0, 1e-12);
-}
-
-// ---- scoring -----------------------------------------------------------------------------------
-
-TEST(TimeToUpright, FirstTimeAfterWhichThePoleStaysUp) {
-  const double up = 0.5 * kPi, tol = 10.0 * kPi / 180;
-  const std::vector<double> t{0.0, 0.1, 0.2, 0.3, 0.4, 0.5};
-  EXPECT_EQ(time_to_upright(t, std::vector<double>{-1.5, up, up + 0.3, up + 0.1, up - 0.1, up + 2 * kPi}, tol), 0.3);
-  EXPECT_EQ(time_to_upright(t, std::vector<double>{up, up, up, up, up, up + 0.2}, tol), INFINITY);
-  EXPECT_EQ(time_to_upright(t, std::vector<double>{up, up, up, up, up, up - 4 * kPi}, tol), 0.0);
-  EXPECT_EQ(angle_from_upright(-0.5 * kPi), kPi);
-  EXPECT_NEAR(angle_from_upright(0.5 * kPi + 6 * kPi + 0.1), 0.1, 1e-12);
 }
 
 // ---- swing-ups on the native plant ----------------------------------------------------------
@@ -320,7 +309,7 @@ TEST(Measurements, DISABLED_Table) {
                   o.metrics.max_abs_x, o.metrics.success() ? "" : " FAILED");
     }
   const model::Model m = cartpole();
-  const CartPoleDofs d = find_cartpole_dofs(m);
+  const sim::CartPoleDofs d = sim::find_cartpole_dofs(m);
   for (const auto& [name, prm] : {std::pair{"fragile", AstromFurutaParams::fragile()}, std::pair{"robust", AstromFurutaParams::robust()}}) {
     const AstromFurutaController c(m, {d.x, d.phi}, 0.01, prm);
     const LinearModel& dm = c.discrete_model();
@@ -380,10 +369,10 @@ TEST(Measurements, DISABLED_Tune) {
   double T = 0.01;
   env("AF_T", T);
   if (std::getenv("AF_DUMP")) {
-    SwingUpRecorder rec(cartpole());
+    sim::SwingUpRecorder rec(cartpole());
     swing_up(prm, std::atof(std::getenv("AF_DUMP")) > 0 ? kA : kB, cartpole(), T, 10.0, &rec);
     for (std::size_t k = 0; k < rec.t.size(); k += 5)
-      std::printf("%.2f x %6.2f th %7.3f u %6.1f %6.1f\n", rec.t[k], rec.x[k], angle_from_upright(rec.phi[k]), rec.u_demanded[k], rec.u_applied[k]);
+      std::printf("%.2f x %6.2f th %7.3f u %6.1f %6.1f\n", rec.t[k], rec.x[k], sim::angle_from_upright(rec.phi[k]), rec.u_demanded[k], rec.u_applied[k]);
   }
   for (const Start& s : {kA, kB}) {
     report(std::string("nominal ") + s.name, swing_up(prm, s, cartpole(), T));

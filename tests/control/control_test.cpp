@@ -15,7 +15,7 @@
 #include "dyadic/control/scenario_controllers.hpp"
 #include "dyadic/control/update_extrapolation.hpp"
 #include "dyadic/control/weights.hpp"
-#include "dyadic/control/astrom_furuta.hpp"
+#include "dyadic/sim/swing_up_metrics.hpp"
 #include "dyadic/mechanics/forward_kinematics.hpp"
 #include "dyadic/mechanics/task.hpp"
 #include "dyadic/model/load_model.hpp"
@@ -289,7 +289,7 @@ Outcome run_case(const std::string& file, const std::string& plant = "native") {
   auto p = sim::make_plant(plant, sc);
   auto c = control::make_controller(sc);
   sim::Sensors sensors(sc.model, sc.measurement);
-  control::SwingUpRecorder rec(sc.model);
+  sim::SwingUpRecorder rec(sc.model);
   sim::run(*p, *c, sensors, sim::initial_state(sc), sim::run_setup(sc), &rec);
   const auto mt = rec.metrics();
   return {mt.time_to_upright, mt.max_abs_x};
@@ -331,10 +331,10 @@ TEST(CartpoleController, TheTextsReadingOf610BalancesAndThePrintedOneDoesNot) {
     auto p = sim::make_plant("native", sc);
     auto c = control::make_controller(sc);
     sim::Sensors sensors(sc.model, sc.measurement);
-    control::SwingUpRecorder rec(sc.model);
+    sim::SwingUpRecorder rec(sc.model);
     sim::run(*p, *c, sensors, sim::initial_state(sc), sim::run_setup(sc), &rec);
     double worst = 0.0;
-    for (double phi : rec.phi) worst = std::max(worst, std::abs(control::angle_from_upright(phi)));
+    for (double phi : rec.phi) worst = std::max(worst, std::abs(sim::angle_from_upright(phi)));
     if (printed) EXPECT_GT(worst, kPi / 2) << "the printed (6.10) kept the pole up";
     else EXPECT_LT(worst, 0.35) << "the text's (6.10) let the pole fall";
   }

@@ -16,12 +16,6 @@ constexpr double kPi = std::numbers::pi;
 
 [[noreturn]] void bad(const std::string& what) { throw std::invalid_argument("AstromFurutaController: " + what); }
 
-int dof_by_name(const model::Model& m, const std::string& name) {
-  const int d = m.dof_index(name);
-  if (d < 0) bad("the model has no dof named \"" + name + "\"");
-  return d;
-}
-
 std::size_t measurement_index(const std::vector<int>& measured, int dof, const std::string& name) {
   const auto it = std::find(measured.begin(), measured.end(), dof);
   if (it == measured.end()) bad("dof " + name + " is not measured");
@@ -54,11 +48,7 @@ double CartPoleParams::force_for_cart_acceleration(double phi, double phidot, do
   return (m1 + m2) * a - m2 * l * s * phiddot - m2 * l * c * phidot * phidot;
 }
 
-CartPoleDofs find_cartpole_dofs(const model::Model& model, const std::string& x, const std::string& phi) {
-  return {dof_by_name(model, x), dof_by_name(model, phi)};
-}
-
-CartPoleParams cartpole_params(const model::Model& m, const CartPoleDofs& dofs) {
+CartPoleParams cartpole_params(const model::Model& m, const sim::CartPoleDofs& dofs) {
   const int nd = static_cast<int>(m.dofs.size());
   if (dofs.x < 0 || dofs.x >= nd || dofs.phi < 0 || dofs.phi >= nd) bad("dof index out of range");
   if (m.space != model::Space::planar) bad("the model is not planar");
@@ -190,9 +180,9 @@ AstromFurutaParams AstromFurutaParams::robust() {
 // ---- the controller ----------------------------------------------------------------------------
 
 AstromFurutaController::AstromFurutaController(const model::Model& model, const std::vector<int>& measured, double T,
-                                               const AstromFurutaParams& params, CartPoleDofs dofs)
+                                               const AstromFurutaParams& params, sim::CartPoleDofs dofs)
     : prm_(params) {
-  if (dofs.x < 0 && dofs.phi < 0) dofs = find_cartpole_dofs(model);
+  if (dofs.x < 0 && dofs.phi < 0) dofs = sim::find_cartpole_dofs(model);
   p_ = cartpole_params(model, dofs);
   if (!(T > 0.0)) bad("the sampling period must be > 0");
   ix_ = measurement_index(measured, dofs.x, model.dofs[dofs.x].name);
@@ -225,16 +215,10 @@ void AstromFurutaController::reset() {
   catch_time_ = std::numeric_limits<double>::quiet_NaN();
 }
 
-double angle_from_upright(double phi) {
-  double th = std::remainder(phi - 0.5 * kPi, 2.0 * kPi);  // in [-pi, pi]
-  if (th <= -kPi) th += 2.0 * kPi;
-  return th;
-}
-
 void AstromFurutaController::step(double t, const sim::Measurement& y, std::span<double> u) {
   const double x = y.q[ix_], xdot = y.qdot[ix_];
   const double phi = y.q[iphi_] + phase_, phidot = y.qdot[iphi_];
-  const double theta = angle_from_upright(phi);
+  const double theta = sim::angle_from_upright(phi);
   const double e = p_.pole_energy(phi, phidot) / (p_.m2 * p_.g * p_.l);
 
   if (!catching_ && std::abs(theta) < prm_.catch_angle && std::abs(e) < prm_.catch_energy) {
@@ -262,51 +246,6 @@ void AstromFurutaController::step(double t, const sim::Measurement& y, std::span
   }
   for (double& v : u) v = 0.0;
   u[actuator_] = force / drive_;
-}
-
-// ---- scoring ----------------------------------------------------------------------------------
-
-double time_to_upright(std::span<const double> t, std::span<const double> phi, double tolerance) {
-  if (t.size() != phi.size()) throw std::invalid_argument("time_to_upright: t and phi differ in length");
-  double first = std::numeric_limits<double>::infinity();
-  for (std::size_t k = t.size(); k-- > 0;) {
-    if (std::abs(angle_from_upright(phi[k])) > tolerance) break;
-    first = t[k];
-  }
-  return first;
-}
-
-SwingUpRecorder::SwingUpRecorder(const model::Model& plant_model, CartPoleDofs dofs) {
-  dofs_ = dofs.x < 0 && dofs.phi < 0 ? find_cartpole_dofs(plant_model) : dofs;
-  const model::Dof& dx = plant_model.dofs[dofs_.x];
-  x_limit_ = std::min(-dx.lower, dx.upper);
-}
-
-void SwingUpRecorder::on_sample(const sim::Sample& s) {
-  t.push_back(s.t);
-  x.push_back(s.q[dofs_.x]);
-  phi.push_back(s.q[dofs_.phi]);
-  double ud = 0.0, ua = 0.0;
-  for (double v : s.u_demanded) ud = std::max(ud, std::abs(v));
-  for (double v : s.u_applied) ua = std::max(ua, std::abs(v));
-  u_demanded.push_back(ud);
-  u_applied.push_back(ua);
-}
-
-void SwingUpRecorder::on_event(const sim::PlantEvent& e) {
-  if (e.dof == dofs_.x && e.what.find("bound reached") != std::string::npos) hit_stop_ = true;
-}
-
-SwingUpRecorder::Metrics SwingUpRecorder::metrics(double tolerance) const {
-  Metrics m;
-  m.time_to_upright = time_to_upright(t, phi, tolerance);
-  for (double v : x) m.max_abs_x = std::max(m.max_abs_x, std::abs(v));
-  for (double v : u_demanded) m.max_abs_u_demanded = std::max(m.max_abs_u_demanded, v);
-  for (double v : u_applied) m.max_abs_u_applied = std::max(m.max_abs_u_applied, v);
-  m.hit_stop = hit_stop_;
-  m.x_limit = x_limit_;
-  m.t_end = t.empty() ? 0.0 : t.back();
-  return m;
 }
 
 }  // namespace dyadic::control

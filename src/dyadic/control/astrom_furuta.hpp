@@ -2,6 +2,9 @@
 // after Åström & Furuta, "Swinging up a pendulum by energy control" (Automatica 36, 2000), with a
 // discrete-time LQR catch about upright. Law, tuning and measured performance: docs/baseline.md.
 //
+// The dofs it needs (sim::CartPoleDofs) and the run's scoring (time to upright, SwingUpRecorder)
+// are in sim/swing_up_metrics.hpp.
+//
 // Conventions (examples/cartpole/cartpole.yaml): x = cart position along e1, phi = pole angle about
 // e3 with phi = 0 along +e1, hanging at -pi/2, upright at +pi/2 (mod 2 pi); theta = phi - pi/2
 // wrapped to (-pi, pi] is the angle from upright.
@@ -19,7 +22,7 @@
 
 #include "dyadic/model/model.hpp"
 #include "dyadic/sim/controller.hpp"
-#include "dyadic/sim/run.hpp"
+#include "dyadic/sim/swing_up_metrics.hpp"
 
 namespace dyadic::control {
 
@@ -42,19 +45,11 @@ struct CartPoleParams {
   double force_for_cart_acceleration(double phi, double phidot, double a) const;
 };
 
-/// The dofs the controller needs, by Model::dofs index.
-struct CartPoleDofs {
-  int x = -1;    ///< the cart's slide
-  int phi = -1;  ///< the pole's pin
-};
-
 /// Reads CartPoleParams from `model`: cart = beta body of the slide's hinge, pole = beta body of the
 /// pin's hinge, l = |offset of the pin hinge's links on the pole's side|, g = |gravity|. Throws
 /// std::invalid_argument unless the model is a planar cart-pole of this shape (slide along e1 from
 /// the ground, pin about e3 from the cart, gravity along -e2).
-CartPoleParams cartpole_params(const model::Model& model, const CartPoleDofs& dofs);
-/// The dofs named "x" and "phi". Throws std::invalid_argument if one is missing.
-CartPoleDofs find_cartpole_dofs(const model::Model& model, const std::string& x = "x", const std::string& phi = "phi");
+CartPoleParams cartpole_params(const model::Model& model, const sim::CartPoleDofs& dofs);
 
 /// Linearisation about upright at rest, state z = (x, theta, xdot, thetadot), input u [N]:
 /// zdot = A z + B u.
@@ -110,7 +105,7 @@ class AstromFurutaController final : public sim::Controller {
   /// The cart force goes to the actuator that drives x (the model must have one). T = sampling
   /// period of the loop, for the discrete LQR. Throws std::invalid_argument on a bad model or setup.
   AstromFurutaController(const model::Model& model, const std::vector<int>& measured, double T,
-                         const AstromFurutaParams& params, CartPoleDofs dofs = {});
+                         const AstromFurutaParams& params, sim::CartPoleDofs dofs = {});
   void step(double t, const sim::Measurement& y, std::span<double> u) override;
 
   const CartPoleParams& plant_params() const { return p_; }
@@ -138,43 +133,6 @@ class AstromFurutaController final : public sim::Controller {
   bool catching_ = false;
   int switches_ = 0;
   double catch_time_ = std::numeric_limits<double>::quiet_NaN();
-};
-
-/// theta = phi - pi/2 wrapped to (-pi, pi]: the angle from upright.
-double angle_from_upright(double phi);
-
-/// The first sample time t_k after which |angle_from_upright(phi)| <= tolerance holds for every
-/// sample to the end; +inf if the last sample is outside. t and phi are the sampled trajectory.
-double time_to_upright(std::span<const double> t, std::span<const double> phi, double tolerance = 10.0 * 3.14159265358979323846 / 180.0);
-
-/// Records a cart-pole run (true x, phi; both inputs; stop events) and scores it.
-class SwingUpRecorder final : public sim::RunObserver {
- public:
-  SwingUpRecorder(const model::Model& plant_model, CartPoleDofs dofs = {});
-  void on_sample(const sim::Sample& s) override;
-  void on_event(const sim::PlantEvent& e) override;
-
-  struct Metrics {
-    double time_to_upright = std::numeric_limits<double>::infinity();  ///< [s], see time_to_upright()
-    double max_abs_x = 0.0;            ///< track usage [m]
-    double max_abs_u_demanded = 0.0, max_abs_u_applied = 0.0;  ///< [N]
-    bool hit_stop = false;             ///< the cart reached an end stop of the track
-    double x_limit = 0.0;              ///< the track's half-length from the model [m]
-    double t_end = 0.0;                ///< last sample [s]
-    /// Upright reached and held for at least `min_hold` to the end (so a pole merely passing
-    /// upright at the end does not count), the track respected (no stop reached).
-    bool success(double min_hold = 5.0) const {
-      return time_to_upright + min_hold <= t_end && !hit_stop && max_abs_x < x_limit;
-    }
-  };
-  Metrics metrics(double tolerance = 10.0 * 3.14159265358979323846 / 180.0) const;
-
-  std::vector<double> t, x, phi, u_demanded, u_applied;
-
- private:
-  CartPoleDofs dofs_;
-  double x_limit_;
-  bool hit_stop_ = false;
 };
 
 }  // namespace dyadic::control

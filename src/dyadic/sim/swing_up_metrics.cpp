@@ -1,0 +1,75 @@
+// Scoring of a cart-pole swing-up (swing_up_metrics.hpp).
+#include "dyadic/sim/swing_up_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace dyadic::sim {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+int dof_by_name(const model::Model& m, const std::string& name) {
+  const int d = m.dof_index(name);
+  if (d < 0) throw std::invalid_argument("cart-pole: the model has no dof named \"" + name + "\"");
+  return d;
+}
+
+}  // namespace
+
+CartPoleDofs find_cartpole_dofs(const model::Model& model, const std::string& x, const std::string& phi) {
+  return {dof_by_name(model, x), dof_by_name(model, phi)};
+}
+
+double angle_from_upright(double phi) {
+  double th = std::remainder(phi - 0.5 * kPi, 2.0 * kPi);  // in [-pi, pi]
+  if (th <= -kPi) th += 2.0 * kPi;
+  return th;
+}
+
+double time_to_upright(std::span<const double> t, std::span<const double> phi, double tolerance) {
+  if (t.size() != phi.size()) throw std::invalid_argument("time_to_upright: t and phi differ in length");
+  double first = std::numeric_limits<double>::infinity();
+  for (std::size_t k = t.size(); k-- > 0;) {
+    if (std::abs(angle_from_upright(phi[k])) > tolerance) break;
+    first = t[k];
+  }
+  return first;
+}
+
+SwingUpRecorder::SwingUpRecorder(const model::Model& plant_model, CartPoleDofs dofs) {
+  dofs_ = dofs.x < 0 && dofs.phi < 0 ? find_cartpole_dofs(plant_model) : dofs;
+  const model::Dof& dx = plant_model.dofs[dofs_.x];
+  x_limit_ = std::min(-dx.lower, dx.upper);
+}
+
+void SwingUpRecorder::on_sample(const Sample& s) {
+  t.push_back(s.t);
+  x.push_back(s.q[dofs_.x]);
+  phi.push_back(s.q[dofs_.phi]);
+  double ud = 0.0, ua = 0.0;
+  for (double v : s.u_demanded) ud = std::max(ud, std::abs(v));
+  for (double v : s.u_applied) ua = std::max(ua, std::abs(v));
+  u_demanded.push_back(ud);
+  u_applied.push_back(ua);
+}
+
+void SwingUpRecorder::on_event(const PlantEvent& e) {
+  if (e.dof == dofs_.x && e.what.find("bound reached") != std::string::npos) hit_stop_ = true;
+}
+
+SwingUpRecorder::Metrics SwingUpRecorder::metrics(double tolerance) const {
+  Metrics m;
+  m.time_to_upright = time_to_upright(t, phi, tolerance);
+  for (double v : x) m.max_abs_x = std::max(m.max_abs_x, std::abs(v));
+  for (double v : u_demanded) m.max_abs_u_demanded = std::max(m.max_abs_u_demanded, v);
+  for (double v : u_applied) m.max_abs_u_applied = std::max(m.max_abs_u_applied, v);
+  m.hit_stop = hit_stop_;
+  m.x_limit = x_limit_;
+  m.t_end = t.empty() ? 0.0 : t.back();
+  return m;
+}
+
+}  // namespace dyadic::sim
