@@ -74,15 +74,16 @@ target_link_libraries(dyadic_sim_mujoco PUBLIC dyadic::model dyadic_mujoco PRIVA
 
 # dyadic::sim — the sampled-data loop: scenario files, sensors (measurement model, noise), the basic
 # controllers, the loop and its CSV/JSON outputs, the scoring of runs from the plant's true state
-# (swing_up_metrics: the cart-pole benchmark). The plant backends are linked when their targets
+# (swing_up_metrics: the cart-pole benchmark; walk_metrics: legged runs). The plant backends are linked when their targets
 # exist (dyadic_sim_native, dyadic_sim_mujoco above, in any order: generator expressions); without
 # one, `make_plant` reports that backend as missing (DYADIC_HAVE_NATIVE_PLANT, DYADIC_HAVE_MUJOCO_PLANT).
 # A backend without a target of its own may instead add its sources to this target, with its define.
 add_library(dyadic_sim dyadic/sim/scenario.cpp dyadic/sim/sensors.cpp dyadic/sim/basic_controllers.cpp dyadic/sim/run.cpp
-  dyadic/sim/swing_up_metrics.cpp)
+  dyadic/sim/swing_up_metrics.cpp dyadic/sim/walk_metrics.cpp)
 add_library(dyadic::sim ALIAS dyadic_sim)
-target_link_libraries(dyadic_sim PUBLIC dyadic::mechanics dyadic::sim_integrator
-  PRIVATE yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
+# nlohmann_json is public: summary_json and WalkRecorder::to_json take and give its ordered_json.
+target_link_libraries(dyadic_sim PUBLIC dyadic::mechanics dyadic::sim_integrator nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp fmt::fmt)
 foreach(backend native mujoco)
   string(TOUPPER ${backend} BACKEND)
   target_link_libraries(dyadic_sim PUBLIC $<TARGET_NAME_IF_EXISTS:dyadic_sim_${backend}>)

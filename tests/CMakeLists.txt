@@ -91,7 +91,8 @@ gtest_discover_tests(mujoco_plant_tests DISCOVERY_TIMEOUT 60)
 # The sampled-data loop: scenario files, sensors, basic controllers, the loop on a fake plant, the
 # scoring of runs, and `dyadic simulate` (end to end where the native plant is built). Test names
 # carry the prefix "sim.".
-add_executable(sim_tests sim/scenario_test.cpp sim/run_test.cpp sim/swing_up_metrics_test.cpp)
+add_executable(sim_tests sim/scenario_test.cpp sim/run_test.cpp sim/swing_up_metrics_test.cpp
+  sim/walk_metrics_test.cpp)
 target_link_libraries(sim_tests PRIVATE dyadic::sim GTest::gtest_main nlohmann_json::nlohmann_json yaml-cpp)
 target_compile_definitions(sim_tests PRIVATE DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
   DYADIC_SIM_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/sim" DYADIC_EXE="$<TARGET_FILE:dyadic>")
