@@ -33,7 +33,8 @@ constexpr const char* kFooter =
     "every t_k = k T the sensors measure, the controller computes u, u is clipped to the actuator limits\n"
     "and held while the plant is integrated to t_k+1. Writes DIR/timeseries.csv (a row per sample: every\n"
     "dof's q and qdot, every body's X, R and velocities, u demanded and applied, dof forces, held flags,\n"
-    "measurements, contact switches, energy), DIR/events.csv (t, dof, what, value) and DIR/summary.json;\n"
+    "measurements, contact switches, energy), DIR/events.csv (t, dof, what, value) and DIR/summary.json\n"
+    "(with the walking scores - fell, steps, distance, cost of transport, ... - for a model with contacts);\n"
     "--plot also DIR/*.png through python/plot_run.py (needs /usr/bin/python3 with numpy, matplotlib).\n"
     "A progress bar appears on stderr (if it is a terminal) once the run takes more than a second.";
 

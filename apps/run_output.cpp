@@ -4,12 +4,15 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
 #include <fmt/core.h>
+#include <nlohmann/json.hpp>
 
 #include "dyadic/control/scenario_controllers.hpp"
+#include "dyadic/sim/walk_metrics.hpp"
 
 #ifndef DYADIC_PYTHON_DIR
 #define DYADIC_PYTHON_DIR "python"
@@ -68,6 +71,9 @@ sim::RunSummary run_scenario(const sim::Scenario& sc, const std::string& backend
     }
   } observers;
   if (extra) observers.to.push_back(extra);
+  // Every legged run is scored as a walk (summary.json "walk"), whatever its controller.
+  std::optional<sim::WalkRecorder> walk;
+  if (dir && sim::WalkRecorder::applies(sc.model)) observers.to.push_back(&walk.emplace(sc.model));
   std::ofstream ts, ev;
   std::unique_ptr<sim::CsvRecorder> csv;
   if (dir) {
@@ -83,8 +89,10 @@ sim::RunSummary run_scenario(const sim::Scenario& sc, const std::string& backend
   const sim::RunSummary r = sim::run(*plant, *controller, sensors, sim::initial_state(sc), setup, &observers);
   if (dir) {
     close_written(ts, *dir / "timeseries.csv"), close_written(ev, *dir / "events.csv");
+    nlohmann::ordered_json scores = nlohmann::ordered_json::object();
+    if (walk) scores["walk"] = walk->to_json();
     std::ofstream js = open_for_writing(*dir / "summary.json");
-    js << sim::summary_json(sc, r);
+    js << sim::summary_json(sc, r, &scores);
     close_written(js, *dir / "summary.json");
   }
   return r;

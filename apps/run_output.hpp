@@ -19,7 +19,8 @@ void close_written(std::ofstream& out, const std::filesystem::path& p);
 void run_python(const std::string& script, const std::string& dir, const std::string& what);
 
 /// Runs a scenario on the plant `backend` with the controller control::make_controller builds.
-/// With `dir`, writes dir/timeseries.csv, events.csv and summary.json (dir is created); `extra`
+/// With `dir`, writes dir/timeseries.csv, events.csv and summary.json (dir is created; a model with
+/// contact normal dofs also gets its sim::WalkRecorder scores there, key "walk"); `extra`
 /// (may be null) also observes the run; `progress` as RunSetup::progress.
 sim::RunSummary run_scenario(const sim::Scenario& scenario, const std::string& backend, const std::filesystem::path* dir,
                              sim::RunObserver* extra = nullptr,

@@ -553,6 +553,15 @@ TEST(Run, EndToEndOnTheFakePlant) {
   EXPECT_EQ(j["final_state"]["dofs"]["x"]["q"], 5.0);
   EXPECT_EQ(j["final_state"]["bodies"]["cart"]["X"].size(), 2u);
   EXPECT_EQ(j["energy"]["start"], 0.0);
+
+  // Scores of other observers follow the run's own keys; anything but an object is refused.
+  const nlohmann::ordered_json extra = {{"walk", {{"steps", 2}}}};
+  const auto with = nlohmann::ordered_json::parse(summary_json(sc, out.summary, &extra));
+  EXPECT_EQ(with.size(), j.size() + 1);
+  EXPECT_EQ(with.back(), extra["walk"]);
+  EXPECT_EQ(with["plant"], "fake");
+  const nlohmann::ordered_json not_object = nlohmann::ordered_json::array({1});
+  EXPECT_THROW(summary_json(sc, out.summary, &not_object), std::invalid_argument);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -651,6 +660,7 @@ TEST(SimulateCli, CartPoleReachesItsStopAndPlots) {
   EXPECT_EQ(j["dofs"][1]["name"], "x");
   EXPECT_EQ(j["dofs"][1]["kind"], "translation");
   EXPECT_EQ(j["actuators"][0]["upper"], 20.0);
+  EXPECT_FALSE(j.contains("walk"));  // no contact normal dofs: not a legged run
   std::ifstream ts(dir + "/timeseries.csv");
   std::getline(ts, line);
   const auto header = split(line, ',');
@@ -662,6 +672,37 @@ TEST(SimulateCli, CartPoleReachesItsStopAndPlots) {
     for (const char* png : {"dofs.png", "inputs.png", "forces.png", "energy.png"})
       EXPECT_GT(std::filesystem::file_size(dir + "/" + png), 1000u) << png;
   }
+}
+
+// A legged run's summary.json has the walk scores (sim::WalkRecorder), and its time series the
+// body poses they come from.
+TEST(SimulateCli, BipedStandingSummaryHasTheWalkScores) {
+  if (!plant_available("native")) GTEST_SKIP() << "the native plant is not part of this build";
+  const std::string dir = ::testing::TempDir() + "/sim_cli_biped";
+  std::filesystem::remove_all(dir);
+  const Result r = run_cli("simulate " + kExamples + "/scenarios/biped_standing.yaml --out '" + dir + "' --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(dir + "/summary.json");
+  const auto j = nlohmann::ordered_json::parse(in);
+  ASSERT_TRUE(j.contains("walk")) << j.dump(2);
+  const auto& w = j["walk"];
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : w.items()) keys.push_back(k);
+  EXPECT_EQ(keys, (std::vector<std::string>{"fell", "t_fall", "steps", "distance", "mean_velocity", "step_length",
+                                            "step_frequency", "cost_of_transport", "max_penetration"}));
+  EXPECT_EQ(w["fell"], false);
+  EXPECT_TRUE(w["t_fall"].is_null());
+  EXPECT_EQ(w["steps"], 0);
+  EXPECT_LT(std::abs(w["distance"].get<double>()), 0.01);
+  EXPECT_TRUE(w["mean_velocity"].is_null());  // the run (2 s) ends before the gait is measured (5 s)
+  EXPECT_TRUE(w["cost_of_transport"].is_null());
+  EXPECT_LT(w["max_penetration"].get<double>(), 1e-6);
+  std::ifstream ts(dir + "/timeseries.csv");
+  std::string line;
+  std::getline(ts, line);
+  const auto header = split(line, ',');
+  for (const char* c : {"X.torso.x", "X.torso.y", "R.torso.a", "R.torso.b3", "X.foot_r.y", "held.ball_r.2.t2"})
+    EXPECT_NE(std::find(header.begin(), header.end(), c), header.end()) << c;
 }
 
 }  // namespace

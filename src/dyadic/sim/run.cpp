@@ -280,7 +280,7 @@ RunSetup run_setup(const Scenario& sc) {
   return s;
 }
 
-std::string summary_json(const Scenario& sc, const RunSummary& r) {
+std::string summary_json(const Scenario& sc, const RunSummary& r, const nlohmann::ordered_json* extra) {
   using json = nlohmann::ordered_json;
   const model::Model& m = sc.model;
   const bool two = planar(m);
@@ -329,6 +329,10 @@ std::string summary_json(const Scenario& sc, const RunSummary& r) {
                              {"upper", std::isinf(sc.u_upper[p]) ? json() : json(sc.u_upper[p])}});
   j["dofs"] = dof_list;
   j["actuators"] = actuator_list;
+  if (extra) {
+    if (!extra->is_object()) throw std::invalid_argument("summary_json: the extra members must be a JSON object");
+    for (const auto& [key, value] : extra->items()) j[key] = value;
+  }
   return j.dump(2) + "\n";
 }
 

@@ -12,6 +12,8 @@
 // The run starts with plant.reset(initial, 0) and ends at t_K after step 5.
 #pragma once
 
+#include <nlohmann/json_fwd.hpp>
+
 #include <functional>
 #include <iosfwd>
 #include <memory>
@@ -112,7 +114,9 @@ std::unique_ptr<Plant> make_plant(const std::string& backend, const Scenario& sc
 /// RunSetup of a scenario (period, K, limits, initial pin angles).
 RunSetup run_setup(const Scenario& scenario);
 
-/// summary.json of a run: one JSON object (keys: docs/scenario-format.md).
-std::string summary_json(const Scenario& scenario, const RunSummary& summary);
+/// summary.json of a run: one JSON object (keys: docs/scenario-format.md). The members of `extra`
+/// (an object, may be null), e.g. the scores of observers such as WalkRecorder, follow the run's own.
+std::string summary_json(const Scenario& scenario, const RunSummary& summary,
+                         const nlohmann::ordered_json* extra = nullptr);
 
 }  // namespace dyadic::sim
