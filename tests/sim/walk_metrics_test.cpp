@@ -96,7 +96,10 @@ struct HandSample {
         f(m.dofs.size()), held(m.dofs.size()) {}
   void slide(const std::string& dof, double s) { st.s[m.dofs[m.dof_index(dof)].index_in_kind] = s; }
   /// Both contact points of a foot ("r" or "l") at height h.
-  void foot(const std::string& side, double h) { slide("ball_" + side + ".2.t2", h), slide("heel_" + side + ".2.t2", h); }
+  void foot(const std::string& side, double h) {
+    slide("ball_" + side + ".2.t2", h);
+    slide("heel_" + side + ".2.t2", h);
+  }
   Sample at(long long k, double t) {
     for (std::size_t d = 0; d < m.dofs.size(); ++d) q[d] = dof_coordinate(m, st, static_cast<int>(d));
     Sample s;

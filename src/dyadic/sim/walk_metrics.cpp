@@ -128,7 +128,8 @@ void WalkRecorder::on_sample(const Sample& s) {
   power_last_ = 0.0;
   for (std::size_t p = 0; p < model_.actuators.size() && p < s.u_applied.size(); ++p) {
     double rate = 0.0;
-    for (const auto& drive : model_.actuators[p].drives) rate += drive.coefficient * s.qdot[drive.dof];
+    for (const auto& drive : model_.actuators[p].drives)
+      if (static_cast<std::size_t>(drive.dof) < s.qdot.size()) rate += drive.coefficient * s.qdot[drive.dof];
     power_last_ += std::abs(s.u_applied[p] * rate);
   }
 

@@ -32,7 +32,7 @@ namespace dyadic::sim {
 struct WalkOptions {
   std::string torso;              ///< the torso's body name; empty: body 1
   double fall_height = 0.6;       ///< fallen once the torso centre is below this fraction of its height at t = 0
-  double fall_tilt = std::numbers::pi / 4;  ///< or once the torso has turned this far from its initial orientation [rad]
+  double fall_tilt = std::numbers::pi / 4;  ///< or once the torso has turned this far from its start [rad]
   double contact_tolerance = 1e-6;          ///< a contact point within this height is on the ground [m]
   double settle = 5.0;            ///< mean_velocity, step_length, step_frequency: after this time [s]
 };
@@ -40,7 +40,8 @@ struct WalkOptions {
 struct WalkMetrics {
   bool fell = false;
   std::optional<double> t_fall;   ///< the first sample at which a fall criterion held [s]
-  std::string fall_cause;         ///< "torso low", "torso tilted" or "<body> on the ground"
+  /// "torso low", "torso tilted", "<body> on the ground" or "<hinge> on the ground" (its joint)
+  std::string fall_cause;
   long long steps = 0;            ///< foot strikes over the run
   double distance = 0.0;          ///< torso centre x: last sample - first [m]
   std::optional<double> mean_velocity;   ///< torso x travelled after `settle` / the time [m/s]
