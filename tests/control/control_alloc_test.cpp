@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <new>
 
@@ -60,6 +61,32 @@ TEST(Allocation, AControlCycleAllocatesNothing) {
   }
   EXPECT_EQ(g_news.load() - before, 0);
   EXPECT_TRUE(std::isfinite(u[0]));
+}
+
+
+
+TEST(Allocation, ABipedControlCycleAllocatesNothing) {
+  using namespace dyadic;
+  const sim::Scenario sc = control::load_scenario_file(std::string(DYADIC_EXAMPLES_DIR) + "/biped/cases/walk_0.5.yaml");
+  auto plant = sim::make_plant("native", sc);
+  plant->reset(sim::initial_state(sc), 0.0);
+  sim::Sensors sensors(sc.model, sc.measurement);
+  sensors.reset(plant->state());
+  sim::Measurement y = sensors.measure(0.0, plant->state(), plant->dof_held());
+  auto c = sim::make_controller(sc);
+  std::vector<double> u(sc.model.actuators.size());
+  c->step(0.0, y, u);  // warm-up
+  dynamic_cast<control::GraphController&>(*c).reset();
+  const long before = g_news.load();
+  c->step(0.0, y, u);  // first cycle after reset: the estimate is built and closed over the loops
+  for (int k = 1; k <= 100; ++k) {
+    // Joints moving and the contacts switching (a foot lifting and landing): every node's branches.
+    for (size_t i = 0; i < y.q.size(); ++i) y.qdot[i] = 0.2 * std::sin(0.1 * k + static_cast<double>(i));
+    y.contact[0] = y.contact[1] = (k / 20) % 2 == 0;
+    c->step(0.01 * k, y, u);
+  }
+  EXPECT_EQ(g_news.load() - before, 0);
+  for (double x : u) EXPECT_TRUE(std::isfinite(x));
 }
 
 }  // namespace
