@@ -24,9 +24,7 @@ BipedParts::BipedParts(const model::Model& m, const BipedNames& n)
       hip_l(dof(m, n.hip_l)), knee_l(dof(m, n.knee_l)), ankle_l(dof(m, n.ankle_l)) {
   if (m.space != model::Space::planar) throw std::invalid_argument("biped: the model must be planar");
   for (int i = 0; i < 4; ++i) arms[i] = body(m, n.arms[i]), arm_dofs[i] = dof(m, n.arm_dofs[i]);
-  std::vector<int> switches;
-  for (size_t d = 0; d < m.dofs.size(); ++d)
-    if (m.dofs[d].contact_normal) switches.push_back(static_cast<int>(d));
+  const std::vector<int> switches = m.contact_dofs();
   num_switches = static_cast<int>(switches.size());
   for (int i = 0; i < 4; ++i) {
     BipedContact& c = contacts[i];
@@ -42,8 +40,8 @@ BipedParts::BipedParts(const model::Model& m, const BipedNames& n)
       if (x.hinge != c.hinge) continue;
       if (x.kind == model::DofKind::rotation) c.pin = static_cast<int>(d);
       else if (x.contact_normal) c.normal = static_cast<int>(d);
-      else if (x.friction_normal >= 0) c.tangent = static_cast<int>(d);
     }
+    if (c.normal >= 0) c.tangent = m.friction_dof(c.normal);
     if (c.pin < 0 || c.normal < 0 || c.tangent < 0)
       throw std::invalid_argument("biped: contact hinge '" + n.contacts[i] + "' needs a pin, a tangential slide with friction and a contact normal slide");
     for (size_t k = 0; k < switches.size(); ++k)

@@ -9,20 +9,11 @@
 
 namespace dyadic::control {
 
-namespace {
-/// The tangential dof whose friction refers to `normal`, or -1.
-int tangent_of(const model::Model& m, int normal) {
-  for (size_t d = 0; d < m.dofs.size(); ++d)
-    if (m.dofs[d].friction_normal == normal) return static_cast<int>(d);
-  return -1;
-}
-}  // namespace
-
 std::vector<int> bounded_dofs(const model::Model& m, const BoundaryTestOptions& o) {
   std::vector<int> out = o.dofs;
   for (int n : o.contacts) {
     out.push_back(n);
-    if (const int t = tangent_of(m, n); t >= 0) out.push_back(t);
+    if (const int t = m.friction_dof(n); t >= 0) out.push_back(t);
   }
   return out;
 }
@@ -40,14 +31,12 @@ BoundaryTest::BoundaryTest(const model::Model& model, BoundaryTestOptions o, std
   for (int d : o_.dofs)
     if (model.dofs[d].kind == model::DofKind::rotation && pin[d] < 0)
       throw std::invalid_argument(this->name() + ": dof '" + model.dofs[d].name + "' is part of a ball joint");
-  std::vector<int> all_contacts;  // the order of the contact switches (sim::Sensors::contact_dofs)
-  for (int d = 0; d < nd; ++d)
-    if (model.dofs[d].contact_normal) all_contacts.push_back(d);
+  const std::vector<int> all_contacts = model.contact_dofs();  // the order of the contact switches
   for (int n : o_.contacts) {
     if (n < 0 || n >= nd || !model.dofs[n].contact_normal)
       throw std::invalid_argument(this->name() + ": contact " + (n >= 0 && n < nd ? "'" + model.dofs[n].name + "' " : "") +
                                   "is not a contact normal dof");
-    tangent_.push_back(tangent_of(model, n));
+    tangent_.push_back(model.friction_dof(n));
     switch_.push_back(static_cast<int>(std::find(all_contacts.begin(), all_contacts.end(), n) - all_contacts.begin()));
   }
   const int nb = static_cast<int>(bounded_dofs(model, o_).size()), nc = static_cast<int>(o_.contacts.size());

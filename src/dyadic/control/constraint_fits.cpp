@@ -41,9 +41,7 @@ ConstraintFit::ConstraintFit(const model::Model& model, mechanics::TaskKind kind
   inputs_ = {{o_.input, sv_.size(), "estimate"}};
   if (!o_.d0_without_contact.empty()) {
     if (o_.contact.empty()) throw std::invalid_argument(name() + ": d0_without_contact needs the contact switches' signal");
-    std::vector<int> normals;
-    for (size_t d = 0; d < model.dofs.size(); ++d)
-      if (model.dofs[d].contact_normal) normals.push_back(static_cast<int>(d));
+    const std::vector<int> normals = model.contact_dofs();
     for (const auto& [col, w] : o_.d0_without_contact) {
       if (!(w >= 0)) throw std::invalid_argument(name() + ": weight of '" + col + "' must be >= 0");
       const int c = column_of(task_, col, name());

@@ -42,15 +42,8 @@ UpdateExtrapolation::UpdateExtrapolation(const model::Model& model, UpdateExtrap
   inputs_ = {{o_.q, nmi, "measured coordinates"}, {o_.qdot, nmi, "measured rates"},
              {o_.estimate, sv_.size(), "estimate at t"}, {o_.accelerations, accelerations_width(model), "predicted accelerations"}};
   if (!o_.contact.empty()) {
-    for (size_t d = 0; d < model.dofs.size(); ++d) {
-      if (!model.dofs[d].contact_normal) continue;
-      contact_normal_.push_back(static_cast<int>(d));
-      int t = -1;
-      for (size_t e = 0; e < model.dofs.size(); ++e)
-        if (model.dofs[e].friction_normal == static_cast<int>(d)) t = static_cast<int>(e);
-      contact_tangent_.push_back(t);
-    }
-    was_on_.assign(contact_normal_.size(), 0);
+    contact_normal_ = model.contact_dofs();
+    for (int n : contact_normal_) contact_tangent_.push_back(model.friction_dof(n));
     inputs_.push_back({o_.contact, static_cast<int>(contact_normal_.size()), "contact switches (6.19)"});
   }
   outputs_ = {{o_.output, sv_.size(), "state extrapolated to t + dt (6.6)"}};
@@ -73,7 +66,6 @@ void UpdateExtrapolation::apply_contacts(std::span<const double> c) {
     } else {
       s = std::max(s, surface);
     }
-    was_on_[i] = on;
   }
 }
 
@@ -126,7 +118,6 @@ void UpdateExtrapolation::initialize(std::span<const double> q, std::span<const 
     }
   }
   mechanics::complete_state(m_, tree_, s_, kin_);
-  std::fill(was_on_.begin(), was_on_.end(), 0);
   initialized_ = true;
 }
 

@@ -70,7 +70,6 @@ class UpdateExtrapolation final : public Node {
   LsqTask pos_lsq_, vel_lsq_;
   std::vector<int> link_of_dof_;  ///< pin dofs: Link::spinor of their link, else -1
   std::vector<int> contact_normal_, contact_tangent_;  ///< per switch: its normal dof, its tangential dof or -1
-  std::vector<char> was_on_;
   SignalId q_, qdot_, est_, acc_, out_, contact_;
   bool initialized_ = false;
 };

@@ -109,6 +109,20 @@ struct Model {
     return -1;
   }
   int num_translation_dofs() const { return static_cast<int>(dofs.size()) - num_rotation_dofs; }
+  /// The contact normal dofs (Dof::contact_normal) in Model::dofs order: the order of the contact
+  /// switches (6.19) of the measurement.
+  std::vector<int> contact_dofs() const {
+    std::vector<int> out;
+    for (size_t d = 0; d < dofs.size(); ++d)
+      if (dofs[d].contact_normal) out.push_back(static_cast<int>(d));
+    return out;
+  }
+  /// The tangential dof whose friction refers to the normal dof `normal` (Dof::friction_normal), or -1.
+  int friction_dof(int normal) const {
+    for (size_t d = 0; d < dofs.size(); ++d)
+      if (dofs[d].friction_normal == normal) return static_cast<int>(d);
+    return -1;
+  }
   int n_rot() const { return model::n_rot(space); }
   int n_trans() const { return model::n_trans(space); }
 };

@@ -77,8 +77,7 @@ Sensors::Sensors(const model::Model& model, SensorOptions options)
     if (!(options_.sigma_q[i] >= 0.0) || !(options_.sigma_qdot[i] >= 0.0) || !std::isfinite(options_.sigma_q[i]) ||
         !std::isfinite(options_.sigma_qdot[i]))
       throw std::invalid_argument("Sensors: sigmas must be finite and >= 0");
-  for (std::size_t d = 0; d < model.dofs.size(); ++d)
-    if (model.dofs[d].contact_normal) contact_dofs_.push_back(static_cast<int>(d));
+  contact_dofs_ = model.contact_dofs();
   y_.q.resize(n);
   y_.qdot.resize(n);
   y_.contact.resize(contact_dofs_.size());
