@@ -33,7 +33,9 @@ DemandedContactForces::DemandedContactForces(const model::Model& model, const Bi
               {o_.force_demand, 8, "(6.32), (6.33): f_da1, f_da2 of ball_r, heel_r, ball_l, heel_l"},
               {o_.force_weights, 8, "Table 6.13: d_fa1, d_fa2"}};
   const lsq::Pattern& pt = lsq_.pattern();
-  row_ = {pt.find(0, W1), pt.find(1, A1), pt.find(2, A2)};
+  moment_w_ = pt.find(0, W1), slot_x_ = pt.find(1, A1), slot_y_ = pt.find(2, A2);
+  for (int c = 0; c < 4; ++c)
+    moment_fy_[c] = pt.find(0, fy(c)), moment_fx_[c] = pt.find(0, fx(c)), sum_fx_[c] = pt.find(1, fx(c)), sum_fy_[c] = pt.find(2, fy(c));
 }
 
 void DemandedContactForces::bind(const Signals& s) {
@@ -49,7 +51,6 @@ void DemandedContactForces::compute(const model::State& s, std::span<const doubl
   const ga::Vec3 X1 = s.X[t];
   const double pitch = 2.0 * std::atan2(s.R[t].b.z, s.R[t].a);
   lsq::ProblemData& v = lsq_.values();
-  const lsq::Pattern& pt = lsq_.pattern();
   // Explicit rows (Table 6.12): the demands (6.28)-(6.30), and zero forces where contact should end.
   v.zd[W1] = 20.0 * (0.0 - pitch) + 2.0 * std::sqrt(20.0) * (0.0 - s.omega[t].z);        // (6.28)
   v.zd[A1] = limit(-2.0, 2.0, 2.0 * std::sqrt(5.0) * (velocity - s.Xdot[t].x));            // (6.29)
@@ -60,15 +61,14 @@ void DemandedContactForces::compute(const model::State& s, std::span<const doubl
   double gravity_moment = 0.0;
   for (int b = 1; b <= m_.num_bodies(); ++b)
     if (b != t) gravity_moment += m_.bodies[b].mass * g * (X1.x - s.X[b].x);
-  v.a[pt.find(0, W1)] = -I1;
+  v.a[moment_w_] = -I1;
   for (int c = 0; c < 4; ++c) {
     const ga::Vec3 pc = p_.contacts[c].point(s);
-    v.a[pt.find(0, fy(c))] = pc.x - X1.x;
-    v.a[pt.find(0, fx(c))] = X1.y - pc.y;
-    v.a[pt.find(1, fx(c))] = 1.0;
-    v.a[pt.find(2, fy(c))] = 1.0;
+    v.a[moment_fy_[c]] = pc.x - X1.x;
+    v.a[moment_fx_[c]] = X1.y - pc.y;
+    v.a[sum_fx_[c]] = 1.0, v.a[sum_fy_[c]] = 1.0;
   }
-  v.a[row_[1]] = -m1, v.a[row_[2]] = -m1;
+  v.a[slot_x_] = -m1, v.a[slot_y_] = -m1;
   v.b[0] = gravity_moment, v.b[2] = -p_.total_mass * g;
   lsq_.solve();
   const auto z = lsq_.z();

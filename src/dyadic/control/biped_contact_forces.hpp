@@ -60,11 +60,14 @@ class DemandedContactForces final : public Node {
 
  private:
   const model::Model& m_;
-  const BipedParts& p_;
+  BipedParts p_;  ///< indices only: copied, so the node needs nothing outside the graph
   std::shared_ptr<const EstimateKinematics> est_;
   ContactForcesOptions o_;
   LsqTask lsq_;
-  std::array<int, 3> row_;  ///< first slot of each balance row in A
+  /// Slots in A of the balances' entries: (6.25) on omegadot, on f^_a2 and f^_a1 per contact;
+  /// (6.26) on f^_a1 and (6.27) on f^_a2 per contact; (6.26) on Xddot_d1_1, (6.27) on Xddot_d1_2.
+  int moment_w_ = -1, slot_x_ = -1, slot_y_ = -1;
+  std::array<int, 4> moment_fy_{}, moment_fx_{}, sum_fx_{}, sum_fy_{};
   SignalId fuzzy_, vel_, td_, tw_, fd_, fw_;
 };
 

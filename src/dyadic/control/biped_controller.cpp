@@ -18,9 +18,7 @@ namespace dyadic::control {
 
 std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::vector<int>& measured,
                                               const BipedControllerOptions& o) {
-  // The parts live as long as the graph: the nodes hold a reference, the graph owns them via a node.
-  auto parts = std::make_shared<const BipedParts>(m, o.names);
-  const BipedParts& p = *parts;
+  const BipedParts p(m, o.names);
   for (const model::Actuator& a : m.actuators)
     for (const auto& drive : a.drives)
       if (std::find(measured.begin(), measured.end(), drive.dof) == measured.end())
@@ -64,7 +62,7 @@ std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::
   g->add(std::make_unique<EstimateKinematicsNode>(est));
   g->add(std::make_unique<FunctionNode>(
       "demanded velocity", Level::coordination, std::vector<Port>{{"time", 1}}, std::vector<Port>{{"velocity demand", 1, "Xdot_d1_1 [m/s]"}},
-      [velocity, parts](Signals& s, const std::vector<SignalId>& in, const std::vector<SignalId>& out) {
+      [velocity](Signals& s, const std::vector<SignalId>& in, const std::vector<SignalId>& out) {
         s.scalar(out[0]) = velocity(s.scalar(in[0]));
       }));
   BoundaryTestOptions bt;
@@ -76,7 +74,7 @@ std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::
   sd.boundary_width = static_cast<int>(bounded.size());
   for (int i = 0; i < 4; ++i)
     sd.tb_index[i] = static_cast<int>(std::find(bounded.begin(), bounded.end(), p.contacts[i].normal) - bounded.begin());
-  g->add(std::make_unique<StateDetection>(m, p, est, sd));
+  g->add(std::make_unique<StateDetection>(p, est, sd));
   FeetCoordinationOptions fc;
   fc.lead = o.lead, fc.step_height = o.step_height;
   g->add(std::make_unique<FeetCoordination>(p, est, fc));

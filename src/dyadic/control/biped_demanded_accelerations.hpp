@@ -57,7 +57,7 @@ class DemandedAccelerations final : public Node {
 
  private:
   const model::Model& m_;
-  const BipedParts& p_;
+  BipedParts p_;  ///< indices only: copied, so the node needs nothing outside the graph
   std::shared_ptr<const EstimateKinematics> est_;
   DemandedAccelerationsOptions o_;
   std::vector<std::string> columns_;

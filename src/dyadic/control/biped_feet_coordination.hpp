@@ -49,7 +49,7 @@ class FeetCoordination final : public Node {
   void solve(double x1, double v1, double x4, double x7, std::span<const double> fuzzy, std::span<double> z);
 
  private:
-  const BipedParts& p_;
+  BipedParts p_;  ///< indices only: copied, so the node needs nothing outside the graph
   std::shared_ptr<const EstimateKinematics> est_;
   FeetCoordinationOptions o_;
   LsqTask lsq_;

@@ -17,7 +17,7 @@ double sgn(double x) { return x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0); }
 double lim01(double x) { return limit(0.0, 1.0, x); }
 }  // namespace
 
-StateDetection::StateDetection(const model::Model&, const BipedParts& parts, std::shared_ptr<const EstimateKinematics> estimate,
+StateDetection::StateDetection(const BipedParts& parts, std::shared_ptr<const EstimateKinematics> estimate,
                                StateDetectionOptions o, std::string name)
     : Node(std::move(name), Level::coordination), p_(parts), est_(std::move(estimate)), o_(std::move(o)) {
   inputs_ = {{o_.contact, p_.num_switches, "contact switches (6.19)"},

@@ -52,7 +52,7 @@ struct StateDetectionOptions {
 
 class StateDetection final : public Node {
  public:
-  StateDetection(const model::Model& model, const BipedParts& parts, std::shared_ptr<const EstimateKinematics> estimate,
+  StateDetection(const BipedParts& parts, std::shared_ptr<const EstimateKinematics> estimate,
                  StateDetectionOptions options, std::string name = "state detection");
   void bind(const Signals& signals) override;
   void evaluate(Signals& signals) override;
@@ -67,7 +67,7 @@ class StateDetection final : public Node {
                       const std::array<double, 4>& tb_d_prev, std::span<double> out, double rl = -1.0);
 
  private:
-  const BipedParts& p_;
+  BipedParts p_;  ///< indices only: copied, so the node needs nothing outside the graph
   std::shared_ptr<const EstimateKinematics> est_;
   StateDetectionOptions o_;
   bool right_ = true;

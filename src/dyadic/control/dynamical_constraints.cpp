@@ -51,10 +51,10 @@ DynamicalConstraints::DynamicalConstraints(const model::Model& model, DynamicalC
     if (d < 0 || d >= nd) throw std::invalid_argument(this->name() + ": bounded dof out of range");
     // A bounded dof may also have a demand: an active bound replaces it (evaluate()).
     const int c = task_.layout().col_dof(model, d);
-    if (used[c] && std::find(demand_col_.begin(), demand_col_.end(), c) == demand_col_.end()) claim(c, "boundary test");
-    used[c] = 1;
+    const bool demanded = std::find(demand_col_.begin(), demand_col_.end(), c) != demand_col_.end();
+    if (!demanded) claim(c, "boundary test");
     bound_col_.push_back(c);
-    demanded_.push_back(std::find(demand_col_.begin(), demand_col_.end(), c) != demand_col_.end());
+    demanded_.push_back(demanded);
   }
   const int nb = static_cast<int>(o_.bounded.size());
   inputs_.insert(inputs_.begin(), {o_.state, sv_.size(), "estimate"});
