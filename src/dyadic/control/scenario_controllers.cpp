@@ -18,22 +18,28 @@ using model::yaml::Field;
 using model::yaml::Map;
 using model::yaml::Reader;
 
+/// A table [[x1, y1], [x2, y2], ...] for Interp (6.21): two numbers per point, x strictly
+/// increasing, at least one point, y >= 0 if `y_nonnegative`; `x_name`, `y_name` name them in messages.
+std::vector<std::pair<double, double>> read_points(const Reader& r, const Field& f, const char* x_name, const char* y_name,
+                                                   bool y_nonnegative) {
+  std::vector<std::pair<double, double>> points;
+  for (const Field& item : r.list(f)) {
+    const auto xy = r.list(item);
+    if (xy.size() != 2) r.fail(item, fmt::format("expected [{}, {}], got {} values", x_name, y_name, xy.size()));
+    points.emplace_back(r.number(xy[0]), y_nonnegative ? r.nonnegative(xy[1]) : r.number(xy[1]));
+  }
+  try {
+    Interp check(points);
+  } catch (const std::invalid_argument& e) {
+    r.fail(f, fmt::format("the [{}, {}] points: {}", x_name, y_name, e.what()));
+  }
+  return points;
+}
+
 CartpoleLaws::Weight read_weight(const Reader& r, const Field& f, CartpoleLaws::Weight w) {
   const Map m(r, f, "a weight", {"scale", "points"});
   if (auto s = m.optional("scale")) w.scale = r.nonnegative(*s);
-  if (auto pf = m.optional("points")) {
-    w.points.clear();
-    for (const Field& item : r.list(*pf)) {
-      const auto xy = r.list(item);
-      if (xy.size() != 2) r.fail(item, fmt::format("expected [h/l, weight], got {} values", xy.size()));
-      w.points.emplace_back(r.number(xy[0]), r.nonnegative(xy[1]));
-    }
-    try {
-      Interp check(w.points);
-    } catch (const std::invalid_argument& e) {
-      r.fail(*pf, e.what());
-    }
-  }
+  if (auto pf = m.optional("points")) w.points = read_points(r, *pf, "h/l", "weight", true);
   return w;
 }
 
@@ -124,18 +130,7 @@ std::any read_biped(const Reader& r, const Field& f, const sim::Scenario& sc) {
   if (auto v = m.optional("velocity")) {
     // A number, or [[t0, v0], [t1, v1], ...] piecewise linear in t (strictly increasing t).
     if (v->node.IsSequence()) {
-      o.velocity.clear();
-      for (const Field& item : r.list(*v)) {
-        const auto tv = r.list(item);
-        if (tv.size() != 2) r.fail(item, fmt::format("expected [t, velocity], got {} values", tv.size()));
-        o.velocity.emplace_back(r.number(tv[0]), r.number(tv[1]));
-      }
-      if (o.velocity.empty()) r.fail(*v, "the schedule needs at least one [t, velocity] point");
-      try {
-        Interp check(o.velocity);
-      } catch (const std::invalid_argument& e) {
-        r.fail(*v, std::string(e.what()) + " (times must increase)");
-      }
+      o.velocity = read_points(r, *v, "t", "velocity", false);
     } else {
       o.velocity = {{0.0, r.number(*v)}};
     }
