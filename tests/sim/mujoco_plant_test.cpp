@@ -380,6 +380,13 @@ const std::string kStiffPendulum =
     "name: stiff\nspace: planar\nbodies:\n  - {name: rod, mass: 1.0, inertia: 1/12}\nhinges:\n"
     "  - name: pivot\n    alpha: ground\n    beta: rod\n    links:\n      - offset: [0, -0.5]\n"
     "      - {rotation: pin, dof: {name: swing, spring: {stiffness: 1e6}}}\n";
+// The stiff pendulum released 0.1 rad from its rest: the start of every instability test.
+model::State released(const model::Model& m) {
+  model::State s(m);
+  set_pin(m, s, "swing", 0.1);
+  complete(m, s);
+  return s;
+}
 MujocoPlantOptions unstable_options(MujocoPlantOptions::OnWarning on_warning) {
   MujocoPlantOptions o;
   o.timestep = 0.01, o.integrator = "Euler", o.on_warning = on_warning;
@@ -414,10 +421,7 @@ TEST(MujocoPlant, InstabilityStopsTheRunNamingTheTimeAndTheDof) {
   long warnings = -1, bad_qacc = -1;
   EXPECT_FALSE(wrote_mujoco_log([&] {
     MujocoPlant plant(m, unstable_options(MujocoPlantOptions::OnWarning::stop));
-    model::State s(m);
-    set_pin(m, s, "swing", 0.1);
-    complete(m, s);
-    plant.reset(s);
+    plant.reset(released(m));
     try {
       for (int k = 1; k <= 100; ++k) plant.advance(0.01 * k), t_last = plant.time();
     } catch (const std::runtime_error& e) {
@@ -445,10 +449,7 @@ TEST(MujocoPlant, CountedInstabilityGoesOnAsMuJoCoDoes) {
   long warnings = 0, bad_qacc = 0;
   EXPECT_FALSE(wrote_mujoco_log([&] {
     MujocoPlant plant(m, unstable_options(MujocoPlantOptions::OnWarning::count));
-    model::State s(m);
-    set_pin(m, s, "swing", 0.1);
-    complete(m, s);
-    plant.reset(s);
+    plant.reset(released(m));
     for (int k = 1; k <= 100; ++k) plant.advance(0.01 * k);
     EXPECT_EQ(plant.time(), 1.0);
     warnings = plant.warning_count(), bad_qacc = plant.warnings()[mjWARN_BADQACC];
@@ -460,9 +461,7 @@ TEST(MujocoPlant, CountedInstabilityGoesOnAsMuJoCoDoes) {
   // Released again every 20 steps: five resets, each counted (MuJoCo's own count restarts at
   // every reset, so the plant sums them).
   MujocoPlant plant(m, unstable_options(MujocoPlantOptions::OnWarning::count));
-  model::State s(m);
-  set_pin(m, s, "swing", 0.1);
-  complete(m, s);
+  const model::State s = released(m);
   for (int k = 0; k < 5; ++k) {
     plant.reset(s, 0.2 * k);
     for (int j = 1; j <= 20; ++j) plant.advance(0.2 * k + 0.01 * j);
@@ -519,10 +518,7 @@ TEST(MujocoPlant, HandlersAreRestoredAndPerThread) {
   long stable_warnings = -1;
   std::thread a([&] {
     MujocoPlant plant(stiff, unstable_options(MujocoPlantOptions::OnWarning::stop));
-    model::State s(stiff);
-    set_pin(stiff, s, "swing", 0.1);
-    complete(stiff, s);
-    plant.reset(s);
+    plant.reset(released(stiff));
     try {
       for (int k = 1; k <= 100; ++k) plant.advance(0.01 * k);
     } catch (const std::runtime_error& e) {
