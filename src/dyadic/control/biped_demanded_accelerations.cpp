@@ -1,5 +1,6 @@
 #include "dyadic/control/biped_demanded_accelerations.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "dyadic/control/biped_state_detection.hpp"
@@ -11,7 +12,7 @@ namespace dyadic::control {
 namespace {
 // Entries of the demand signal.
 enum : int {
-  W_BODY = 0,       // omegadot of bodies 2..11 (10 entries, Model::bodies order after the torso)
+  W_BODY = 0,       // omegadot of the ten bodies other than the torso (Model::bodies order)
   X_THIGH_R = 10, X_THIGH_L, X_FOOT_R, Y_FOOT_R, X_FOOT_L, Y_FOOT_L,
   KNEE_R, ANKLE_R, KNEE_L, ANKLE_L, HIP_R, HIP_L, SHOULDER_1, ELBOW_1, SHOULDER_2, ELBOW_2, COUNT
 };
@@ -24,7 +25,9 @@ DemandedAccelerations::DemandedAccelerations(const model::Model& model, const Bi
     : Node(std::move(name), Level::coordination), m_(model), p_(parts), est_(std::move(estimate)), o_(std::move(o)) {
   if (model.num_bodies() != 11) throw std::invalid_argument(this->name() + ": the biped has 11 bodies");
   columns_.resize(COUNT);
-  for (int b = 2; b <= 11; ++b) columns_[W_BODY + b - 2] = "ddrot:" + model.bodies[b].name + ".z";
+  for (int b = 1; b <= 11; ++b)
+    if (b != p_.torso) limbs_.push_back(b);
+  for (int i = 0; i < 10; ++i) columns_[W_BODY + i] = "ddrot:" + model.bodies[limbs_[i]].name + ".z";
   columns_[X_THIGH_R] = "ddX:" + model.bodies[p_.thigh_r].name + ".x";
   columns_[X_THIGH_L] = "ddX:" + model.bodies[p_.thigh_l].name + ".x";
   columns_[X_FOOT_R] = "ddX:" + model.bodies[p_.foot_r].name + ".x";
@@ -55,11 +58,13 @@ void DemandedAccelerations::evaluate(Signals& sig) {
   const double c4 = sw[p_.contacts[0].switch_index], c5 = sw[p_.contacts[1].switch_index];
   const double c9 = sw[p_.contacts[2].switch_index], c10 = sw[p_.contacts[3].switch_index];
   // Bodies' rotations: damped to rest, the feet levelled (Table 6.14).
-  for (int b = 2; b <= 11; ++b) {
+  for (int i = 0; i < 10; ++i) {
+    const int b = limbs_[i];
     const double om = s.omega[b].z;
     const bool foot = b == p_.foot_r || b == p_.foot_l;
-    dem[W_BODY + b - 2] = foot ? (0.0 - 2.0 * std::atan2(s.R[b].b.z, s.R[b].a)) - om : -om;
-    w[W_BODY + b - 2] = b <= 7 ? 1e-8 : 1e-6;
+    const bool arm = std::find(p_.arms.begin(), p_.arms.end(), b) != p_.arms.end();
+    dem[W_BODY + i] = foot ? (0.0 - 2.0 * std::atan2(s.R[b].b.z, s.R[b].a)) - om : -om;
+    w[W_BODY + i] = arm ? 1e-6 : 1e-8;  // Table G.3: legs 1e-8, arms 1e-6
   }
   // Feet to the feet coordination's demands while in the air.
   const double air_r = 1.0 - limit(0.0, 1.0, c4 + c5), air_l = 1.0 - limit(0.0, 1.0, c9 + c10);

@@ -61,6 +61,7 @@ class DemandedAccelerations final : public Node {
   std::shared_ptr<const EstimateKinematics> est_;
   DemandedAccelerationsOptions o_;
   std::vector<std::string> columns_;
+  std::vector<int> limbs_;  ///< the bodies other than the torso, in Model::bodies order
   SignalId fuzzy_, feet_, forces_, contact_, demand_, weights_, cw_;
 };
 
