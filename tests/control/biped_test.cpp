@@ -12,6 +12,7 @@
 #include "dyadic/control/biped_feet_coordination.hpp"
 #include "dyadic/control/biped_state_detection.hpp"
 #include "dyadic/control/boundary_test.hpp"
+#include "dyadic/control/dynamical_constraints.hpp"
 #include "dyadic/control/graph_controller.hpp"
 #include "dyadic/control/model_signals.hpp"
 #include "dyadic/control/scenario_controllers.hpp"
@@ -166,9 +167,12 @@ TEST(BipedContactForces, BalancesHoldAndThePostProcessingKeepsForcesPushingAndIn
   // (6.26), (6.27) carry weight 1 against 1e-4 on the demands: they hold to a small residual.
   EXPECT_NEAR(fx - m1 * z[1], 0.0, 1e-3);
   EXPECT_NEAR(fy - parts.total_mass * g - m1 * z[2], 0.0, 1e-3);
-  // (6.29) clipped at 2 m/s^2; the realisable value trades it against the torso's rotation (6.25).
-  EXPECT_GT(z[1], 1.5);
-  EXPECT_LE(z[1], 2.0);
+  // (6.29) is clipped at 2 m/s^2, which needs the centre of pressure behind the heels: the re-solve
+  // holds the balls at the 2 N floor (no foot pulls) and hands on a smaller, realisable demand.
+  for (int c = 0; c < 4; ++c) EXPECT_GE(z[4 + 2 * c], 2.0 - 1e-6) << "contact " << c;
+  EXPECT_NEAR(z[4], 2.0, 1e-3);  // the right ball at its floor
+  EXPECT_GT(z[1], 0.5);
+  EXPECT_LT(z[1], 1.9);
   for (int c = 0; c < 4; ++c) {
     EXPECT_GE(f[2 * c + 1], 2.0);                          // (6.33)
     EXPECT_LE(std::abs(f[2 * c]), 0.5 * f[2 * c + 1] + 1e-12);  // (6.32), mu0 = 0.5
@@ -176,6 +180,75 @@ TEST(BipedContactForces, BalancesHoldAndThePostProcessingKeepsForcesPushingAndIn
   // Both feet stand and nobody steps: Table 6.13 doubles the torso weights.
   EXPECT_DOUBLE_EQ(torso_w[0], 2e-4);
   EXPECT_DOUBLE_EQ(torso_w[2], 3e-5);
+}
+
+TEST(BipedContactForces, TheThesisSingleSolveLetsABallPullForTheFullDemand) {
+  const model::Model m = biped();
+  const control::BipedParts parts(m);
+  auto est = std::make_shared<control::EstimateKinematics>(m);
+  control::ContactForcesOptions o;
+  o.realisable = false;
+  control::DemandedContactForces node(m, parts, est, o);
+  model::State s = standing_state();
+  s.Xdot[parts.torso].x = -0.4;
+  std::array<double, fz::count> fuzzy{};
+  fuzzy[fz::CR] = fuzzy[fz::CL] = 1.0;
+  for (int i = 0; i < 4; ++i) fuzzy[fz::TB_d4 + i] = 1.0;
+  std::array<double, 3> torso{}, torso_w{};
+  std::array<double, 8> f{}, fw{};
+  node.compute(s, fuzzy, 0.5, torso, torso_w, f, fw);
+  const auto z = node.z();
+  EXPECT_GT(z[1], 1.5);  // the demand passes nearly as it is (the torso rotation (6.25) takes a little)
+  EXPECT_LT(std::min(z[4], z[8]), -10.0);  // and the balls would have to pull
+  EXPECT_GE(f[1], 2.0);  // which (6.33) hides from the dynamics
+}
+
+namespace {
+// The dynamical constraints of the biped standing on its four (active) contacts, u free, with one
+// demand and optionally force floors on the contacts; returns the contacts' normal hinge forces.
+std::vector<double> standing_dynamics(const std::string& column, double value, double weight, bool floors) {
+  const model::Model m = biped();
+  const control::BipedParts parts(m);
+  const mechanics::StateVector sv(m);
+  control::DynamicalConstraintsOptions o;
+  for (size_t a = 0; a < m.actuators.size(); ++a) o.d0["u:" + m.actuators[a].name] = 1e-19;
+  o.demands = {{column, "a", "w"}};
+  for (const control::BipedContact& c : parts.contacts) {
+    o.bounded.push_back(c.normal);
+    if (floors) o.floors.push_back({c.normal, "f:" + m.hinges[c.hinge].name + ".y", "hold"});
+  }
+  control::Graph g;
+  const int nb = static_cast<int>(o.bounded.size());
+  g.input("estimate", sv.size()), g.input("a", 1), g.input("w", 1), g.input("hold", 1);
+  for (const char* n : {"boundary active", "boundary weight", "boundary demand", "boundary sliding"}) g.input(n, nb);
+  g.add(std::make_unique<control::DynamicalConstraints>(m, o));
+  g.finalize();
+  control::Signals& s = g.signals();
+  sv.pack(standing_state(), s[s.id("estimate")]);
+  s.scalar(s.id("a")) = value, s.scalar(s.id("w")) = weight, s.scalar(s.id("hold")) = 1.0;
+  for (int i = 0; i < nb; ++i) s[s.id("boundary active")][i] = 1.0, s[s.id("boundary weight")][i] = 1.0;
+  g.cycle();
+  std::vector<double> fn;
+  const auto hf = s[s.id("hinge forces")];
+  for (const control::BipedContact& c : parts.contacts) fn.push_back(hf[3 * c.hinge + 2]);
+  return fn;
+}
+}  // namespace
+
+TEST(DynamicalConstraints, ADemandOnAContactForceIsMet) {
+  // The dynamical task marks z_d non-zero only on u, the accelerations and the dofs; a demand on a
+  // hinge force column (the demanded contact forces of section 6.2.2) must reach the solve too.
+  const auto f = standing_dynamics("f:heel_r.y", 300.0, 1e-2, false);
+  EXPECT_NEAR(f[1], 300.0, 1e-3);  // contacts: ball_r, heel_r, ball_l, heel_l
+}
+
+TEST(DynamicalConstraints, AForceFloorKeepsAHeldContactFromPulling) {
+  // The torso demanded down at 30 m/s^2 (faster than g) with weight 1: the solve pulls the feet to
+  // do it. With floors on the held contacts' normal forces every one stays at or above 2 N.
+  const auto free = standing_dynamics("ddX:torso.y", -30.0, 1.0, false);
+  const auto held = standing_dynamics("ddX:torso.y", -30.0, 1.0, true);
+  EXPECT_LT(*std::min_element(free.begin(), free.end()), -10.0);
+  for (double f : held) EXPECT_GE(f, 2.0 - 1e-6);
 }
 
 // ---- Boundary Test of contacts (Table 6.16)

@@ -19,7 +19,8 @@ lsq::Pattern forces_pattern() {
   add(0, W1);
   for (int c = 0; c < 4; ++c) add(0, fx(c)), add(0, fy(c)), add(1, fx(c)), add(2, fy(c));
   add(1, A1), add(2, A2);
-  return lsq::Pattern::from_coordinates(3, 11, rows, cols, {1, 0, 1}, {1, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0});
+  // z_d: the three demands, and the vertical forces' floors of the realisable re-solve.
+  return lsq::Pattern::from_coordinates(3, 11, rows, cols, {1, 0, 1}, {1, 1, 1, 0, 1, 0, 1, 0, 1, 0, 1});
 }
 }  // namespace
 
@@ -53,10 +54,21 @@ void DemandedContactForces::compute(const model::State& s, std::span<const doubl
   lsq::ProblemData& v = lsq_.values();
   // Explicit rows (Table 6.12): the demands (6.28)-(6.30), and zero forces where contact should end.
   v.zd[W1] = 20.0 * (0.0 - pitch) + 2.0 * std::sqrt(20.0) * (0.0 - s.omega[t].z);        // (6.28)
-  v.zd[A1] = limit(-2.0, 2.0, 2.0 * std::sqrt(5.0) * (velocity - s.Xdot[t].x));            // (6.29)
+  // (6.29), plus ours while no step is wanted (IS = 0): the centre of mass is drawn over the
+  // middle of the contact points that are on, else nothing holds a standing robot over its feet.
+  double balance = 0.0;
+  if (o_.balance_gain > 0 && f[IS] < 1.0) {
+    double mx = 0.0, support = 0.0;
+    int on = 0;
+    for (int b = 1; b <= m_.num_bodies(); ++b) mx += m_.bodies[b].mass * s.X[b].x;
+    for (int c = 0; c < 4; ++c)
+      if (f[TB_d4 + c] >= 0.5) support += p_.contacts[c].point(s).x, ++on;
+    if (on > 0) balance = (1.0 - f[IS]) * o_.balance_gain * (support / on - mx / p_.total_mass);
+  }
+  v.zd[A1] = limit(-2.0, 2.0, 2.0 * std::sqrt(5.0) * (velocity - s.Xdot[t].x) + balance);  // (6.29)
   v.zd[A2] = 10.0 * (o_.height - X1.y) + 2.0 * std::sqrt(10.0) * (0.0 - s.Xdot[t].y);      // (6.30)
   v.d0[W1] = v.d0[A1] = v.d0[A2] = 1e-4;
-  for (int c = 0; c < 4; ++c) v.d0[fx(c)] = v.d0[fy(c)] = 1e-4 * (1.0 - f[TB_d4 + c]) + 1e-10;
+  for (int c = 0; c < 4; ++c) v.d0[fx(c)] = v.d0[fy(c)] = 1e-4 * (1.0 - f[TB_d4 + c]) + 1e-10, v.zd[fy(c)] = 0.0;
   // Balances (6.25)-(6.27).
   double gravity_moment = 0.0;
   for (int b = 1; b <= m_.num_bodies(); ++b)
@@ -71,6 +83,19 @@ void DemandedContactForces::compute(const model::State& s, std::span<const doubl
   v.a[slot_x_] = -m1, v.a[slot_y_] = -m1;
   v.b[0] = gravity_moment, v.b[2] = -p_.total_mass * g;
   lsq_.solve();
+  // Our change: the balances with free forces can ask a foot to pull (Example 6.3's situation).
+  // Hold every vertical force that falls below its floor at the floor and solve again, so the
+  // accelerations handed on are ones the support can carry (an active set on f^_a2 >= floor).
+  if (o_.realisable)
+    for (int pass = 0; pass < 4; ++pass) {
+      bool changed = false;
+      for (int c = 0; c < 4; ++c) {
+        const double floor = o_.min_normal * f[TB_d4 + c];
+        if (v.d0[fy(c)] < 1.0 && lsq_.z()[fy(c)] < floor - 1e-9) v.zd[fy(c)] = floor, v.d0[fy(c)] = 1.0, changed = true;
+      }
+      if (!changed) break;
+      lsq_.solve();
+    }
   const auto z = lsq_.z();
   torso[0] = z[W1], torso[1] = z[A1], torso[2] = z[A2];
   // Post-processing (6.33): heel and ball of one foot share a deficit below 2 N; then (6.32).

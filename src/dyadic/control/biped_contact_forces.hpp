@@ -39,6 +39,13 @@ namespace dyadic::control {
 struct ContactForcesOptions {
   double height = 1.19;  ///< [m] X_d1_2 of (6.30): the torso centre's demanded height (not given in the text)
   double mu0 = 0.5;      ///< friction coefficient of (6.32) (the model's, set by the builder)
+  /// Our change: re-solve with every vertical force below min_normal TB_d_a2 held there, so the
+  /// torso demands are realisable (false: the thesis' single solve, forces may pull).
+  bool realisable = true;
+  double min_normal = 2.0;  ///< [N] the floor of (6.33)
+  /// Ours: [1/s^2] gain (1 - IS) k (x_support - x_com) added to (6.29), x_support the mean x of the
+  /// contact points to keep (TB_d >= 0.5), x_com the whole robot's; 0 = the thesis' (6.29).
+  double balance_gain = 5.0;
   std::string fuzzy = "fuzzy", velocity = "velocity demand";
   std::string torso_demand = "torso demand", torso_weights = "torso weights";
   std::string force_demand = "contact force demand", force_weights = "contact force weights";

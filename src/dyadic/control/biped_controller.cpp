@@ -103,6 +103,9 @@ std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::
       dyn.demands.push_back({"f:" + m.hinges[p.contacts[c].hinge].name + (k == 0 ? ".x" : ".y"), "contact force demand",
                              "contact force weights", 2 * c + k, 8});
   dyn.bounded = bounded;
+  // The contacts state detection wants kept (TB_d_a2 of Table 6.10) never pull (docs/biped.md).
+  for (int c = 0; c < 4; ++c)
+    dyn.floors.push_back({p.contacts[c].normal, "f:" + m.hinges[p.contacts[c].hinge].name + ".y", "fuzzy", fuzzy::TB_d4 + c, fuzzy::count});
   dyn.predict_with_limits = true;
   g->add(std::make_unique<DynamicalConstraints>(m, dyn));
   g->add(std::make_unique<BoundaryTest>(m, bt));

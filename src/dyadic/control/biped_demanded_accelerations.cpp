@@ -89,7 +89,7 @@ void DemandedAccelerations::evaluate(Signals& sig) {
     const double q = phi(d), v = rate(d);
     return step * (200.0 * (k10 - q) - 2.0 * std::sqrt(200.0) * v) + (1.0 - step) * (50.0 * (k10 - q) - 2.0 * std::sqrt(50.0) * v);
   };
-  static const Interp knee_w{{0.0, 1e-10}, {5.0, 1e-10}, {10.0, 1e-6}, {15.0, 1e-8}, {20.0, 1e-4}, {50.0, 1e-4}};
+  static const Interp knee_w{{0.0, 1e-10}, {5.0, 1e-10}, {10.0, 1e-6}, {15.0, 1e-5}, {20.0, 1e-4}, {50.0, 1e-4}};
   dem[KNEE_R] = knee(p_.knee_r, f[SR]), w[KNEE_R] = f[SR] * knee_w(dem[KNEE_R]) + 1e-6 * (1.0 - f[SR]);
   dem[KNEE_L] = knee(p_.knee_l, f[SL]), w[KNEE_L] = f[SL] * knee_w(dem[KNEE_L]) + 1e-6 * (1.0 - f[SL]);
   const auto ankle = [&](int d) { return 50.0 * (k5 - phi(d)) - 2.0 * std::sqrt(50.0) * rate(d); };

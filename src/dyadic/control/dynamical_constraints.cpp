@@ -7,12 +7,29 @@
 
 namespace dyadic::control {
 
+namespace {
+// The task's pattern, with z_d possibly non-zero also on every column a demand or a force floor
+// sets (the dynamical task marks only u, the accelerations and the dofs; (5.29) lets any of z_dyn
+// be demanded, e.g. the contact forces of the biped). Unknown columns are reported by the ctor.
+lsq::Pattern demand_pattern(const mechanics::Task& task, const DynamicalConstraintsOptions& o) {
+  const lsq::Pattern& p = task.pattern();
+  std::vector<char> zd(p.zd_nonzero().begin(), p.zd_nonzero().end());
+  auto mark = [&](const std::string& name) {
+    for (int c = 0; c < task.n(); ++c)
+      if (task.column_name(c) == name) zd[c] = 1;
+  };
+  for (const DemandRow& r : o.demands) mark(r.column);
+  for (const ForceFloor& f : o.floors) mark(f.column);
+  return p.with_zd_nonzero(std::move(zd));
+}
+}  // namespace
+
 DynamicalConstraints::DynamicalConstraints(const model::Model& model, DynamicalConstraintsOptions o, std::string name)
     : Node(std::move(name), Level::execution),
       m_(model),
       o_(std::move(o)),
       task_(model, mechanics::TaskKind::dynamics),
-      lsq_(task_.pattern()),
+      lsq_(demand_pattern(task_, o_)),
       sv_(model),
       kin_(model),
       s_(model),
@@ -56,6 +73,14 @@ DynamicalConstraints::DynamicalConstraints(const model::Model& model, DynamicalC
     bound_col_.push_back(c);
     demanded_.push_back(demanded);
   }
+  for (const ForceFloor& f : o_.floors) {
+    const auto it = std::find(o_.bounded.begin(), o_.bounded.end(), f.dof);
+    if (it == o_.bounded.end()) throw std::invalid_argument(this->name() + ": force floor on '" + f.column + "': its dof is not bounded");
+    if (f.index < 0 || f.index >= f.width) throw std::invalid_argument(this->name() + ": force floor on '" + f.column + "': index outside its signal");
+    floor_col_.push_back(column_of(task_, f.column, this->name()));
+    floor_bound_.push_back(static_cast<int>(it - o_.bounded.begin()));
+    declare(f.hold, f.width, "contacts to keep");
+  }
   const int nb = static_cast<int>(o_.bounded.size());
   inputs_.insert(inputs_.begin(), {o_.state, sv_.size(), "estimate"});
   if (nb > 0) {
@@ -76,6 +101,8 @@ void DynamicalConstraints::bind(const Signals& s) {
   hf_ = s.id(o_.hinge_forces);
   demand_value_.clear(), demand_weight_.clear();
   for (const DemandRow& r : o_.demands) demand_value_.push_back(s.id(r.value)), demand_weight_.push_back(s.id(r.weight));
+  floor_hold_.clear();
+  for (const ForceFloor& f : o_.floors) floor_hold_.push_back(s.id(f.hold));
   if (!o_.bounded.empty())
     ba_ = s.id(o_.bound_active), bw_ = s.id(o_.bound_weight), bd_ = s.id(o_.bound_demand), bs_ = s.id(o_.bound_sliding);
 }
@@ -129,6 +156,19 @@ void DynamicalConstraints::evaluate(Signals& sig) {
     }
   }
   lsq_.solve();
+  if (!floor_col_.empty()) {
+    const auto a = sig[ba_];
+    for (int pass = 0; pass < o_.floor_passes; ++pass) {
+      bool held = false;
+      for (size_t i = 0; i < floor_col_.size(); ++i) {
+        const int c = floor_col_[i];
+        if (a[floor_bound_[i]] < 0.5 || sig[floor_hold_[i]][o_.floors[i].index] < 0.5 || v.d0[c] == o_.floor_weight) continue;
+        if (lsq_.z()[c] < o_.floor_force) v.zd[c] = o_.floor_force, v.d0[c] = o_.floor_weight, held = true;
+      }
+      if (!held) break;
+      lsq_.solve();
+    }
+  }
   const auto z = lsq_.z();
   const mechanics::Layout& L = task_.layout();
   auto u = sig[u_];

@@ -41,12 +41,28 @@ struct DemandRow {
   int index = 0, width = 1;
 };
 
+/// A unilateral contact the coordination level wants kept (our addition to section 6.2.2): while
+/// its bound is active and `hold` (signal element) is >= 0.5, its force column (e.g. the normal
+/// component of the contact hinge's force) is not allowed below the floor. A solve that plans a
+/// pulling contact is repeated with that force held at the floor (an active set of at most
+/// `floor_passes` passes): the demanded motion yields instead of the plant's foot lifting.
+struct ForceFloor {
+  int dof = -1;        ///< the contact's normal dof (one of `bounded`)
+  std::string column;  ///< its force column, e.g. "f:heel_r.y"
+  std::string hold;    ///< signal [width]: element `index` >= 0.5 = keep this contact
+  int index = 0, width = 1;
+};
+
 struct DynamicalConstraintsOptions {
   double d1 = 1.0;
   std::map<std::string, double> d0;  ///< constant explicit rows (z_d = 0) by column name
   std::vector<DemandRow> demands;
   std::vector<int> bounded;          ///< Model::dofs with a boundary test (bounded_dofs(), its signals below)
   bool predict_with_limits = true;
+  std::vector<ForceFloor> floors;
+  double floor_force = 2.0;   ///< [N] (the floor of (6.33))
+  double floor_weight = 1.0;  ///< D0 of a held force's row (as the rows' d1: a hard constraint)
+  int floor_passes = 3;
   /// Optional: the kinematics of `state`, updated earlier in the cycle (saves this node's own).
   std::shared_ptr<const EstimateKinematics> kinematics;
   std::string state = "estimate", u = "u", accelerations = "accelerations", constraint_forces = "constraint forces";
@@ -81,7 +97,8 @@ class DynamicalConstraints final : public Node {
   std::vector<double> z_fwd_;
   std::vector<double> sliding_;          ///< per dof: Task::fill's Coulomb signs
   SignalId state_, u_, acc_, cf_, hf_, ba_, bw_, bd_, bs_;
-  std::vector<SignalId> demand_value_, demand_weight_;
+  std::vector<SignalId> demand_value_, demand_weight_, floor_hold_;
+  std::vector<int> floor_col_, floor_bound_;  ///< per floor: its column, its index in `bounded`
 };
 
 }  // namespace dyadic::control

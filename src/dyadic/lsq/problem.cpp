@@ -41,6 +41,13 @@ Pattern Pattern::from_coordinates(int m, int n, std::span<const int> rows, std::
   return p;
 }
 
+Pattern Pattern::with_zd_nonzero(std::vector<char> zd_nonzero) const {
+  if (static_cast<int>(zd_nonzero.size()) != n_) throw std::invalid_argument("pattern: z_d structure must have n entries");
+  Pattern p = *this;
+  p.zd_nz_ = std::move(zd_nonzero);
+  return p;
+}
+
 int Pattern::find(int i, int j) const {
   auto first = col_.begin() + row_start_[i], last = col_.begin() + row_start_[i + 1];
   auto it = std::lower_bound(first, last, j);

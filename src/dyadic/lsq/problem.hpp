@@ -35,6 +35,9 @@ class Pattern {
   /// Position in the value array of entry (i, j), or -1 if (i, j) is not in the pattern.
   int find(int i, int j) const;
 
+  /// The same A and b structure (same entry order) with other z_d flags (n entries).
+  Pattern with_zd_nonzero(std::vector<char> zd_nonzero) const;
+
   std::span<const char> b_nonzero() const { return b_nz_; }    ///< m flags
   std::span<const char> zd_nonzero() const { return zd_nz_; }  ///< n flags
 
