@@ -351,6 +351,43 @@ TEST(BipedController, StandsTenSecondsOnTheNativePlant) {
   EXPECT_LT(r.max_abs_u_applied, 200.0);
 }
 
+namespace {
+// The first second of walk_0.5 (feet side by side, demanded 0.5 m/s): when the right foot was off
+// the ground (both switches off), and where it came down.
+struct FirstStep : sim::RunObserver {
+  double t_off = -1, x_down = 0, torso_y = 0;
+  void on_sample(const sim::Sample& s) override {
+    const bool off = s.y->contact[0] < 0.5 && s.y->contact[1] < 0.5;  // ball_r, heel_r
+    if (off && t_off < 0) t_off = s.t;
+    if (!off && t_off >= 0 && x_down == 0) x_down = s.state->X[4].x;  // foot_r
+    torso_y = s.state->X[1].y;
+  }
+};
+FirstStep first_step(bool swing_lift) {
+  sim::Scenario sc = control::load_scenario_file(kExamples + "/biped/cases/walk_0.5.yaml");
+  std::any_cast<control::BipedControllerOptions&>(sc.controller.external).swing_lift = swing_lift;
+  sc.periods = sim::sampling_periods(1.0, sc.sampling_period);
+  auto plant = sim::make_plant("native", sc);
+  auto c = sim::make_controller(sc);
+  sim::Sensors sensors(sc.model, sc.measurement);
+  FirstStep o;
+  sim::run(*plant, *c, sensors, sim::initial_state(sc), sim::run_setup(sc), &o);
+  return o;
+}
+}  // namespace
+
+TEST(BipedController, TakesItsFirstStep) {
+  // The swing foot is lifted once state detection gives up its contacts (ours, docs/biped.md):
+  // it leaves the ground within 0.5 s and comes down at least 0.3 m ahead, the torso still up.
+  const FirstStep with = first_step(true);
+  EXPECT_GE(with.t_off, 0.0);
+  EXPECT_LT(with.t_off, 0.5);
+  EXPECT_GT(with.x_down, 0.3);
+  EXPECT_GT(with.torso_y, 1.0);
+  // Without it the stepping foot stays on its ball (the floor of (6.33) holds it down).
+  EXPECT_LT(first_step(false).t_off, 0.0);
+}
+
 TEST(BipedScenario, VelocityScheduleAndItsErrors) {
   const std::string head = "version: 1\nmodel: " + kExamples + "/biped/biped.yaml\nduration: 1\nsampling_period: 0.01\n"
                            "measurement: {dofs: [hip_r, knee_r, ankle_r, hip_l, knee_l, ankle_l, shoulder_1, elbow_1, shoulder_2, elbow_2]}\n";

@@ -81,7 +81,9 @@ std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::
   ContactForcesOptions cf;
   cf.height = o.height, cf.mu0 = m.dofs[p.contacts[0].tangent].friction;
   g->add(std::make_unique<DemandedContactForces>(m, p, est, cf));
-  auto& acc = g->add(std::make_unique<DemandedAccelerations>(m, p, est, DemandedAccelerationsOptions{}));
+  DemandedAccelerationsOptions da;
+  da.swing_lift = o.swing_lift;
+  auto& acc = g->add(std::make_unique<DemandedAccelerations>(m, p, est, da));
 
   // ---- execution ----------------------------------------------------------------------------
   DynamicalConstraintsOptions dyn;  // Table G.3
@@ -104,7 +106,7 @@ std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::
                              "contact force weights", 2 * c + k, 8});
   dyn.bounded = bounded;
   // The contacts state detection wants kept (TB_d_a2 of Table 6.10) never pull (docs/biped.md).
-  for (int c = 0; c < 4; ++c)
+  for (int c = 0; c < 4 && o.force_floors; ++c)
     dyn.floors.push_back({p.contacts[c].normal, "f:" + m.hinges[p.contacts[c].hinge].name + ".y", "fuzzy", fuzzy::TB_d4 + c, fuzzy::count});
   dyn.predict_with_limits = true;
   g->add(std::make_unique<DynamicalConstraints>(m, dyn));

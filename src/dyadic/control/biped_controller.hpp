@@ -31,6 +31,9 @@ struct BipedControllerOptions {
   double lead = 0.8;           ///< [s] Table 6.11 rule 7
   double step_height = 0.14;   ///< [m] Table 6.11 rules 9, 10
   double contact_eps = 0.01;   ///< [m/s^2] Table 6.16's epsilon for contacts (ours: above the solve's residual)
+  /// Ours (docs/biped.md): the dynamical constraints never plan a pull on a contact state detection
+  /// keeps (TB_d >= 0.5), and a stepping foot is lifted once its contacts are given up.
+  bool force_floors = true, swing_lift = true;
   BipedNames names;
 };
 

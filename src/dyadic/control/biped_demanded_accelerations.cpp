@@ -74,8 +74,12 @@ void DemandedAccelerations::evaluate(Signals& sig) {
   const auto foot_y = [&](int b, double yd) { return 200.0 * (yd - s.X[b].y) + 2.0 * std::sqrt(200.0) * (0.0 - s.Xdot[b].y); };
   dem[X_FOOT_R] = foot_x(p_.foot_r, feet[0], feet[4]), dem[Y_FOOT_R] = foot_y(p_.foot_r, feet[1]);
   dem[X_FOOT_L] = foot_x(p_.foot_l, feet[2], feet[5]), dem[Y_FOOT_L] = foot_y(p_.foot_l, feet[3]);
-  w[X_FOOT_R] = 1e-5 * air_r, w[Y_FOOT_R] = 1e-4 * air_r;
-  w[X_FOOT_L] = 1e-5 * air_l, w[Y_FOOT_L] = 1e-4 * air_l;
+  // Ours: a stepping foot whose contacts state detection has given up (TB_d -> 0) is lifted
+  // while it still touches, so its last contact can be released (Example 6.2, Remark 6.2).
+  const double lift_r = o_.swing_lift ? f[SR] * (1.0 - f[TB_d4]) * (1.0 - f[TB_d5]) : 0.0;
+  const double lift_l = o_.swing_lift ? f[SL] * (1.0 - f[TB_d9]) * (1.0 - f[TB_d10]) : 0.0;
+  w[X_FOOT_R] = 1e-5 * air_r, w[Y_FOOT_R] = 1e-4 * std::max(air_r, lift_r);
+  w[X_FOOT_L] = 1e-5 * air_l, w[Y_FOOT_L] = 1e-4 * std::max(air_l, lift_l);
   // Thighs follow their feet while behind the torso (Table 6.15).
   static const Interp behind{{-0.2, 1e-10}, {0.0, 1e-10}, {0.02, 1.0}, {0.07, 2.0}, {0.1, 2.0}};
   const double dir = sgn(s.Xdot[p_.torso].x), x1 = s.X[p_.torso].x;

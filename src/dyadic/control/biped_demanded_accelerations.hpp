@@ -14,7 +14,8 @@
 // Weights (Table 6.15; G.3 for the constant ones):
 //   d_xddot4_1 = 1e-5 (1 - limit_[0,1](c4 + c5)), d_xddot4_2 = 1e-4 (1 - ...): only a foot in the air
 //   d_xddot2_1 = d_xddot4_1 X, X = interp{(-0.2,1e-10),(0,1e-10),(0.02,1),(0.07,2),(0.1,2)}(sgn(Xdot1_1)(X1_1 - X2_1))
-//   d_thetadot'_knee = SR X_a + 1e-6 (1 - SR), X_a = interp{(0,1e-10),(5,1e-10),(10,1e-6),(15,1e-8),(20,1e-4),(50,1e-4)}(thetadot'_d)
+//   d_thetadot'_knee = SR X_a + 1e-6 (1 - SR), X_a = interp{(0,1e-10),(5,1e-10),(10,1e-6),(15,1e-5),(20,1e-4),(50,1e-4)}(thetadot'_d)
+//   (the OCR has (15, 1e-8), which dips between 1e-6 and 1e-4; we read the 8 as a misread 5)
 //   d_thetadot'_ankle = 1e-5 SR + 1e-10 (1 - SR);  left leg with SL
 //   d_sddot'_a = interp{(0,0.1),(2,0.1),(3,1),(400,1),(600,100),(1000,100)}(f_da2)   (contacts: `contact weights`)
 //   omegadot: 1e-8 legs, 1e-6 arms; thetadot' hips 1e-19, arms 1e-9 (Table G.3).
@@ -42,6 +43,9 @@ namespace dyadic::control {
 struct DemandedAccelerationsOptions {
   std::string fuzzy = "fuzzy", feet = "feet demand", forces = "contact force demand", contact = "meas.contact";
   std::string demand = "acceleration demand", weights = "acceleration weights", contact_weights = "contact weights";
+  /// Ours: the stepping foot's vertical demand (Table 6.14) is weighted 1e-4 SR (1 - TB_d_ball)(1 - TB_d_heel)
+  /// also while it still touches (Table 6.15 weights it only in the air), so its last contact lifts.
+  bool swing_lift = true;
 };
 
 class DemandedAccelerations final : public Node {
