@@ -281,19 +281,21 @@ TEST(SwingUp, RobustSucceedsWithTwentyPercentModelErrors) {
         }
 }
 
-// The fragile tuning with the same errors: reported, not asserted (see docs/baseline.md).
-TEST(SwingUp, FragileWithTwentyPercentModelErrorsIsReported) {
-  int ok = 0;
-  for (double e : {0.2, -0.2})
-    for (const Start& s : {kA, kB}) {
-      const Outcome o = swing_up(AstromFurutaParams::fragile(), s, uniform_error(e));
-      char what[64];
-      std::snprintf(what, sizeof what, "fragile %s e = %+.2f", s.name, e);
-      report(what, o);
-      ok += o.metrics.success();
-      ::testing::Test::RecordProperty(what, o.metrics.success() ? "success" : "failure");
-    }
-  std::printf("  fragile with ±20 %% errors: %d of 4 runs succeed\n", ok);
+// The fragile tuning with uniform errors of 20 % (docs/baseline.md): e = +0.2 (the controller
+// believes m1 = 0.8, m2 = 0.12, l = 1.2) fails from A and B; e = -0.2 swings up from both, later
+// than nominal (1.83 s and 1.71 s measured) and with more track.
+TEST(SwingUp, FragileFailsWithPlusTwentyPercentAndSucceedsWithMinusTwenty) {
+  for (const Start& s : {kA, kB}) {
+    const Outcome plus = swing_up(AstromFurutaParams::fragile(), s, uniform_error(0.2));
+    report(std::string("fragile e = +0.2 from ") + s.name, plus);
+    EXPECT_FALSE(plus.metrics.success()) << s.name;
+    const Outcome minus = swing_up(AstromFurutaParams::fragile(), s, uniform_error(-0.2));
+    report(std::string("fragile e = -0.2 from ") + s.name, minus);
+    EXPECT_TRUE(minus.metrics.success()) << s.name;
+    EXPECT_GT(minus.metrics.time_to_upright, 1.6) << s.name;
+    EXPECT_LT(minus.metrics.time_to_upright, 2.0) << s.name;
+    expect_on_track(minus, s.name);
+  }
 }
 
 // ---- the measurements of docs/baseline.md ---------------------------------------------------

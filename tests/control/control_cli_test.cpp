@@ -43,8 +43,10 @@ TEST_F(ControlCli, ReportCartpoleWritesEveryCaseAndTheSweeps) {
   }
   EXPECT_LT(by["nominal"]["time_to_upright"].get<double>(), 2.0);
   EXPECT_LT(by["case4"]["time_to_upright"].get<double>(), 2.0);
-  EXPECT_GE(j["thresholds"]["hierarchical"]["max_parameter_error"].get<double>(), 0.45);  // the thesis: < 0.5
-  EXPECT_GE(j["thresholds"]["hierarchical"]["max_period"].get<double>(), 0.06);
+  // --quick sweeps the error only to 0.45 (all must succeed; the full sweep reaches the documented
+  // 0.75, docs/cartpole.md); the period sweep is the full one: 0.14 s as documented (the thesis: < 0.07 s).
+  EXPECT_NEAR(j["thresholds"]["hierarchical"]["max_parameter_error"].get<double>(), 0.45, 1e-9);
+  EXPECT_NEAR(j["thresholds"]["hierarchical"]["max_period"].get<double>(), 0.14, 1e-9);
   EXPECT_NE(r.err.find("sweeps hierarchical"), std::string::npos);
 }
 
