@@ -307,6 +307,51 @@ TEST(BipedBoundaryTest, AHeelLandsSticksSlidesAndLifts) {
   EXPECT_EQ(active[0], 0.0);
 }
 
+TEST(BipedBoundaryTest, AKeptContactIsNotReleasedByAPredictedLiftButByItsSwitch) {
+  // With `contact_keep`, a contact the coordination level keeps (>= 0.5) stays active when the
+  // predicted motion lifts it (our change to Remark 6.2's rule); one it gives up is released.
+  const model::Model m = biped();
+  const control::BipedParts parts(m);
+  const mechanics::StateVector sv(m);
+  control::BoundaryTestOptions o;
+  const control::BipedContact& heel = parts.contacts[1];
+  o.contacts = {heel.normal}, o.k = 100, o.contact_eps = 0.01, o.contact_keep = "keep";
+  control::Graph g;
+  g.input("estimate", sv.size()), g.input("accelerations", control::accelerations_width(m)),
+      g.input("constraint forces", static_cast<int>(m.dofs.size())), g.input("meas.contact", parts.num_switches),
+      g.input("keep", 1);
+  g.add(std::make_unique<control::BoundaryTest>(m, o));
+  g.finalize();
+  g.reset();
+  auto& s = g.signals();
+  sv.pack(standing_state(), s[s.id("estimate")]);
+  const auto active = s[s.id("boundary active")];
+  auto acc = s[s.id("accelerations")], cf = s[s.id("constraint forces")], sw = s[s.id("meas.contact")];
+  auto keep = s[s.id("keep")];
+  const int N = m.num_bodies();
+  sw[heel.switch_index] = 1.0, acc[6 * N + heel.normal] = -1.0, keep[0] = 1.0;
+  g.cycle();
+  ASSERT_EQ(active[0], 1.0);
+  cf[heel.normal] = 300.0, acc[6 * N + heel.normal] = 0.05;  // kept and predicted to lift: stays
+  g.cycle();
+  EXPECT_EQ(active[0], 1.0);
+  cf[heel.normal] = -5.0;  // pulling: released even though kept
+  g.cycle();
+  EXPECT_EQ(active[0], 0.0);
+  cf[heel.normal] = 300.0, acc[6 * N + heel.normal] = -1.0;
+  g.cycle();
+  ASSERT_EQ(active[0], 1.0);
+  keep[0] = 0.0, acc[6 * N + heel.normal] = 0.05;  // given up and predicted to lift: released
+  g.cycle();
+  EXPECT_EQ(active[0], 0.0);
+  keep[0] = 1.0, acc[6 * N + heel.normal] = -1.0;
+  g.cycle();
+  ASSERT_EQ(active[0], 1.0);
+  sw[heel.switch_index] = 0.0;  // the switch goes off: released
+  g.cycle();
+  EXPECT_EQ(active[0], 0.0);
+}
+
 // ---- the estimate (information processing level)
 
 TEST(BipedEstimate, RecoversTheTorsoPitchAndHeightFromJointAnglesAndContacts) {

@@ -69,6 +69,7 @@ std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::
   bt.dofs = {p.knee_r, p.ankle_r, p.knee_l, p.ankle_l, p.arm_dofs[1], p.arm_dofs[3]};
   for (const BipedContact& c : p.contacts) bt.contacts.push_back(c.normal);
   bt.k = 1.0 / o.period, bt.contact_eps = o.contact_eps, bt.contact_weight = "contact weights";
+  if (o.keep_contacts) bt.contact_keep = "contacts kept";
   const std::vector<int> bounded = bounded_dofs(m, bt);
   StateDetectionOptions sd;
   sd.boundary_width = static_cast<int>(bounded.size());

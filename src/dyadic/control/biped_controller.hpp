@@ -34,6 +34,9 @@ struct BipedControllerOptions {
   /// Ours (docs/biped.md): the dynamical constraints never plan a pull on a contact state detection
   /// keeps (TB_d >= 0.5), and a stepping foot is lifted once its contacts are given up.
   bool force_floors = true, swing_lift = true;
+  /// Ours: a contact state detection keeps is not released by a predicted lift (Table 6.16's
+  /// delta sddot rule), only by its switch or a pulling force.
+  bool keep_contacts = true;
   BipedNames names;
 };
 

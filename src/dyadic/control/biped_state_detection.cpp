@@ -23,10 +23,13 @@ StateDetection::StateDetection(const BipedParts& parts, std::shared_ptr<const Es
   inputs_ = {{o_.contact, p_.num_switches, "contact switches (6.19)"},
              {o_.boundary_active, o_.boundary_width, "boundary flags TB_a2 (previous cycle)"},
              {o_.output, fuzzy::count, "TB_d of the previous cycle (Table 6.10)"}};
-  outputs_ = {{o_.output, fuzzy::count, "IS RL ER EL CR CL ST BP SR_d SL_d SR SL TB_d4_2 TB_d5_2 TB_d9_2 TB_d10_2"}};
+  outputs_ = {{o_.output, fuzzy::count, "IS RL ER EL CR CL ST BP SR_d SL_d SR SL TB_d4_2 TB_d5_2 TB_d9_2 TB_d10_2"},
+              {o_.kept, 4, "TB_d4_2 TB_d5_2 TB_d9_2 TB_d10_2: the contacts to keep"}};
 }
 
-void StateDetection::bind(const Signals& s) { contact_ = s.id(o_.contact), tb_ = s.id(o_.boundary_active), out_ = s.id(o_.output); }
+void StateDetection::bind(const Signals& s) {
+  contact_ = s.id(o_.contact), tb_ = s.id(o_.boundary_active), out_ = s.id(o_.output), kept_ = s.id(o_.kept);
+}
 
 void StateDetection::compute(double x1, double v1, double v1y, double x4, double v4, double x7, double v7,
                              const std::array<double, 4>& c, const std::array<double, 4>& tb,
@@ -75,6 +78,8 @@ void StateDetection::evaluate(Signals& sig) {
   else if (rl_x < -o_.rl_hysteresis) right_ = false;
   compute(x1, s.Xdot[p_.torso].x, s.Xdot[p_.torso].y, x4, s.Xdot[p_.foot_r].x, x7, s.Xdot[p_.foot_l].x, c, tb, tbd, out,
           o_.rl_hysteresis > 0 ? (right_ ? 1.0 : 0.0) : -1.0);
+  auto kept = sig[kept_];
+  for (int i = 0; i < 4; ++i) kept[i] = out[fuzzy::TB_d4 + i];
 }
 
 }  // namespace dyadic::control

@@ -45,6 +45,7 @@ const char* name(int i);
 
 struct StateDetectionOptions {
   std::string contact = "meas.contact", boundary_active = "boundary active", output = "fuzzy";
+  std::string kept = "contacts kept";  ///< [4] TB_d4_2 ... TB_d10_2 alone, for the boundary test
   int boundary_width = 0;             ///< width of the boundary flags' signal
   std::array<int, 4> tb_index{};      ///< where TB_a2 of ball_r, heel_r, ball_l, heel_l sit in it
   double rl_hysteresis = 0.02;        ///< [m] binary RL with this band; 0: the thesis' fuzzy RL
@@ -71,7 +72,7 @@ class StateDetection final : public Node {
   std::shared_ptr<const EstimateKinematics> est_;
   StateDetectionOptions o_;
   bool right_ = true;
-  SignalId contact_, tb_, out_;
+  SignalId contact_, tb_, out_, kept_;
 };
 
 }  // namespace dyadic::control

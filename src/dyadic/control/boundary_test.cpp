@@ -48,6 +48,7 @@ BoundaryTest::BoundaryTest(const model::Model& model, BoundaryTestOptions o, std
   if (nc > 0) {
     inputs_.push_back({o_.contact_switches, static_cast<int>(all_contacts.size()), "contact switches (6.19)"});
     if (!o_.contact_weight.empty()) inputs_.push_back({o_.contact_weight, nc, "D0 of active contacts (Table 6.15)"});
+    if (!o_.contact_keep.empty()) inputs_.push_back({o_.contact_keep, nc, "contacts the coordination level keeps"});
   }
   outputs_ = {{o_.active, nb, "Table 6.16: 1 = bound or contact active (RB_a, TB_a2, TB_a1)"},
               {o_.weight, nb, "D0 of the active acceleration rows"},
@@ -61,6 +62,7 @@ void BoundaryTest::bind(const Signals& s) {
   if (!o_.contacts.empty()) {
     sw_ = s.id(o_.contact_switches);
     if (!o_.contact_weight.empty()) cw_ = s.id(o_.contact_weight);
+    if (!o_.contact_keep.empty()) keep_ = s.id(o_.contact_keep);
   }
 }
 
@@ -103,7 +105,7 @@ void BoundaryTest::evaluate(Signals& sig) {
     char& touching = touching_[c];
     if (!touching) {
       if (on && (d_acc > 0 || f_n > 0)) touching = 1;
-    } else if (!on || d_acc <= -o_.contact_eps || f_n < 0) {
+    } else if (!on || f_n < 0 || (d_acc <= -o_.contact_eps && !(keep_.valid() && sig[keep_][c] >= 0.5))) {
       touching = 0;
     }
     const double scale = cw_.valid() ? std::max(0.0, sig[cw_][c]) : o_.bound_d0;

@@ -50,6 +50,10 @@ struct BoundaryTestOptions {
   std::string state = "estimate", accelerations = "accelerations", constraint_forces = "constraint forces";
   std::string contact_switches = "meas.contact";  ///< [contact normal dofs of the model] (contacts only)
   std::string contact_weight;  ///< optional [contacts]: D0 of an active contact's rows; empty: bound_d0
+  /// Optional [contacts]: the coordination level keeps this contact (>= 0.5, e.g. the biped's TB_d).
+  /// A kept contact is released only by its switch or a pulling force, not by a predicted lift:
+  /// Remark 6.2's lift rule is for the contacts the coordination level gives up (Example 6.2).
+  std::string contact_keep;
   std::string active = "boundary active", weight = "boundary weight", demand = "boundary demand", sliding = "boundary sliding";
 };
 
@@ -75,7 +79,7 @@ class BoundaryTest final : public Node {
   std::vector<int> tangent_;   ///< per contact: its tangential dof or -1
   std::vector<int> switch_;    ///< per contact: its index among the model's contact normal dofs
   std::vector<char> touching_; ///< per contact: TB_a2
-  SignalId state_, acc_, cf_, sw_, cw_, active_, w_, dem_, sl_;
+  SignalId state_, acc_, cf_, sw_, cw_, keep_, active_, w_, dem_, sl_;
 };
 
 }  // namespace dyadic::control
