@@ -433,6 +433,34 @@ TEST(BipedController, TakesItsFirstStep) {
   EXPECT_LT(first_step(false).t_off, 0.0);
 }
 
+TEST(BipedController, WalksWithContactSensingForSevenSeconds) {
+  // The experiment of docs/biped.md: the contact dofs measured too (not the thesis' sensors) and
+  // our options dynamics_d1 = 100, foot_level_k = 30. The coordination level then walks: over 7 s
+  // at least 6 foot strikes, 3 m travelled, the torso above 0.9 m. (It falls at about 8 s.)
+  sim::Scenario sc = control::load_scenario_file(kExamples + "/biped/cases/experiments/walk_0.5_contact_sensing.yaml");
+  sc.periods = sim::sampling_periods(7.0, sc.sampling_period);
+  auto plant = sim::make_plant("native", sc);
+  auto c = sim::make_controller(sc);
+  sim::Sensors sensors(sc.model, sc.measurement);
+  struct Strikes : sim::RunObserver {
+    std::array<bool, 2> was_off{false, false};
+    int strikes = 0;
+    double min_y = 10;
+    void on_sample(const sim::Sample& s) override {
+      for (int foot = 0; foot < 2; ++foot) {
+        const bool off = s.y->contact[2 * foot] < 0.5 && s.y->contact[2 * foot + 1] < 0.5;
+        if (was_off[foot] && !off) ++strikes;
+        was_off[foot] = off;
+      }
+      min_y = std::min(min_y, s.state->X[1].y);
+    }
+  } o;
+  const sim::RunSummary r = sim::run(*plant, *c, sensors, sim::initial_state(sc), sim::run_setup(sc), &o);
+  EXPECT_GE(o.strikes, 6);
+  EXPECT_GT(r.final_state.X[1].x - sim::initial_state(sc).X[1].x, 3.0);
+  EXPECT_GT(o.min_y, 0.9);
+}
+
 TEST(BipedScenario, VelocityScheduleAndItsErrors) {
   const std::string head = "version: 1\nmodel: " + kExamples + "/biped/biped.yaml\nduration: 1\nsampling_period: 0.01\n"
                            "measurement: {dofs: [hip_r, knee_r, ankle_r, hip_l, knee_l, ankle_l, shoulder_1, elbow_1, shoulder_2, elbow_2]}\n";

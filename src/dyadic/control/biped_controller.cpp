@@ -83,7 +83,7 @@ std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::
   cf.height = o.height, cf.mu0 = m.dofs[p.contacts[0].tangent].friction;
   g->add(std::make_unique<DemandedContactForces>(m, p, est, cf));
   DemandedAccelerationsOptions da;
-  da.swing_lift = o.swing_lift;
+  da.swing_lift = o.swing_lift, da.foot_level_k = o.foot_level_k;
   auto& acc = g->add(std::make_unique<DemandedAccelerations>(m, p, est, da));
 
   // ---- execution ----------------------------------------------------------------------------
@@ -110,6 +110,7 @@ std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::
   for (int c = 0; c < 4 && o.force_floors; ++c)
     dyn.floors.push_back({p.contacts[c].normal, "f:" + m.hinges[p.contacts[c].hinge].name + ".y", "fuzzy", fuzzy::TB_d4 + c, fuzzy::count});
   dyn.predict_with_limits = true;
+  dyn.d1 = o.dynamics_d1;
   g->add(std::make_unique<DynamicalConstraints>(m, dyn));
   g->add(std::make_unique<BoundaryTest>(m, bt));
   // Before the first boundary test the contacts count as active (a standing start): the first

@@ -37,6 +37,10 @@ struct BipedControllerOptions {
   /// Ours: a contact state detection keeps is not released by a predicted lift (Table 6.16's
   /// delta sddot rule), only by its switch or a pulling force.
   bool keep_contacts = true;
+  /// D1 of the dynamical task's rows (Table G.3: 1). Above the contact weights of Table 6.15 (up to
+  /// 100) the predicted motion obeys the model's dynamics rather than trading them for the demands.
+  double dynamics_d1 = 1.0;
+  double foot_level_k = 1.0;   ///< [1/s^2] a foot's levelling in the air (Table 6.14: 1)
   BipedNames names;
 };
 

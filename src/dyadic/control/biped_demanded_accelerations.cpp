@@ -57,17 +57,21 @@ void DemandedAccelerations::evaluate(Signals& sig) {
   auto dem = sig[demand_], w = sig[weights_], cw = sig[cw_];
   const double c4 = sw[p_.contacts[0].switch_index], c5 = sw[p_.contacts[1].switch_index];
   const double c9 = sw[p_.contacts[2].switch_index], c10 = sw[p_.contacts[3].switch_index];
-  // Bodies' rotations: damped to rest, the feet levelled (Table 6.14).
+  const double air_r = 1.0 - limit(0.0, 1.0, c4 + c5), air_l = 1.0 - limit(0.0, 1.0, c9 + c10);
+  // Bodies' rotations: damped to rest, the feet levelled (Table 6.14: stiffness 1, damping 1). A
+  // foot in the air is levelled with the option's stiffness k and critical damping 2 sqrt(k).
   for (int i = 0; i < 10; ++i) {
     const int b = limbs_[i];
     const double om = s.omega[b].z;
     const bool foot = b == p_.foot_r || b == p_.foot_l;
     const bool arm = std::find(p_.arms.begin(), p_.arms.end(), b) != p_.arms.end();
-    dem[W_BODY + i] = foot ? (0.0 - 2.0 * std::atan2(s.R[b].b.z, s.R[b].a)) - om : -om;
+    const double air = b == p_.foot_r ? air_r : b == p_.foot_l ? air_l : 0.0;
+    const double phi_b = 2.0 * std::atan2(s.R[b].b.z, s.R[b].a);
+    const double k = 1.0 + (o_.foot_level_k - 1.0) * air;
+    dem[W_BODY + i] = foot ? k * (0.0 - phi_b) - (k > 1.0 ? 2.0 * std::sqrt(k) : 1.0) * om : -om;
     w[W_BODY + i] = arm ? 1e-6 : 1e-8;  // Table G.3: legs 1e-8, arms 1e-6
   }
   // Feet to the feet coordination's demands while in the air.
-  const double air_r = 1.0 - limit(0.0, 1.0, c4 + c5), air_l = 1.0 - limit(0.0, 1.0, c9 + c10);
   const auto foot_x = [&](int b, double xd, double vd) {
     return limit(-50.0, 50.0, 20.0 * (xd - s.X[b].x) + 2.0 * std::sqrt(20.0) * (vd - s.Xdot[b].x));
   };

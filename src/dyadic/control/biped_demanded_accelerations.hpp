@@ -46,6 +46,9 @@ struct DemandedAccelerationsOptions {
   /// Ours: the stepping foot's vertical demand (Table 6.14) is weighted 1e-4 SR (1 - TB_d_ball)(1 - TB_d_heel)
   /// also while it still touches (Table 6.15 weights it only in the air), so its last contact lifts.
   bool swing_lift = true;
+  /// Stiffness [1/s^2] of a foot's levelling while it is in the air (Table 6.14: 1, with damping 1);
+  /// above 1 the damping is critical, 2 sqrt(k).
+  double foot_level_k = 1.0;
 };
 
 class DemandedAccelerations final : public Node {

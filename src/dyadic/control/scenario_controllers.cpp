@@ -124,7 +124,8 @@ std::any read_astrom_furuta(const Reader& r, const Field& f, const sim::Scenario
 // ---- biped_hierarchical: the biped controller of section 6.2.2 (biped_controller.hpp) ----------
 
 std::any read_biped(const Reader& r, const Field& f, const sim::Scenario& sc) {
-  const Map m(r, f, "a biped_hierarchical controller", {"type", "delay", "velocity", "height", "lead", "step_height", "contact_eps"});
+  const Map m(r, f, "a biped_hierarchical controller", {"type", "delay", "velocity", "height", "lead", "step_height", "contact_eps",
+                                                            "dynamics_d1", "foot_level_k"});
   BipedControllerOptions o;
   o.period = sc.sampling_period;
   if (auto v = m.optional("velocity")) {
@@ -139,6 +140,8 @@ std::any read_biped(const Reader& r, const Field& f, const sim::Scenario& sc) {
   if (auto v = m.optional("lead")) o.lead = r.nonnegative(*v);
   if (auto v = m.optional("step_height")) o.step_height = r.nonnegative(*v);
   if (auto v = m.optional("contact_eps")) o.contact_eps = r.nonnegative(*v);
+  if (auto v = m.optional("dynamics_d1")) o.dynamics_d1 = r.positive(*v);
+  if (auto v = m.optional("foot_level_k")) o.foot_level_k = r.positive(*v);
   try {
     build_biped_controller(sc.controller_model(), sc.measurement.dofs, o);
   } catch (const std::invalid_argument& e) {

@@ -302,6 +302,12 @@ double Reader::nonnegative(const Field& f) const {
   return v;
 }
 
+double Reader::positive(const Field& f) const {
+  const double v = number(f);
+  if (!(v > 0)) fail(f, fmt::format("must be > 0, got {}", v));
+  return v;
+}
+
 bool Reader::boolean(const Field& f) const {
   if (f.node.IsScalar() && f.node.Tag() == "?") {
     const std::string& s = f.node.Scalar();

@@ -66,6 +66,7 @@ class Reader {
   /// Quoted strings, .inf/.nan and values out of the range of double are errors.
   double number(const Field& f) const;
   double nonnegative(const Field& f) const;
+  double positive(const Field& f) const;
   /// true/True/TRUE or false/False/FALSE (unquoted).
   bool boolean(const Field& f) const;
   /// The items of a list, with paths "path[i]".

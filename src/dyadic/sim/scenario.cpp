@@ -80,7 +80,6 @@ class ScenarioLoader : public model::yaml::Reader {
   Scenario load(const YAML::Node& root);
 
  private:
-  double positive(const Field& f) const;
   unsigned long long whole(const Field& f) const;
   std::string model_path(const Field& f) const;
   /// The index of the dof (or actuator) named by f in the plant's model.
@@ -103,12 +102,6 @@ class ScenarioLoader : public model::yaml::Reader {
   std::span<const ExternalControllerType> extra_;
   Scenario sc_;
 };
-
-double ScenarioLoader::positive(const Field& f) const {
-  const double v = number(f);
-  if (!(v > 0.0)) fail(f, fmt::format("must be > 0, got {}", v));
-  return v;
-}
 
 unsigned long long ScenarioLoader::whole(const Field& f) const {
   const std::string s = text(f);
