@@ -17,11 +17,10 @@ GraphController::GraphController(std::unique_ptr<Graph> graph, std::string q, st
 
 void GraphController::reset() { graph_->reset(); }
 
-void GraphController::step(double t, const sim::Measurement& y, std::span<double> u) {
+void GraphController::write_inputs(double t, const sim::Measurement& y) {
   Signals& s = graph_->signals();
-  if (y.q.size() != static_cast<size_t>(q_.width) || y.qdot.size() != static_cast<size_t>(qdot_.width) ||
-      u.size() != static_cast<size_t>(u_.width))
-    throw std::invalid_argument("GraphController: measurement or input size does not match the graph");
+  if (y.q.size() != static_cast<size_t>(q_.width) || y.qdot.size() != static_cast<size_t>(qdot_.width))
+    throw std::invalid_argument("GraphController: measurement size does not match the graph");
   std::copy(y.q.begin(), y.q.end(), s[q_].begin());
   std::copy(y.qdot.begin(), y.qdot.end(), s[qdot_].begin());
   if (contact_.valid()) {
@@ -32,8 +31,14 @@ void GraphController::step(double t, const sim::Measurement& y, std::span<double
     for (size_t i = 0; i < y.contact.size(); ++i) c[i] = y.contact[i] ? 1.0 : 0.0;
   }
   if (time_.valid()) s.scalar(time_) = t;
+}
+
+void GraphController::step(double t, const sim::Measurement& y, std::span<double> u) {
+  if (u.size() != static_cast<size_t>(u_.width))
+    throw std::invalid_argument("GraphController: input size does not match the graph");
+  write_inputs(t, y);
   graph_->cycle();
-  const auto out = s[u_];
+  const auto out = graph_->signals()[u_];
   std::copy(out.begin(), out.end(), u.begin());
 }
 

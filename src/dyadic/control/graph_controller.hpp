@@ -18,7 +18,11 @@ class GraphController final : public sim::Controller {
   /// Finalizes it if needed. Throws std::invalid_argument if those signals are missing.
   explicit GraphController(std::unique_ptr<Graph> graph, std::string q = "meas.q", std::string qdot = "meas.qdot",
                            std::string u = "u");
+  /// write_inputs, one cycle, u from the graph's output.
   void step(double t, const sim::Measurement& y, std::span<double> u) override;
+  /// The measurement and t into the graph's inputs, without running a cycle (e.g. to read a
+  /// node's inputs before it is evaluated). Throws std::invalid_argument on sizes.
+  void write_inputs(double t, const sim::Measurement& y);
   void reset();
   Graph& graph() { return *graph_; }
   const Graph& graph() const { return *graph_; }
