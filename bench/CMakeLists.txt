@@ -43,9 +43,16 @@ add_executable(bench_plant bench_plant.cpp)
 target_link_libraries(bench_plant PRIVATE dyadic_sim benchmark::benchmark fmt::fmt)
 target_compile_definitions(bench_plant PRIVATE DYADIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The replay of a recorded closed-loop run through a controller graph, with the timing of the cycle
+# and of each node and the allocation counter (it replaces operator new of the executable), shared
+# by bench_control and bench_biped.
+add_library(dyadic_bench_control_replay STATIC control_replay.cpp)
+target_include_directories(dyadic_bench_control_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dyadic_bench_control_replay PUBLIC dyadic::control dyadic::sim dyadic::sim_native benchmark::benchmark)
+
 # One control cycle of the cart-pole hierarchical controller and of each of its nodes, against the
 # Åström–Furuta step and a dense LDLT of the dynamical task's normal equations.
 add_executable(bench_control bench_control.cpp)
-target_link_libraries(bench_control PRIVATE dyadic::control dyadic::control_baseline dyadic::sim dyadic::sim_native
-  benchmark::benchmark Eigen3::Eigen)
+target_link_libraries(bench_control PRIVATE dyadic_bench_control_replay dyadic::control_baseline Eigen3::Eigen)
 target_compile_definitions(bench_control PRIVATE DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+
