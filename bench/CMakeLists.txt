@@ -56,3 +56,8 @@ add_executable(bench_control bench_control.cpp)
 target_link_libraries(bench_control PRIVATE dyadic_bench_control_replay dyadic::control_baseline Eigen3::Eigen)
 target_compile_definitions(bench_control PRIVATE DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 
+# One control cycle of the biped hierarchical controller (standing, the first step of walk_0.5) and
+# of each of its nodes, against MuJoCo's mj_inverse and mj_forward at the same states.
+add_executable(bench_biped bench_biped.cpp)
+target_link_libraries(bench_biped PRIVATE dyadic_bench_control_replay dyadic::sim_mujoco)
+target_compile_definitions(bench_biped PRIVATE DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
