@@ -76,6 +76,9 @@ class ControlReplay {
   /// Runs the closed loop, records the window, replays it (checks u, records every node's inputs,
   /// counts allocations) and prints what it found. Throws std::runtime_error if the run is shorter.
   explicit ControlReplay(ReplayOptions options);
+  // The graph refers to the scenario's model inside this object.
+  ControlReplay(const ControlReplay&) = delete;
+  ControlReplay& operator=(const ControlReplay&) = delete;
 
   const ReplayOptions& options() const { return o_; }
   const sim::Scenario& scenario() const { return sc_; }
