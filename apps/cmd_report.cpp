@@ -133,7 +133,7 @@ struct RunResult {
 RunResult run_case(const sim::Scenario& sc, const std::string& plant_name, const fs::path* dir) {
   sim::SwingUpRecorder rec(sc.model);
   RunResult r;
-  r.summary = run_scenario(sc, plant_name, dir, &rec);
+  r.summary = run_scenario(sc, plant_name, dir, &rec).summary;
   r.score = score(rec);
   return r;
 }

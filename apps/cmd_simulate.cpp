@@ -36,6 +36,9 @@ constexpr const char* kFooter =
     "measurements, contact switches, energy), DIR/events.csv (t, dof, what, value) and DIR/summary.json\n"
     "(with the walking scores - fell, steps, distance, cost of transport, ... - for a model with contacts);\n"
     "--plot also DIR/*.png through python/plot_run.py (needs /usr/bin/python3 with numpy, matplotlib).\n"
+    "A plant that fails during the run (e.g. the native plant's integration after a fall) ends it at the\n"
+    "last sample: the files are written up to there, summary.json says \"completed\": false and \"ended\"\n"
+    "(t, reason), one line on stderr says so, and the exit status is 0 (a bad input file is exit 1).\n"
     "A progress bar appears on stderr (if it is a terminal) once the run takes more than a second.";
 
 struct SimulateOptions {
@@ -77,13 +80,27 @@ class ProgressBar {
   Clock::time_point start_ = Clock::now(), last_ = start_;
 };
 
+std::string one_line(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  return s;
+}
+
 int run_simulate(const SimulateOptions& o) {
   const sim::Scenario sc = control::load_scenario_file(o.file);
   ProgressBar bar(!o.quiet);
   const fs::path dir(o.out);
-  const sim::RunSummary r = run_scenario(sc, o.plant, &dir, nullptr,
-                                         [&](long long k, long long periods) { bar.update(k, periods, sc.sampling_period); });
+  const sim::RunSummary r =
+      run_scenario(sc, o.plant, &dir, nullptr,
+                   [&](long long k, long long periods) { bar.update(k, periods, sc.sampling_period); })
+          .summary;
   bar.finish();
+  // A plant that fails (e.g. the native plant's integration after the robot fell) ends the run:
+  // an outcome, not an error. One line on stderr (also with --quiet), exit status 0.
+  if (!r.completed)
+    fmt::print(stderr, "simulate: the run ended at t = {:.6g} s of {:.6g} s (last sample {:.6g} s): {}; {}/summary.json has "
+                       "\"completed\": false\n",
+               r.ended_t, static_cast<double>(sc.periods) * sc.sampling_period, r.t_end, one_line(r.ended_reason), o.out);
 
   if (!o.quiet) {
     fmt::print("simulate {} ({}): {} plant, {} controller, {} samples of {} s to t = {} s\n", sc.name, o.file, r.plant,

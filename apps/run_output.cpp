@@ -12,7 +12,6 @@
 #include <nlohmann/json.hpp>
 
 #include "dyadic/control/scenario_controllers.hpp"
-#include "dyadic/sim/walk_metrics.hpp"
 
 #ifndef DYADIC_PYTHON_DIR
 #define DYADIC_PYTHON_DIR "python"
@@ -56,8 +55,8 @@ void run_python(const std::string& name, const std::string& dir, const std::stri
                                          WIFEXITED(status) ? WEXITSTATUS(status) : -1, dir));
 }
 
-sim::RunSummary run_scenario(const sim::Scenario& sc, const std::string& backend, const fs::path* dir,
-                             sim::RunObserver* extra, std::function<void(long long, long long)> progress) {
+ScenarioRun run_scenario(const sim::Scenario& sc, const std::string& backend, const fs::path* dir,
+                         sim::RunObserver* extra, std::function<void(long long, long long)> progress) {
   const std::unique_ptr<sim::Plant> plant = sim::make_plant(backend, sc);
   const std::unique_ptr<sim::Controller> controller = sim::make_controller(sc);
   sim::Sensors sensors(sc.model, sc.measurement);
@@ -73,7 +72,7 @@ sim::RunSummary run_scenario(const sim::Scenario& sc, const std::string& backend
   if (extra) observers.to.push_back(extra);
   // Every legged run is scored as a walk (summary.json "walk"), whatever its controller.
   std::optional<sim::WalkRecorder> walk;
-  if (dir && sim::WalkRecorder::applies(sc.model)) observers.to.push_back(&walk.emplace(sc.model));
+  if (sim::WalkRecorder::applies(sc.model)) observers.to.push_back(&walk.emplace(sc.model));
   std::ofstream ts, ev;
   std::unique_ptr<sim::CsvRecorder> csv;
   if (dir) {
@@ -86,7 +85,10 @@ sim::RunSummary run_scenario(const sim::Scenario& sc, const std::string& backend
   }
   sim::RunSetup setup = sim::run_setup(sc);
   setup.progress = std::move(progress);
-  const sim::RunSummary r = sim::run(*plant, *controller, sensors, sim::initial_state(sc), setup, &observers);
+  ScenarioRun out;
+  out.summary = sim::run(*plant, *controller, sensors, sim::initial_state(sc), setup, &observers);
+  const sim::RunSummary& r = out.summary;
+  if (walk) out.walk = walk->metrics();
   if (dir) {
     close_written(ts, *dir / "timeseries.csv"), close_written(ev, *dir / "events.csv");
     nlohmann::ordered_json scores = nlohmann::ordered_json::object();
@@ -95,7 +97,7 @@ sim::RunSummary run_scenario(const sim::Scenario& sc, const std::string& backend
     js << sim::summary_json(sc, r, &scores);
     close_written(js, *dir / "summary.json");
   }
-  return r;
+  return out;
 }
 
 }  // namespace dyadic::app

@@ -1,10 +1,15 @@
 // `dyadic simulate SCENARIO --plant mujoco` on a scenario MuJoCo cannot integrate (a pendulum on a
-// spring far too stiff for its 10 ms Euler step): exit 1 with one error line naming the time and
-// the dof, instead of MuJoCo's silent reset; and no MUJOCO_LOG.TXT in the working directory.
+// spring far too stiff for its 10 ms Euler step): the plant's failure ends the run, which is an
+// outcome (exit 0) with one line on stderr naming the time and the dof, the files written up to
+// the failure and summary.json saying so, instead of MuJoCo's silent reset; and no MUJOCO_LOG.TXT in
+// the working directory.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "dyadic_process.hpp"
 
@@ -25,16 +30,28 @@ class SimulateMujoco : public dyadic::testing::DyadicProcessTest {
   }
 };
 
-TEST_F(SimulateMujoco, InstabilityIsOneErrorLineWithTheTimeAndTheDof) {
+TEST_F(SimulateMujoco, InstabilityEndsTheRunWithOneLineTheTimeAndTheDof) {
   write_scenario("{timestep: 0.01, integrator: Euler}");
   const auto r = run("simulate stiff_run.yaml --out out --plant mujoco --quiet");
   if (r.err.find("not part of this build") != std::string::npos) GTEST_SKIP() << r.err;
-  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(r.exit_code, 0) << r.err;
   const auto lines = lines_of(r.err);
   ASSERT_EQ(lines.size(), 1u) << r.err;
-  EXPECT_EQ(lines[0].rfind("error: MuJoCo plant stopped at t = ", 0), 0u) << lines[0];
+  EXPECT_EQ(lines[0].rfind("simulate: the run ended at t = ", 0), 0u) << lines[0];
+  EXPECT_NE(lines[0].find(": MuJoCo plant stopped at t = "), std::string::npos) << lines[0];
   EXPECT_NE(lines[0].find("unstable"), std::string::npos) << lines[0];
   EXPECT_NE(lines[0].find("dof 'swing'"), std::string::npos) << lines[0];
+  EXPECT_NE(lines[0].find("\"completed\": false"), std::string::npos) << lines[0];
+  const auto j = nlohmann::json::parse(dyadic::testing::read_text(dir_ / "out" / "summary.json"));
+  EXPECT_EQ(j["completed"], false);
+  EXPECT_NE(j["ended"]["reason"].get<std::string>().find("dof 'swing'"), std::string::npos) << j["ended"];
+  const double t = j["ended"]["t"].get<double>();
+  EXPECT_GT(t, 0.0);
+  EXPECT_LT(t, 1.0);
+  EXPECT_LE(j["duration"].get<double>(), t);  // the last sample, at or before the failure
+  EXPECT_EQ(j["samples"].get<long long>(), std::llround(j["duration"].get<double>() / 0.01) + 1);
+  const auto rows = lines_of(dyadic::testing::read_text(dir_ / "out" / "timeseries.csv"));
+  EXPECT_EQ(static_cast<long long>(rows.size()), j["samples"].get<long long>() + 1);  // the header and every sample
   EXPECT_FALSE(std::filesystem::exists(dir_ / "MUJOCO_LOG.TXT"));
   EXPECT_FALSE(std::filesystem::exists(dir_ / "out" / "MUJOCO_LOG.TXT"));
 }

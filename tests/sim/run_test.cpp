@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -51,6 +52,7 @@ class FakePlant final : public Plant {
   std::vector<double> set_input_times;    ///< time() at every set_input
   std::vector<double> advance_targets;    ///< t_end of every advance
   std::vector<char> force_held;           ///< per dof, or empty: reported held regardless
+  double fail_at = std::numeric_limits<double>::infinity();  ///< advance throws once it would pass this time
 
   const model::Model& model() const override { return m_; }
   const char* name() const override { return "fake"; }
@@ -71,6 +73,10 @@ class FakePlant final : public Plant {
   void advance(double t_end) override {
     advance_targets.push_back(t_end);
     while (t_ < t_end) {
+      if (t_ >= fail_at) {
+        events_.push_back({t_, 0, "last event", 0.0});
+        throw std::runtime_error("fake plant: integration failed at t = " + std::to_string(t_));
+      }
       const double h = std::min(h_, t_end - t_);
       uses.push_back({t_, t_ + h, u_});
       for (std::size_t d = 0; d < m_.dofs.size(); ++d) {
@@ -504,6 +510,51 @@ TEST(Run, NonFiniteControllerOutputIsAnError) {
   }
 }
 
+// A plant that fails between two samples ends the run at the last sample: the samples up to it
+// stand, the summary says when and why, and the events located before the failure are passed on.
+// With stop_at_plant_failure false the plant's error goes through.
+TEST(Run, PlantFailureEndsTheRunAtTheLastSample) {
+  const Scenario sc = scenario("model: pendulum.yaml\nduration: 1\nsampling_period: 0.1\n");
+  FakePlant plant(sc.model, 1e-3);
+  plant.fail_at = 0.55;
+  Sensors sensors(sc.model, sc.measurement);
+  ZeroController ctrl;
+  Keep keep;
+  const RunSummary r = run(plant, ctrl, sensors, initial_state(sc), run_setup(sc), &keep);
+  EXPECT_FALSE(r.completed);
+  ASSERT_EQ(keep.rows.size(), 6u);  // t = 0, 0.1, ..., 0.5; the advance to 0.6 failed
+  EXPECT_EQ(r.samples, 6);
+  EXPECT_DOUBLE_EQ(r.t_end, 0.5);
+  EXPECT_NEAR(r.ended_t, 0.55, 1e-3);  // where the plant was when it failed
+  EXPECT_EQ(r.ended_reason.rfind("fake plant: integration failed at t = 0.55", 0), 0u) << r.ended_reason;
+  ASSERT_EQ(keep.events.size(), 1u);
+  EXPECT_EQ(keep.events[0].what, "last event");
+  // The final state is the last sample's, not where the failed advance left the plant.
+  EXPECT_EQ(r.final_q[0], keep.rows.back().q[0]);
+  const auto j = nlohmann::ordered_json::parse(summary_json(sc, r));
+  EXPECT_EQ(j["completed"], false);
+  EXPECT_EQ(j["samples"], 6);
+  EXPECT_EQ(j["duration"], 0.5);
+  EXPECT_NEAR(j["ended"]["t"].get<double>(), 0.55, 1e-3);
+  EXPECT_EQ(j["ended"]["reason"], r.ended_reason);
+  EXPECT_EQ(j["final_state"]["t"], 0.5);
+
+  FakePlant strict_plant(sc.model, 1e-3);
+  strict_plant.fail_at = 0.55;
+  RunSetup strict = run_setup(sc);
+  strict.stop_at_plant_failure = false;
+  EXPECT_THROW(run(strict_plant, ctrl, sensors, initial_state(sc), strict), std::runtime_error);
+
+  FakePlant fine(sc.model, 1e-3);
+  const RunSummary ok = run(fine, ctrl, sensors, initial_state(sc), run_setup(sc));
+  EXPECT_TRUE(ok.completed);
+  EXPECT_EQ(ok.ended_t, ok.t_end);
+  const auto jo = nlohmann::ordered_json::parse(summary_json(sc, ok));
+  EXPECT_EQ(jo["completed"], true);
+  EXPECT_EQ(jo["ended"]["reason"], "duration reached");
+  EXPECT_EQ(jo["ended"]["t"], 1.0);
+}
+
 // End to end through the C++ API on the fake plant: the cart-pole pushed into its +5 m stop. The
 // CSV has the documented columns, one row per csv_every samples and the last, the stop's event,
 // and the summary names everything.
@@ -688,8 +739,9 @@ TEST(SimulateCli, BipedStandingSummaryHasTheWalkScores) {
   const auto& w = j["walk"];
   std::vector<std::string> keys;
   for (const auto& [k, v] : w.items()) keys.push_back(k);
-  EXPECT_EQ(keys, (std::vector<std::string>{"fell", "t_fall", "steps", "distance", "mean_velocity", "step_length",
-                                            "step_frequency", "cost_of_transport", "max_penetration"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"fell", "t_fall", "fall_cause", "steps", "distance", "mean_velocity",
+                                            "step_length", "step_frequency", "cost_of_transport",
+                                            "max_penetration"}));
   EXPECT_EQ(w["fell"], false);
   EXPECT_TRUE(w["t_fall"].is_null());
   EXPECT_EQ(w["steps"], 0);
@@ -703,6 +755,38 @@ TEST(SimulateCli, BipedStandingSummaryHasTheWalkScores) {
   const auto header = split(line, ',');
   for (const char* c : {"X.torso.x", "X.torso.y", "R.torso.a", "R.torso.b3", "X.foot_r.y", "held.ball_r.2.t2"})
     EXPECT_NE(std::find(header.begin(), header.end(), c), header.end()) << c;
+}
+
+// The unactuated biped (examples/biped/cases/passive.yaml, 1 s) collapses: a fall is an outcome,
+// exit 0, nothing on stderr; summary.json scores it (fell, t_fall, fall_cause) and says the run
+// completed.
+TEST(SimulateCli, AFallIsAnOutcomeInTheSummary) {
+  if (!plant_available("native")) GTEST_SKIP() << "the native plant is not part of this build";
+  const std::string dir = ::testing::TempDir() + "/sim_cli_biped_falls";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  {
+    std::ifstream in(kExamples + "/biped/cases/passive.yaml");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string yaml = text.str();
+    yaml.replace(yaml.find("model: ../biped.yaml"), 20, "model: " + kExamples + "/biped/biped.yaml");
+    yaml.replace(yaml.find("duration: 3 "), 12, "duration: 1 ");
+    std::ofstream(dir + "/passive.yaml") << yaml;
+  }
+  const Result r = run_cli("simulate '" + dir + "/passive.yaml' --out '" + dir + "/out' --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  std::ifstream in(dir + "/out/summary.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["completed"], true);
+  EXPECT_EQ(j["ended"]["reason"], "duration reached");
+  EXPECT_EQ(j["ended"]["t"], 1.0);
+  EXPECT_EQ(j["walk"]["fell"], true);
+  ASSERT_TRUE(j["walk"]["t_fall"].is_number());
+  EXPECT_GT(j["walk"]["t_fall"].get<double>(), 0.1);
+  EXPECT_LT(j["walk"]["t_fall"].get<double>(), 0.8);
+  EXPECT_FALSE(j["walk"]["fall_cause"].get<std::string>().empty());
 }
 
 }  // namespace

@@ -162,10 +162,12 @@ TEST(WalkRecorder, CountsTheStrikesAndTheCostOfTransportOfHandMadeSamples) {
   const nlohmann::ordered_json j = rec.to_json();
   std::vector<std::string> keys;
   for (const auto& [k, v] : j.items()) keys.push_back(k);
-  EXPECT_EQ(keys, (std::vector<std::string>{"fell", "t_fall", "steps", "distance", "mean_velocity", "step_length",
-                                            "step_frequency", "cost_of_transport", "max_penetration"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"fell", "t_fall", "fall_cause", "steps", "distance", "mean_velocity",
+                                            "step_length", "step_frequency", "cost_of_transport",
+                                            "max_penetration"}));
   EXPECT_EQ(j["steps"], 3);
   EXPECT_TRUE(j["t_fall"].is_null());
+  EXPECT_TRUE(j["fall_cause"].is_null());
   EXPECT_EQ(j["fell"], false);
 }
 

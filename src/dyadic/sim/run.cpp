@@ -54,7 +54,12 @@ RunSummary run(Plant& plant, Controller& controller, Sensors& sensors, const mod
   pass_events();
 
   const long long K = setup.periods;
+  // The state at the last sample: what a run the plant ends reports as its final state (a failed
+  // advance may leave the plant anywhere). Assigned in place, so no allocation after the first.
+  model::State at_sample = plant.state();
+  long long k_last = 0;
   for (long long k = 0;; ++k) {
+    k_last = k;
     const double t = static_cast<double>(k) * setup.period;
     const Measurement& y = sensors.measure(t, plant.state(), plant.dof_held());
     std::fill(u_demanded.begin(), u_demanded.end(), 0.0);
@@ -105,18 +110,33 @@ RunSummary run(Plant& plant, Controller& controller, Sensors& sensors, const mod
     if (k == K) break;
 
     const double t_next = static_cast<double>(k + 1) * setup.period;
-    plant.advance(t_next);
-    if (plant.time() != t_next)
-      throw std::runtime_error(fmt::format("the {} plant stopped at t = {} s instead of the sampling instant {} s",
-                                           plant.name(), plant.time(), t_next));
+    at_sample = plant.state();
+    try {
+      plant.advance(t_next);
+      if (plant.time() != t_next)
+        throw std::runtime_error(fmt::format("the {} plant stopped at t = {} s instead of the sampling instant {} s",
+                                             plant.name(), plant.time(), t_next));
+    } catch (const std::runtime_error& e) {
+      if (!setup.stop_at_plant_failure) throw;
+      sum.completed = false;
+      sum.ended_reason = e.what();
+      const double tp = plant.time();
+      sum.ended_t = std::isfinite(tp) && tp >= t && tp <= t_next ? tp : t;
+      pass_events();  // what the plant located before it failed
+      break;
+    }
     pass_events();
   }
 
-  sum.t_end = static_cast<double>(K) * setup.period;
-  sum.samples = K + 1;
+  sum.t_end = static_cast<double>(k_last) * setup.period;
+  sum.samples = k_last + 1;
+  if (sum.completed) sum.ended_t = sum.t_end;
   sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   sum.real_time_factor = sum.wall_seconds > 0.0 ? sum.t_end / sum.wall_seconds : 0.0;
-  sum.final_state = plant.state();
+  if (sum.completed)
+    sum.final_state = plant.state();
+  else
+    sum.final_state = std::move(at_sample);
   sum.final_q.assign(sensors.truth().q().begin(), sensors.truth().q().end());
   sum.final_qdot.assign(sensors.truth().qdot().begin(), sensors.truth().qdot().end());
   return sum;
@@ -307,6 +327,9 @@ std::string summary_json(const Scenario& sc, const RunSummary& r, const nlohmann
   j["duration"] = r.t_end;
   j["sampling_period"] = sc.sampling_period;
   j["samples"] = r.samples;
+  j["completed"] = r.completed;
+  j["ended"] = {{"t", r.completed ? r.t_end : r.ended_t},
+                {"reason", r.completed ? std::string("duration reached") : r.ended_reason}};
   j["seed"] = sc.measurement.seed;
   j["wall_time"] = r.wall_seconds;
   j["real_time_factor"] = r.real_time_factor;

@@ -9,7 +9,10 @@
 //   4. plant.set_input(u_applied)                 (held over [t_k, t_k+1): zero-order hold)
 //   5. the sample is handed to the observer: true state, y_k, both u, dof forces, held flags, energy
 //   6. k < K: plant.advance(t_k+1), its events handed to the observer
-// The run starts with plant.reset(initial, 0) and ends at t_K after step 5.
+// The run starts with plant.reset(initial, 0) and ends at t_K after step 5 (completed), or, if the
+// plant fails in step 6 (throws std::runtime_error, e.g. the native plant's "integration failed"
+// after the robot fell, or stops short of t_k+1), at t_k: the samples up to t_k stand, and the
+// summary says completed = false, when and why (RunSetup::stop_at_plant_failure).
 #pragma once
 
 #include <nlohmann/json_fwd.hpp>
@@ -59,12 +62,18 @@ struct RunSetup {
   int delay = 0;                         ///< samples from a measurement to its input taking effect (>= 0)
   /// Called after every sample with (k, K); may be empty.
   std::function<void(long long k, long long periods)> progress;
+  /// A plant that fails between two samples ends the run at the last sample (RunSummary::completed
+  /// false, ended_t, ended_reason); false: run() rethrows the plant's error.
+  bool stop_at_plant_failure = true;
 };
 
 struct RunSummary {
   std::string plant;            ///< Plant::name
-  double t_end = 0.0;           ///< K T [s]
-  long long samples = 0;        ///< K + 1
+  double t_end = 0.0;           ///< the last sample's time: K T, or t_k of a run the plant ended [s]
+  long long samples = 0;        ///< K + 1 (k + 1)
+  bool completed = true;        ///< reached K T; false: the plant failed after the last sample
+  double ended_t = 0.0;         ///< completed: t_end; else the plant's time when it failed [s]
+  std::string ended_reason;     ///< completed: empty; else the plant's error message
   double wall_seconds = 0.0;    ///< of the whole loop
   double real_time_factor = 0.0;  ///< t_end / wall_seconds (simulated seconds per second)
   double energy_start = 0.0, energy_end = 0.0;
@@ -77,7 +86,8 @@ struct RunSummary {
 };
 
 /// Runs the loop of the top of this file. Throws std::runtime_error if the controller returns a
-/// non-finite input or the plant does not reach a sampling instant, std::invalid_argument on sizes.
+/// non-finite input (and, with stop_at_plant_failure false, if the plant fails or does not reach a
+/// sampling instant), std::invalid_argument on sizes.
 RunSummary run(Plant& plant, Controller& controller, Sensors& sensors, const model::State& initial,
                const RunSetup& setup, RunObserver* observer = nullptr);
 

@@ -166,6 +166,7 @@ nlohmann::ordered_json WalkRecorder::to_json() const {
   json j;
   j["fell"] = m.fell;
   j["t_fall"] = opt(m.t_fall);
+  j["fall_cause"] = m.fell ? json(m.fall_cause) : json(nullptr);
   j["steps"] = m.steps;
   j["distance"] = m.distance;
   j["mean_velocity"] = opt(m.mean_velocity);

@@ -62,8 +62,8 @@ class WalkRecorder final : public RunObserver {
   void on_sample(const Sample& s) override;
 
   WalkMetrics metrics() const;
-  /// The object "walk" of summary.json: fell, t_fall, steps, distance, mean_velocity, step_length,
-  /// step_frequency, cost_of_transport, max_penetration (null where undefined).
+  /// The object "walk" of summary.json: fell, t_fall, fall_cause, steps, distance, mean_velocity,
+  /// step_length, step_frequency, cost_of_transport, max_penetration (null where undefined).
   nlohmann::ordered_json to_json() const;
 
   int torso() const { return torso_; }
