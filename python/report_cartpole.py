@@ -21,23 +21,24 @@ missing or unreadable is reported (stderr and report) and left without figures, 
 case does not hide the others.
 """
 import csv
-import html
 import json
 import math
 import os
 import re
 import sys
 
+import report_common
+from report_common import fmt, number, to_html, to_markdown
+
 PROG = "report_cartpole.py"
 
 
 def fail(message):
-    sys.stderr.write(f"{PROG}: {message}\n")
-    sys.exit(1)
+    report_common.fail(PROG, message)
 
 
 def warn(message):
-    sys.stderr.write(f"{PROG}: warning: {message}\n")
+    report_common.warn(PROG, message)
 
 
 try:
@@ -129,14 +130,6 @@ def check_report(report):
             if not isinstance(ys, list) or len(ys) != len(x):
                 return f'weights_design series "{label}" does not have the length of "x"'
     return None
-
-
-def number(value):
-    """value as float, NaN for blanks and words like 'nan' that float() also takes."""
-    try:
-        return float(value)
-    except (TypeError, ValueError):
-        return math.nan
 
 
 def read_timeseries(path):
@@ -429,14 +422,6 @@ def case_title(case):
     return case.get("title") or case["name"]
 
 
-def fmt(value, digits=2):
-    if isinstance(value, bool) or value is None:
-        return "—"
-    if isinstance(value, (int, float)):
-        return f"{value:.{digits}f}" if isinstance(value, float) else str(value)
-    return str(value)
-
-
 def yes_no(value):
     return {True: "yes", False: "no"}.get(value, "—")
 
@@ -544,69 +529,6 @@ def figure_blocks(report, cases, made):
         if made.get(key):
             blocks.append(("fig", made[key], caption))
     return blocks
-
-
-def md_cell(text):
-    return str(text).replace("|", "\\|").replace("\n", " ")
-
-
-def to_markdown(title, blocks):
-    out = [f"# {title}", ""]
-    for block in blocks:
-        kind = block[0]
-        if kind == "h":
-            out += ["#" * block[1] + " " + block[2], ""]
-        elif kind == "p":
-            out += [block[1], ""]
-        elif kind == "code":
-            out += ["```", block[1], "```", ""]
-        elif kind == "list":
-            out += [f"* {md_cell(item)}" for item in block[1]] + [""]
-        elif kind == "table":
-            out.append("| " + " | ".join(md_cell(h) for h in block[1]) + " |")
-            out.append("|" + "---|" * len(block[1]))
-            out += ["| " + " | ".join(md_cell(c) for c in row) + " |" for row in block[2]]
-            out.append("")
-        elif kind == "fig":
-            out += [f"![{md_cell(block[2])}](figures/{block[1]})", "", f"*{block[2]}*", ""]
-    return "\n".join(out)
-
-
-CSS = """body { font-family: sans-serif; max-width: 1100px; margin: 2em auto; padding: 0 1em; color: #222; }
-table { border-collapse: collapse; margin: 1em 0; font-size: 0.9em; }
-th, td { border: 1px solid #bbb; padding: 0.3em 0.6em; vertical-align: top; }
-th { background: #eee; }
-tr:nth-child(even) td { background: #f8f8f8; }
-pre { background: #f4f4f4; padding: 0.6em; overflow-x: auto; }
-figure { margin: 1.5em 0; }
-figure img { max-width: 100%; border: 1px solid #ddd; }
-figcaption { font-style: italic; margin-top: 0.3em; }"""
-
-
-def to_html(title, blocks):
-    e = html.escape
-    out = ["<!DOCTYPE html>", '<html lang="en">', "<head>", '<meta charset="utf-8">',
-           f"<title>{e(title)}</title>", f"<style>\n{CSS}\n</style>", "</head>", "<body>", f"<h1>{e(title)}</h1>"]
-    for block in blocks:
-        kind = block[0]
-        if kind == "h":
-            out.append(f"<h{block[1]}>{e(block[2])}</h{block[1]}>")
-        elif kind == "p":
-            out.append(f"<p>{e(block[1])}</p>")
-        elif kind == "code":
-            out.append(f"<pre><code>{e(block[1])}</code></pre>")
-        elif kind == "list":
-            out.append("<ul>" + "".join(f"<li>{e(item)}</li>" for item in block[1]) + "</ul>")
-        elif kind == "table":
-            out.append("<table>")
-            out.append("<tr>" + "".join(f"<th>{e(h)}</th>" for h in block[1]) + "</tr>")
-            out += ["<tr>" + "".join(f"<td>{e(str(c))}</td>" for c in row) + "</tr>" for row in block[2]]
-            out.append("</table>")
-        elif kind == "fig":
-            out.append(f'<figure><img src="figures/{e(block[1])}" alt="{e(block[2])}">'
-                       f"<figcaption>{e(block[2])}</figcaption></figure>")
-    out += ["</body>", "</html>", ""]
-    return "\n".join(out)
 
 
 # ----------------------------------------------------------------------------------------------
