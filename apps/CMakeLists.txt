@@ -8,6 +8,7 @@ add_executable(dyadic
   cmd_simulate.cpp
   cmd_controller.cpp
   cmd_report.cpp
+  report_biped.cpp
   run_output.cpp
   lsq_input.cpp
   plan_report.cpp

@@ -1,9 +1,10 @@
-// dyadic report cartpole: the cart-pole benchmark of the thesis (section 6.1.3) end to end — the
-// scenario files of cases nominal and 1-10 (examples/cartpole/cases), the baseline (Åström–Furuta,
-// two tunings) from starts A and B, cases nominal and 4 on the MuJoCo plant, and the robustness
-// sweeps (parameter error, sampling period) of every controller — into DIR/cases/<name>/ (CSV, JSON)
-// and DIR/report.json, then python/report_cartpole.py makes DIR/figures/*.png, DIR/report.md and
-// DIR/report.html.
+// dyadic report BENCHMARK: a benchmark of the thesis end to end, into DIR/cases/<name>/ (CSV, JSON),
+// DIR/report.json and, through python/report_<benchmark>.py, DIR/figures/*.png, DIR/report.md and
+// DIR/report.html. This file: the command, the helpers the reports share (report.hpp) and the
+// cart-pole report (section 6.1.3): the scenario files of cases nominal and 1-10
+// (examples/cartpole/cases), the baseline (Åström–Furuta, two tunings) from starts A and B, cases
+// nominal and 4 on the MuJoCo plant, and the robustness sweeps (parameter error, sampling period) of
+// every controller. The biped report (section 6.2.3) is report_biped.cpp.
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "report.hpp"
 #include "run_output.hpp"
 #include "dyadic/sim/swing_up_metrics.hpp"
 #include "dyadic/control/cartpole_controller.hpp"
@@ -28,19 +30,66 @@
 #endif
 
 namespace dyadic::app {
+
+namespace report {
+
+namespace fs = std::filesystem;
+
+std::string cases_dir(const ReportOptions& o) {
+  return o.cases_dir.empty() ? std::string(DYADIC_EXAMPLES_DIR) + "/" + o.what + "/cases" : o.cases_dir;
+}
+
+sim::Scenario load_case(const std::string& dir, const std::string& file) {
+  return control::load_scenario_file((fs::path(dir) / (file + ".yaml")).string());
+}
+
+void set_period(sim::Scenario& sc, double T) {
+  sc.sampling_period = T;
+  sc.periods = sim::sampling_periods(sc.duration, T);
+}
+
+void set_duration(sim::Scenario& sc, double duration) {
+  sc.duration = duration;
+  sc.periods = sim::sampling_periods(duration, sc.sampling_period);
+}
+
+void progress(int i, int n, const std::string& name, const std::string& plant, const std::string& text) {
+  fmt::print(stderr, "[{:2}/{}] {:<18} {:<7} {}\n", i, n, name, plant, text);
+}
+
+json optional_number(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
+json run_fields(const sim::RunSummary& r) {
+  json j;
+  j["completed"] = r.completed;
+  j["ended"] = {{"t", r.ended_t}, {"reason", r.completed ? std::string("duration reached") : r.ended_reason}};
+  j["t_end"] = r.t_end;
+  j["wall_time"] = r.wall_seconds;
+  j["max_abs_u_demanded"] = r.max_abs_u_demanded;
+  j["max_abs_u_applied"] = r.max_abs_u_applied;
+  return j;
+}
+
+int finish_report(const ReportOptions& o, const json& rep, const std::string& script) {
+  const fs::path out(o.out);
+  std::ofstream js = open_for_writing(out / "report.json");
+  js << rep.dump(2) << "\n";
+  close_written(js, out / "report.json");
+  if (!o.no_plots) run_python(script, o.out, "report");
+  fmt::print("report: {}\n", (out / (o.no_plots ? "report.json" : "report.md")).string());
+  return 0;
+}
+
+}  // namespace report
+
 namespace {
 
 namespace fs = std::filesystem;
-using json = nlohmann::ordered_json;
+using report::json;
+using report::ReportOptions;
 
 constexpr double kMinTime = 1.12;  // s: bang-bang swing-up to upright at rest under +-20 N (issue 5)
 constexpr double kHold = 5.0;      // s: the pole must stay within the band for the run's last 5 s
-
-struct ReportOptions {
-  std::string what, out;
-  std::string cases_dir = std::string(DYADIC_EXAMPLES_DIR) + "/cartpole/cases";
-  bool no_plots = false, quick = false;
-};
 
 struct Case {
   std::string name, file, title, controller, plant, start, group;
@@ -156,11 +205,6 @@ model::Model with_error(const model::Model& m, double e) {
   return c;
 }
 
-void set_period(sim::Scenario& sc, double T) {
-  sc.sampling_period = T;
-  sc.periods = sim::sampling_periods(sc.duration, T);
-}
-
 std::string statement(const Score& s, const sim::RunSummary& r) {
   if (!s.success) return fmt::format("not up within the run (peak demand {:.0f} N)", r.max_abs_u_demanded);
   static const char* nth[] = {"1st", "2nd", "3rd"};
@@ -213,8 +257,8 @@ json cycle_timing(const std::string& cases_dir) {
           {"note", "steady_clock around each node (includes the clock's cost), fastest of 50 rounds over 200 samples; bench_control is the benchmark"}};
 }
 
-int run_report(const ReportOptions& o) {
-  if (o.what != "cartpole") throw std::invalid_argument("report: unknown benchmark '" + o.what + "' (cartpole)");
+int run_cartpole_report(const ReportOptions& o) {
+  const std::string cases_dir = report::cases_dir(o);
   const fs::path out(o.out);
   fs::create_directories(out);
   json rep;
@@ -228,12 +272,12 @@ int run_report(const ReportOptions& o) {
   for (const Case& c : all) {
     ++i;
     if (c.plant == "mujoco" && !sim::plant_available("mujoco")) continue;
-    const std::string file = (fs::path(o.cases_dir) / (c.file + ".yaml")).string();
-    const sim::Scenario sc = control::load_scenario_file(file);
+    const std::string file = (fs::path(cases_dir) / (c.file + ".yaml")).string();
+    const sim::Scenario sc = report::load_case(cases_dir, c.file);
     const fs::path dir = out / "cases" / c.name;
     const RunResult r = run_case(sc, c.plant, &dir);
     const Score& s = r.score;
-    fmt::print(stderr, "[{:2}/{}] {:<18} {:<7} {}\n", i, all.size(), c.name, c.plant, statement(s, r.summary));
+    report::progress(i, static_cast<int>(all.size()), c.name, c.plant, statement(s, r.summary));
     json j;
     j["name"] = c.name, j["title"] = c.title, j["controller"] = c.controller, j["plant"] = c.plant, j["start"] = c.start;
     j["figure_group"] = c.group;
@@ -243,6 +287,7 @@ int run_report(const ReportOptions& o) {
       j["groups"] = g;
     }
     j["dir"] = "cases/" + c.name, j["scenario"] = file, j["thesis"] = c.thesis, j["success"] = s.success;
+    j.update(report::run_fields(r.summary));
     j["time_to_upright"] = s.success ? json(s.m.time_to_upright) : json(nullptr);
     j["ratio_to_min_time"] = s.success ? json(s.m.time_to_upright / kMinTime) : json(nullptr);
     j["swings"] = s.swings, j["falls"] = s.falls;
@@ -265,7 +310,7 @@ int run_report(const ReportOptions& o) {
   const std::vector<std::pair<std::string, std::string>> ctrls = {
       {"hierarchical", "nominal"}, {"af_fragile", "af_fragile_A"}, {"af_robust", "af_robust_A"}};
   for (const auto& [name, file] : ctrls) {
-    const sim::Scenario base = control::load_scenario_file((fs::path(o.cases_dir) / (file + ".yaml")).string());
+    const sim::Scenario base = report::load_case(cases_dir, file);
     double max_e = -1, max_T = -1;
     bool ok_e = true, ok_T = true;
     const int ne = o.quick ? 10 : 19;
@@ -282,7 +327,7 @@ int run_report(const ReportOptions& o) {
     for (int k = 1; k <= 15; ++k) {
       const double T = 0.01 * k;
       sim::Scenario sc = base;
-      set_period(sc, T);
+      report::set_period(sc, T);
       const RunResult r = run_case(sc, "native", nullptr);
       ok_T = ok_T && r.score.success;
       if (ok_T) max_T = T;
@@ -310,13 +355,14 @@ int run_report(const ReportOptions& o) {
     series[name] = v;
   }
   rep["weights_design"] = {{"x", x}, {"series", series}};
-  rep["cycle_benchmark"] = cycle_timing(o.cases_dir);
-  std::ofstream js = open_for_writing(out / "report.json");
-  js << rep.dump(2) << "\n";
-  close_written(js, out / "report.json");
-  if (!o.no_plots) run_python("report_cartpole.py", o.out, "report");
-  fmt::print("report: {}\n", (out / (o.no_plots ? "report.json" : "report.md")).string());
-  return 0;
+  rep["cycle_benchmark"] = cycle_timing(cases_dir);
+  return report::finish_report(o, rep, "report_cartpole.py");
+}
+
+int run_report(const ReportOptions& o) {
+  if (o.what == "cartpole") return run_cartpole_report(o);
+  if (o.what == "biped") return report::run_biped_report(o);
+  throw std::invalid_argument("report: unknown benchmark '" + o.what + "' (cartpole or biped)");
 }
 
 }  // namespace
@@ -328,14 +374,29 @@ Command add_report_command(CLI::App& app) {
       "dyadic report cartpole --out DIR runs the thesis' cart-pole cases nominal and 1-10 (examples/cartpole/cases),\n"
       "the Åström–Furuta baseline (fragile and robust tunings) from starts A and B, cases nominal and 4 on the\n"
       "MuJoCo plant, and the robustness sweeps (parameter error 0..0.9, sampling period 0.01..0.15 s) of every\n"
-      "controller. Writes DIR/cases/<case>/{timeseries.csv,events.csv,summary.json}, DIR/report.json and, through\n"
-      "python/report_cartpole.py, DIR/figures/*.png, DIR/report.md and DIR/report.html. Progress on stderr.");
-  cmd->add_option("BENCHMARK", o->what, "the benchmark: cartpole")->required();
+      "controller.\n"
+      "dyadic report biped --out DIR runs the biped cases stand, walk_0.1, walk_0.5, walk_1.0, walk_1.2 and\n"
+      "schedule (examples/biped/cases) and passive (no controller: the fall detection's reference) on the native\n"
+      "plant and walk_0.5 on the MuJoCo plant; --full adds sweeps of walk_0.5 (demanded velocity, the controller's\n"
+      "mass error, sampling period, joint sensor noise). A run that falls, or whose plant fails after a fall,\n"
+      "is a result (fell at t, ended at t), not an error.\n"
+      "Both write DIR/cases/<case>/{timeseries.csv,events.csv,summary.json}, DIR/report.json and, through\n"
+      "python/report_<benchmark>.py, DIR/figures/*, DIR/report.md and DIR/report.html. Progress on stderr.");
+  cmd->add_option("BENCHMARK", o->what, "the benchmark: cartpole | biped")
+      ->required()
+      ->check(CLI::IsMember({"cartpole", "biped"}));
   cmd->add_option("--out", o->out, "output directory")->required()->type_name("DIR");
-  cmd->add_option("--cases", o->cases_dir, "directory of the case scenario files")->type_name("DIR");
+  cmd->add_option("--cases", o->cases_dir, "directory of the case scenario files (default examples/<benchmark>/cases)")
+      ->type_name("DIR");
   cmd->add_flag("--no-plots", o->no_plots, "write report.json and the CSV files only (no Python)");
-  cmd->add_flag("--quick", o->quick, "shorter parameter-error sweep (0..0.45), for tests");
-  return {cmd, [o] { return run_report(*o); }};
+  cmd->add_flag("--full", o->full, "biped: also the sweeps (velocity, mass error, sampling period, noise)");
+  cmd->add_flag("--quick", o->quick,
+                "for tests: cartpole a shorter parameter-error sweep (0..0.45); biped every run at most 1.5 s");
+  return {cmd, [o] {
+            if (o->full && o->what == "cartpole")
+              throw std::invalid_argument("report cartpole: --full is for the biped (the cart-pole report always runs its sweeps)");
+            return run_report(*o);
+          }};
 }
 
 }  // namespace dyadic::app

@@ -1,4 +1,5 @@
-// `dyadic controller show` and `dyadic report cartpole` as a user runs them (subprocess).
+// `dyadic controller show`, `dyadic report cartpole` and `dyadic report biped` as a user runs them
+// (subprocess).
 #include <map>
 
 #include <nlohmann/json.hpp>
@@ -46,6 +47,80 @@ TEST_F(ControlCli, ReportCartpoleWritesEveryCaseAndTheSweeps) {
   EXPECT_GE(j["thresholds"]["hierarchical"]["max_parameter_error"].get<double>(), 0.45);  // the thesis: < 0.5
   EXPECT_GE(j["thresholds"]["hierarchical"]["max_period"].get<double>(), 0.06);
   EXPECT_NE(r.err.find("sweeps hierarchical"), std::string::npos);
+}
+
+// The biped report in its quick mode (every run cut to 1.5 s): every case with its keys, its files
+// and its thesis statement; the unactuated reference falls and is reported as a fall, not an error.
+// What the walking cases do is the controller's business and not asserted here.
+TEST_F(ControlCli, ReportBipedQuickHasEveryCaseAndReportsTheFall) {
+  const auto r = run("report biped --out rep --no-plots --quick");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("report: rep/report.json"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(read_text(dir_ / "rep" / "report.json"));
+  EXPECT_EQ(j["quick"], true);
+  std::map<std::string, nlohmann::json> by;
+  for (const auto& c : j["cases"]) by[c["name"]] = c;
+  const bool mujoco = by.count("mujoco_walk_0.5") > 0;
+  EXPECT_EQ(j["cases"].size(), mujoco ? 8u : 7u);
+  for (const char* n : {"stand", "walk_0.1", "walk_0.5", "walk_1.0", "walk_1.2", "schedule", "passive"}) {
+    ASSERT_TRUE(by.count(n)) << n;
+    const auto& c = by[n];
+    for (const char* key : {"title", "plant", "thesis", "completed", "ended", "t_end", "walk", "max_abs_u", "contacts",
+                            "before_fall", "ours", "agrees", "demanded_velocity"})
+      EXPECT_TRUE(c.contains(key)) << n << ": " << key;
+    for (const char* key : {"fell", "t_fall", "fall_cause", "steps", "distance", "mean_velocity", "step_length",
+                            "step_frequency", "cost_of_transport", "max_penetration"})
+      EXPECT_TRUE(c["walk"].contains(key)) << n << ": walk." << key;
+    EXPECT_LE(c["t_end"].get<double>(), 1.5 + 1e-9) << n;
+    EXPECT_EQ(c["max_abs_u"].size(), 10u) << n;  // u1 .. u10
+    EXPECT_EQ(c["contacts"].size(), 4u) << n;    // the heels and balls
+    for (const auto& [dof, v] : c["contacts"].items())
+      EXPECT_NEAR(v["on"].get<double>() + v["off"].get<double>(), c["t_end"].get<double>(), 1e-9) << n << " " << dof;
+    for (const char* f : {"timeseries.csv", "events.csv", "summary.json"})
+      EXPECT_TRUE(std::filesystem::exists(dir_ / "rep" / "cases" / n / f)) << n << "/" << f;
+    const auto summary = nlohmann::json::parse(read_text(dir_ / "rep" / "cases" / n / "summary.json"));
+    EXPECT_EQ(summary["completed"], c["completed"]) << n;
+    EXPECT_EQ(summary["walk"]["fell"], c["walk"]["fell"]) << n;
+  }
+  EXPECT_EQ(by["walk_0.5"]["thesis"], "tuned case, steady state after the second step");
+  EXPECT_EQ(by["walk_1.2"]["thesis"], "fails");
+  EXPECT_EQ(by["walk_0.1"]["thesis"], "stabilised");
+  EXPECT_EQ(by["stand"]["thesis"], "");
+  EXPECT_TRUE(by["stand"]["agrees"].is_null());
+  EXPECT_EQ(by["walk_0.5"]["demanded_velocity"], nlohmann::json::parse("[[0.0, 0.5]]"));
+  EXPECT_EQ(by["schedule"]["demanded_velocity"].size(), 7u);
+
+  // Without torques the biped collapses: a fall with its time and cause, the run itself complete.
+  const auto& p = by["passive"];
+  EXPECT_EQ(p["walk"]["fell"], true);
+  ASSERT_TRUE(p["walk"]["t_fall"].is_number());
+  EXPECT_GT(p["walk"]["t_fall"].get<double>(), 0.1);
+  EXPECT_LT(p["walk"]["t_fall"].get<double>(), 1.0);
+  EXPECT_FALSE(p["walk"]["fall_cause"].get<std::string>().empty());
+  EXPECT_EQ(p["completed"], true);
+  EXPECT_EQ(p["before_fall"]["t"], p["walk"]["t_fall"]);
+  EXPECT_EQ(p["ours"].get<std::string>().rfind("fell at t = ", 0), 0u) << p["ours"];
+  EXPECT_EQ(p["max_abs_u"]["u1"]["applied"], 0.0);
+  EXPECT_NE(r.err.find("passive"), std::string::npos) << r.err;  // one progress line per case
+  EXPECT_NE(r.err.find("fell at t = "), std::string::npos) << r.err;
+
+  // The stick figures' skeleton: every body, joints in the body frame (the hip 0.32 below the torso centre).
+  ASSERT_EQ(j["skeleton"]["bodies"].size(), 11u);
+  EXPECT_EQ(j["skeleton"]["bodies"][0]["name"], "torso");
+  EXPECT_NEAR(j["skeleton"]["bodies"][0]["points"][0][1].get<double>(), -0.32, 1e-12);
+}
+
+TEST_F(ControlCli, ReportUsageErrors) {
+  const auto r = run("report walker --out rep");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("walker"), std::string::npos) << r.err;
+  const auto f = run("report cartpole --out rep --full --no-plots");
+  EXPECT_EQ(f.exit_code, 1) << f.err;
+  EXPECT_EQ(f.err, "error: report cartpole: --full is for the biped (the cart-pole report always runs its sweeps)\n");
+  const auto h = run("report --help");
+  EXPECT_EQ(h.exit_code, 0);
+  for (const char* s : {"cartpole | biped", "--full", "--quick", "dyadic report biped --out DIR"})
+    EXPECT_NE(h.out.find(s), std::string::npos) << s << "\n" << h.out;
 }
 
 }  // namespace

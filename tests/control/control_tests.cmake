@@ -15,7 +15,12 @@ add_test(NAME control.report_cartpole_script
          COMMAND /usr/bin/python3 -m unittest ${CMAKE_CURRENT_SOURCE_DIR}/python/test_report_cartpole.py
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
-# `dyadic controller show`, `dyadic report cartpole` (subprocess).
+# The biped report script (python/report_biped.py) on synthetic results.
+add_test(NAME control.report_biped_script
+         COMMAND /usr/bin/python3 -m unittest ${CMAKE_CURRENT_SOURCE_DIR}/python/test_report_biped.py
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# `dyadic controller show`, `dyadic report cartpole`, `dyadic report biped` (subprocess).
 add_executable(control_cli_tests ${CMAKE_CURRENT_SOURCE_DIR}/control/control_cli_test.cpp)
 target_link_libraries(control_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(control_cli_tests PRIVATE DYADIC_EXE="$<TARGET_FILE:dyadic>"

@@ -1,0 +1,51 @@
+// What the benchmark reports of `dyadic report BENCHMARK` share (cmd_report.cpp: the command, these
+// helpers and the cart-pole report; report_biped.cpp: the biped report): the options, loading and
+// shortening the case files, one progress line per run, the run fields every case records, and
+// writing report.json and the Python report.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+
+#include "run_output.hpp"
+#include "dyadic/sim/run.hpp"
+#include "dyadic/sim/scenario.hpp"
+
+namespace dyadic::app::report {
+
+using json = nlohmann::ordered_json;
+
+struct ReportOptions {
+  std::string what, out;
+  std::string cases_dir;  ///< empty: examples/<what>/cases
+  bool no_plots = false, quick = false, full = false;
+};
+
+/// o.cases_dir or the benchmark's examples directory.
+std::string cases_dir(const ReportOptions& o);
+/// The case file DIR/FILE.yaml (dyadic::control's controller types).
+sim::Scenario load_case(const std::string& dir, const std::string& file);
+/// The sampling period T (and K for the same duration).
+void set_period(sim::Scenario& sc, double T);
+/// The duration (and K for the same period).
+void set_duration(sim::Scenario& sc, double duration);
+
+/// One progress line on stderr: "[ i/n] name plant text".
+void progress(int i, int n, const std::string& name, const std::string& plant, const std::string& text);
+
+/// The fields of a run every report's case has: completed, ended {t, reason}, t_end, wall_time,
+/// max_abs_u_demanded, max_abs_u_applied.
+json run_fields(const sim::RunSummary& r);
+/// null for an empty optional.
+json optional_number(const std::optional<double>& v);
+
+/// Writes DIR/report.json, runs python/<script> DIR unless --no-plots, prints "report: FILE" on
+/// stdout. Returns the exit status (0).
+int finish_report(const ReportOptions& o, const json& report, const std::string& script);
+
+/// `dyadic report biped` (report_biped.cpp).
+int run_biped_report(const ReportOptions& o);
+
+}  // namespace dyadic::app::report

@@ -1,0 +1,347 @@
+// dyadic report biped: the biped benchmark of the thesis (section 6.2.3) end to end — the case
+// files examples/biped/cases/{stand,walk_0.1,walk_0.5,walk_1.0,walk_1.2,schedule,passive}.yaml on
+// the native plant and walk_0.5 on the MuJoCo plant (with --full, sweeps of walk_0.5), into
+// DIR/cases/<name>/ (CSV, JSON) and DIR/report.json; python/report_biped.py draws the figures
+// (contact phases, torso velocity, stick figures, an HTML animation) and writes DIR/report.md,
+// DIR/report.html (docs/biped-report.md).
+//
+// A run that falls is a result: the walk scores say when (t_fall) and how; a plant that fails after
+// the fall ends the run there (sim::RunSummary::completed, "ended"). Only a bad case file stops the
+// report.
+#include <algorithm>
+#include <any>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fmt/core.h>
+
+#include "report.hpp"
+#include "run_output.hpp"
+#include "dyadic/control/biped_controller.hpp"
+#include "dyadic/mechanics/kinematics.hpp"
+#include "dyadic/sim/run.hpp"
+#include "dyadic/sim/walk_metrics.hpp"
+
+namespace dyadic::app::report {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kQuickDuration = 1.5;  // s: --quick, every run at most this long
+
+struct BipedCase {
+  std::string name, file, title, plant;
+  std::string thesis;   ///< what the thesis says about the case; empty: not in the thesis
+  std::string figures;  ///< the thesis' figures of the case, if any
+};
+
+std::vector<BipedCase> biped_cases() {
+  return {
+      {"stand", "stand", "Standing, demanded velocity 0", "native", "", ""},
+      {"walk_0.1", "walk_0.1", "Walking, demanded 0.1 m/s", "native", "stabilised", ""},
+      {"walk_0.5", "walk_0.5", "Walking, demanded 0.5 m/s (the tuned case)", "native",
+       "tuned case, steady state after the second step", "6.28-6.30"},
+      {"walk_1.0", "walk_1.0", "Walking, demanded 1.0 m/s", "native", "stabilised", ""},
+      {"walk_1.2", "walk_1.2", "Walking, demanded 1.2 m/s", "native", "fails", ""},
+      {"schedule", "schedule", "Velocity schedule 0 -> 0.5 -> 1.0 -> 0.3 m/s", "native", "", ""},
+      {"passive", "passive", "No controller (u = 0): the reference of the fall detection", "native", "", ""},
+      {"mujoco_walk_0.5", "walk_0.5", "Walking, demanded 0.5 m/s, on the MuJoCo plant", "mujoco",
+       "tuned case, steady state after the second step", "6.28-6.30"},
+  };
+}
+
+/// Per actuator the peak |u| (demanded, applied) and per contact switch the time it was on and how
+/// often it changed, over the run and up to a time (the fall: what the robot does after it is no
+/// gait, and the plant's inputs may blow up before it fails). A switch's value at t_k counts for
+/// [t_k, t_k+1). Also the torso's x and the foot strikes seen by the switches (a foot's first
+/// switch on after none) up to that time.
+class BipedTrace final : public sim::RunObserver {
+ public:
+  explicit BipedTrace(const model::Model& m) : m_(m), dofs_(m.contact_dofs()) {
+    for (int d : dofs_) {
+      const int body = m.hinges[m.dofs[d].hinge].alpha == 0 ? m.hinges[m.dofs[d].hinge].beta : m.hinges[m.dofs[d].hinge].alpha;
+      foot_.push_back(body);
+    }
+  }
+  void on_sample(const sim::Sample& s) override {
+    t_.push_back(s.t);
+    x_.push_back(s.state->X[1].x);
+    ud_.insert(ud_.end(), s.u_demanded.begin(), s.u_demanded.end());
+    ua_.insert(ua_.end(), s.u_applied.begin(), s.u_applied.end());
+    c_.insert(c_.end(), s.y->contact.begin(), s.y->contact.end());
+  }
+  /// Up to and including the last sample at or before `until`.
+  json summary(double until) const {
+    const std::size_t na = m_.actuators.size(), nc = dofs_.size();
+    std::size_t n = 0;
+    while (n < t_.size() && t_[n] <= until + 1e-12) ++n;
+    json peaks = json::object();
+    for (std::size_t p = 0; p < na; ++p) {
+      double d = 0, a = 0;
+      for (std::size_t k = 0; k < n; ++k) d = std::max(d, std::abs(ud_[k * na + p])), a = std::max(a, std::abs(ua_[k * na + p]));
+      peaks[m_.actuators[p].name] = {{"demanded", d}, {"applied", a}};
+    }
+    json contacts = json::object();
+    const double span = n ? t_[n - 1] - t_[0] : 0.0;
+    for (std::size_t i = 0; i < nc; ++i) {
+      double on = 0;
+      long long sw = 0;
+      for (std::size_t k = 1; k < n; ++k) {
+        on += c_[(k - 1) * nc + i] ? t_[k] - t_[k - 1] : 0.0;
+        sw += (c_[k * nc + i] != 0) != (c_[(k - 1) * nc + i] != 0);
+      }
+      const model::Dof& d = m_.dofs[dofs_[i]];
+      contacts[d.name] = {{"hinge", m_.hinges[d.hinge].name}, {"on", on}, {"off", std::max(span - on, 0.0)}, {"switches", sw}};
+    }
+    long long strikes = 0;
+    std::vector<int> feet = foot_;
+    std::sort(feet.begin(), feet.end());
+    feet.erase(std::unique(feet.begin(), feet.end()), feet.end());
+    for (int f : feet)
+      for (std::size_t k = 1; k < n; ++k) {
+        bool before = false, now = false;
+        for (std::size_t i = 0; i < nc; ++i)
+          if (foot_[i] == f) before = before || c_[(k - 1) * nc + i], now = now || c_[k * nc + i];
+        strikes += now && !before;
+      }
+    return {{"t", n ? t_[n - 1] : 0.0}, {"distance", n ? x_[n - 1] - x_[0] : 0.0}, {"strikes", strikes},
+            {"max_abs_u", peaks}, {"contacts", contacts}};
+  }
+
+ private:
+  const model::Model& m_;
+  std::vector<int> dofs_, foot_;
+  std::vector<double> t_, x_, ud_, ua_;
+  std::vector<char> c_;
+};
+
+/// The demanded torso velocity as (t, v) points, or an empty list for another controller.
+json demanded_velocity(const sim::Scenario& sc) {
+  json pts = json::array();
+  if (sim::controller_name(sc.controller) != "biped_hierarchical") return pts;
+  const auto& o = std::any_cast<const control::BipedControllerOptions&>(sc.controller.external);
+  for (const auto& [t, v] : o.velocity) pts.push_back({t, v});
+  return pts;
+}
+
+/// The bodies as the stick figures draw them: per body its joint points (the inner frame origins of
+/// its hinges, mechanics::Kinematics) in its own frame, from the initial state; per foot also its
+/// contact points. The figure joins a body's points in order, or, for a body with one point (the
+/// forearms), that point and its mirror image through the centre.
+json skeleton(const sim::Scenario& sc) {
+  const model::Model& m = sc.model;
+  const model::State st = sim::initial_state(sc);
+  mechanics::Kinematics kin(m);
+  kin.update(m, st);
+  std::vector<json> points(m.num_bodies() + 1, json::array());
+  for (int a = 0; a < m.num_hinges(); ++a) {
+    const model::Hinge& h = m.hinges[a];
+    if (h.links.size() < 2) continue;
+    const ga::Vec3 p = kin.frame(a, 1).s;
+    for (int b : {h.alpha, h.beta}) {
+      if (b <= 0) continue;
+      const ga::Vec3 local = ga::rotate_inverse(st.R[b], p - st.X[b]);
+      points[b].push_back({local.x, local.y});
+    }
+  }
+  json bodies = json::array();
+  for (int b = 1; b <= m.num_bodies(); ++b) {
+    // Order along the body: by the coordinate with the larger spread (legs and torso along e2, feet e1).
+    std::vector<std::pair<double, double>> pts;
+    for (const auto& p : points[b]) pts.emplace_back(p[0].get<double>(), p[1].get<double>());
+    double sx = 0, sy = 0;
+    for (const auto& [x, y] : pts) sx = std::max(sx, std::abs(x)), sy = std::max(sy, std::abs(y));
+    std::sort(pts.begin(), pts.end(), [&](const auto& l, const auto& r) { return sx > sy ? l.first < r.first : l.second < r.second; });
+    pts.erase(std::unique(pts.begin(), pts.end(), [](const auto& l, const auto& r) {
+                return std::abs(l.first - r.first) < 1e-9 && std::abs(l.second - r.second) < 1e-9;
+              }), pts.end());
+    json jp = json::array();
+    for (const auto& [x, y] : pts) jp.push_back({x, y});
+    bodies.push_back({{"name", m.bodies[b].name}, {"points", jp}});
+  }
+  return {{"bodies", bodies}, {"note", "joint points in each body's frame (x along e1, y along e2), from the initial state"}};
+}
+
+std::string fmt_opt(const std::optional<double>& v, const char* f) {
+  return v ? fmt::format(fmt::runtime(f), *v) : std::string("—");
+}
+
+/// Our result in words; `strikes`: the foot strikes up to the fall (a fallen robot's later
+/// "steps" are no gait).
+std::string statement(const sim::WalkMetrics& w, const sim::RunSummary& r, double scheduled, long long strikes) {
+  std::string s;
+  if (w.fell) {
+    s = fmt::format("fell at t = {:.2f} s ({}) after {} step{}", *w.t_fall, w.fall_cause, strikes, strikes == 1 ? "" : "s");
+  } else if (!r.completed) {
+    s = fmt::format("did not fall, but the run ended at t = {:.2f} s", r.ended_t);
+  } else if (w.steps == 0) {
+    s = fmt::format("stood {:.3g} s without a step, torso moved {:.2f} m", r.t_end, w.distance);
+  } else {
+    s = fmt::format("up for {:.3g} s: {} step{}, torso moved {:.2f} m, mean velocity after 5 s {} m/s", r.t_end,
+                    w.steps, w.steps == 1 ? "" : "s", w.distance, fmt_opt(w.mean_velocity, "{:.2f}"));
+  }
+  if (!r.completed) s += fmt::format("; the plant failed at t = {:.2f} s of {:.3g} s", r.ended_t, scheduled);
+  return s;
+}
+
+/// Whether ours agrees with the thesis' statement: "fails" needs a fall (or a failed run); the
+/// others (the robot walks, stabilised) a completed run without a fall whose mean velocity after
+/// the start-up is at least half the demanded one (`demanded`, the last of the schedule); no
+/// statement, null.
+json agrees(const std::string& thesis, const sim::WalkMetrics& w, const sim::RunSummary& r, double demanded) {
+  if (thesis.empty()) return nullptr;
+  const bool failed = w.fell || !r.completed;
+  if (thesis == "fails") return failed;
+  return !failed && w.mean_velocity && *w.mean_velocity >= 0.5 * demanded;
+}
+
+json walk_json(const sim::WalkMetrics& w) {
+  return {{"fell", w.fell},
+          {"t_fall", optional_number(w.t_fall)},
+          {"fall_cause", w.fell ? json(w.fall_cause) : json(nullptr)},
+          {"steps", w.steps},
+          {"distance", w.distance},
+          {"mean_velocity", optional_number(w.mean_velocity)},
+          {"step_length", optional_number(w.step_length)},
+          {"step_frequency", optional_number(w.step_frequency)},
+          {"work", w.work},
+          {"cost_of_transport", optional_number(w.cost_of_transport)},
+          {"max_penetration", w.max_penetration}};
+}
+
+struct Outcome {
+  ScenarioRun run;
+  json trace;  ///< peaks and contacts
+  long long strikes_before_fall = 0;
+  std::string statement(double scheduled) const {
+    return report::statement(*run.walk, run.summary, scheduled, strikes_before_fall);
+  }
+};
+
+Outcome run_biped(const sim::Scenario& sc, const std::string& plant, const fs::path* dir) {
+  BipedTrace trace(sc.model);
+  Outcome o;
+  o.run = run_scenario(sc, plant, dir, &trace);
+  if (!o.run.walk) throw std::invalid_argument("report biped: the model of " + sc.file + " has no contacts to score");
+  const json whole = trace.summary(o.run.summary.t_end);
+  o.trace = {{"max_abs_u", whole["max_abs_u"]}, {"contacts", whole["contacts"]}};
+  // Up to the fall: what the report's table shows for a robot that fell.
+  o.trace["before_fall"] = o.run.walk->t_fall ? trace.summary(*o.run.walk->t_fall) : json(nullptr);
+  if (o.run.walk->t_fall) o.strikes_before_fall = o.trace["before_fall"]["strikes"].get<long long>();
+  return o;
+}
+
+/// A sweep of walk_0.5: per value the scenario `vary` makes, one run (no files); the short record.
+template <class Vary>
+json sweep(const sim::Scenario& base, const std::string& key, const std::vector<double>& values, Vary vary,
+           const std::string& label) {
+  json points = json::array();
+  for (double v : values) {
+    sim::Scenario sc = base;
+    vary(sc, v);
+    const Outcome o = run_biped(sc, "native", nullptr);
+    const sim::WalkMetrics& w = *o.run.walk;
+    const double scheduled = static_cast<double>(sc.periods) * sc.sampling_period;
+    fmt::print(stderr, "sweep {:<10} {} = {:<6g} {}\n", label, key, v, o.statement(scheduled));
+    json p = {{key, v}};
+    p.update(run_fields(o.run.summary));
+    p["walk"] = walk_json(w);
+    p["ours"] = o.statement(scheduled);
+    points.push_back(p);
+  }
+  return points;
+}
+
+void set_velocity(sim::Scenario& sc, double v) {
+  auto o = std::any_cast<control::BipedControllerOptions>(sc.controller.external);
+  o.velocity = {{0.0, v}};
+  sc.controller.external = o;
+}
+
+}  // namespace
+
+int run_biped_report(const ReportOptions& o) {
+  const std::string dir = cases_dir(o);
+  const fs::path out(o.out);
+  fs::create_directories(out);
+  json rep;
+  rep["title"] = "Biped benchmark (thesis section 6.2.3)";
+  rep["command"] = "dyadic report biped --out " + o.out + (o.full ? " --full" : "") + (o.quick ? " --quick" : "");
+  rep["quick"] = o.quick;
+  rep["quick_duration"] = o.quick ? json(kQuickDuration) : json(nullptr);
+  json jc = json::array();
+  const auto all = biped_cases();
+  std::optional<json> skel;
+  int i = 0;
+  for (const BipedCase& c : all) {
+    ++i;
+    if (c.plant == "mujoco" && !sim::plant_available("mujoco")) {
+      progress(i, static_cast<int>(all.size()), c.name, c.plant, "skipped: the MuJoCo plant is not part of this build");
+      continue;
+    }
+    sim::Scenario sc = load_case(dir, c.file);
+    if (o.quick && sc.duration > kQuickDuration) set_duration(sc, kQuickDuration);
+    if (!skel) skel = skeleton(sc);
+    const double scheduled = static_cast<double>(sc.periods) * sc.sampling_period;
+    const fs::path case_dir = out / "cases" / c.name;
+    json j;
+    j["name"] = c.name, j["title"] = c.title, j["plant"] = c.plant, j["dir"] = "cases/" + c.name;
+    j["scenario"] = sc.file, j["controller"] = sim::controller_name(sc.controller);
+    j["thesis"] = c.thesis, j["thesis_figures"] = c.figures;
+    j["duration"] = scheduled, j["sampling_period"] = sc.sampling_period;
+    j["demanded_velocity"] = demanded_velocity(sc);
+    try {
+      const Outcome r = run_biped(sc, c.plant, &case_dir);
+      const sim::WalkMetrics& w = *r.run.walk;
+      j.update(run_fields(r.run.summary));
+      j["walk"] = walk_json(w);
+      j.update(r.trace);
+      j["ours"] = r.statement(scheduled);
+      const json& dv = j["demanded_velocity"];
+      j["agrees"] = agrees(c.thesis, w, r.run.summary, dv.empty() ? 0.0 : dv.back()[1].get<double>());
+      j["error"] = nullptr;
+      progress(i, static_cast<int>(all.size()), c.name, c.plant,
+               fmt::format("{} (wall {:.1f} s)", j["ours"].get<std::string>(), r.run.summary.wall_seconds));
+    } catch (const std::runtime_error& e) {
+      // The controller failed (e.g. a non-finite input): this case has no result, the others go on.
+      j["completed"] = false, j["error"] = e.what();
+      j["ours"] = std::string("no result: ") + e.what();
+      j["agrees"] = nullptr;
+      progress(i, static_cast<int>(all.size()), c.name, c.plant, j["ours"].get<std::string>());
+    }
+    jc.push_back(j);
+  }
+  rep["cases"] = jc;
+  rep["skeleton"] = skel ? *skel : json(nullptr);
+
+  if (o.full) {
+    sim::Scenario base = load_case(dir, "walk_0.5");
+    if (o.quick && base.duration > kQuickDuration) set_duration(base, kQuickDuration);
+    json sw;
+    std::vector<double> vs;
+    for (int k = 1; k <= 15; ++k) vs.push_back(0.1 * k);
+    sw["velocity"] = sweep(base, "velocity", vs, set_velocity, "velocity");
+    // The controller believes every mass and inertia (1 + e) times the plant's.
+    sw["mass_error"] = sweep(base, "error", {-0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3},
+                             [](sim::Scenario& sc, double e) {
+                               model::Model m = sc.model;
+                               for (auto& b : m.bodies) b.mass *= 1.0 + e, b.inertia = (1.0 + e) * b.inertia;
+                               sc.controller_model_override = m;
+                             }, "mass");
+    sw["sampling"] = sweep(base, "period", {0.005, 0.01, 0.02, 0.03, 0.04}, set_period, "sampling");
+    // Every measured joint: sigma on q [rad], 10 sigma on qdot [rad/s].
+    sw["noise"] = sweep(base, "sigma", {0.0, 0.001, 0.003, 0.01, 0.03},
+                        [](sim::Scenario& sc, double s) {
+                          const std::size_t n = sc.measurement.dofs.size();
+                          sc.measurement.sigma_q.assign(n, s);
+                          sc.measurement.sigma_qdot.assign(n, 10.0 * s);
+                        }, "noise");
+    rep["sweeps"] = sw;
+  }
+  return finish_report(o, rep, "report_biped.py");
+}
+
+}  // namespace dyadic::app::report
