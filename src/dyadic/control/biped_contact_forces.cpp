@@ -54,18 +54,16 @@ void DemandedContactForces::compute(const model::State& s, std::span<const doubl
   lsq::ProblemData& v = lsq_.values();
   // Explicit rows (Table 6.12): the demands (6.28)-(6.30), and zero forces where contact should end.
   v.zd[W1] = 20.0 * (0.0 - pitch) + 2.0 * std::sqrt(20.0) * (0.0 - s.omega[t].z);        // (6.28)
-  // (6.29), plus ours while the robot is asked to stand (|Xdot_d1_1| below stand_speed) and no
-  // step is wanted (IS = 0): the centre of mass is drawn over the middle of the contact points
-  // that are kept, else nothing holds a standing robot over its feet.
+  // (6.29), plus ours while no step is wanted (IS = 0): the centre of mass is drawn over the
+  // middle of the contact points that are on, else nothing holds a standing robot over its feet.
   double balance = 0.0;
-  const double standing = (1.0 - f[IS]) * limit(0.0, 1.0, 1.0 - std::abs(velocity) / o_.stand_speed);
-  if (o_.balance_gain > 0 && standing > 0) {
+  if (o_.balance_gain > 0 && f[IS] < 1.0) {
     double mx = 0.0, support = 0.0;
     int on = 0;
     for (int b = 1; b <= m_.num_bodies(); ++b) mx += m_.bodies[b].mass * s.X[b].x;
     for (int c = 0; c < 4; ++c)
       if (f[TB_d4 + c] >= 0.5) support += p_.contacts[c].point(s).x, ++on;
-    if (on > 0) balance = standing * o_.balance_gain * (support / on - mx / p_.total_mass);
+    if (on > 0) balance = (1.0 - f[IS]) * o_.balance_gain * (support / on - mx / p_.total_mass);
   }
   v.zd[A1] = limit(-2.0, 2.0, 2.0 * std::sqrt(5.0) * (velocity - s.Xdot[t].x) + balance);  // (6.29)
   v.zd[A2] = 10.0 * (o_.height - X1.y) + 2.0 * std::sqrt(10.0) * (0.0 - s.Xdot[t].y);      // (6.30)

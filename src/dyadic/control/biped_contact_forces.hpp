@@ -43,11 +43,9 @@ struct ContactForcesOptions {
   /// torso demands are realisable (false: the thesis' single solve, forces may pull).
   bool realisable = true;
   double min_normal = 2.0;  ///< [N] the floor of (6.33)
-  /// Ours: [1/s^2] gain of (1 - IS) s k (x_support - x_com) added to (6.29), x_support the mean x
-  /// of the contact points to keep (TB_d >= 0.5), x_com the whole robot's, s = 1 - |Xdot_d1_1| /
-  /// stand_speed clipped to [0, 1] (only a robot asked to stand is held over its feet); 0 = (6.29).
+  /// Ours: [1/s^2] gain (1 - IS) k (x_support - x_com) added to (6.29), x_support the mean x of the
+  /// contact points to keep (TB_d >= 0.5), x_com the whole robot's; 0 = the thesis' (6.29).
   double balance_gain = 5.0;
-  double stand_speed = 0.05;  ///< [m/s]
   std::string fuzzy = "fuzzy", velocity = "velocity demand";
   std::string torso_demand = "torso demand", torso_weights = "torso weights";
   std::string force_demand = "contact force demand", force_weights = "contact force weights";
