@@ -12,10 +12,20 @@ add_executable(dyadic
   run_output.cpp
   lsq_input.cpp
   plan_report.cpp
+  build_info.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/build_commit.cpp
 )
+# The commit the program is built from (summary.json, report.json, --version), refreshed every build.
+add_custom_target(dyadic_build_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/build_commit.cpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/build_commit.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/build_commit.cpp
+  COMMENT "dyadic: the git commit of this build")
+add_dependencies(dyadic dyadic_build_commit)
 target_link_libraries(dyadic PRIVATE dyadic::io dyadic::lsq dyadic::mechanics dyadic::model fmt::fmt nlohmann_json::nlohmann_json)
 # `dyadic simulate` (cmd_simulate.cpp): the sampled-data loop; --plot runs python/plot_run.py.
 target_link_libraries(dyadic PRIVATE dyadic::sim dyadic::control)
+target_compile_definitions(dyadic PRIVATE DYADIC_VERSION="${PROJECT_VERSION}" DYADIC_BUILD_TYPE="${CMAKE_BUILD_TYPE}$<$<BOOL:${DYADIC_SANITIZE}>:+sanitize>")
 target_compile_definitions(dyadic PRIVATE DYADIC_PYTHON_DIR="${PROJECT_SOURCE_DIR}/python" DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 target_link_libraries(dyadic PRIVATE dyadic::control_baseline)
 if(TARGET CLI11::CLI11)

@@ -17,6 +17,7 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include "build_info.hpp"
 #include "command.hpp"
 #include "report.hpp"
 #include "run_output.hpp"
@@ -264,6 +265,7 @@ int run_cartpole_report(const ReportOptions& o) {
   json rep;
   rep["title"] = "Cart-pole benchmark (thesis section 6.1)";
   rep["command"] = "dyadic report cartpole --out " + o.out;
+  rep["build"] = build_info();
   rep["min_time"] = kMinTime;
   rep["upright_band_deg"] = 10;
   json jc = json::array();

@@ -11,11 +11,13 @@
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
+#include "build_info.hpp"
 #include "command.hpp"
 
 int main(int argc, char** argv) {
   using namespace dyadic::app;
   CLI::App app{"dyadic: weighted least squares by dyadic reduction; models and their constraint tasks", "dyadic"};
+  app.set_version_flag("--version", version_line());
   app.require_subcommand(1);
   const std::vector<Command> commands = {add_solve_command(app), add_analyze_command(app), add_model_command(app),
                                          add_export_task_command(app), add_export_mjcf_command(app),
@@ -25,6 +27,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     fmt::print(stderr, "error: {} (see 'dyadic --help')\n", e.what());

@@ -18,6 +18,7 @@
 
 #include <fmt/core.h>
 
+#include "build_info.hpp"
 #include "report.hpp"
 #include "run_output.hpp"
 #include "dyadic/control/biped_controller.hpp"
@@ -270,6 +271,7 @@ int run_biped_report(const ReportOptions& o) {
   json rep;
   rep["title"] = "Biped benchmark (thesis section 6.2.3)";
   rep["command"] = "dyadic report biped --out " + o.out + (o.full ? " --full" : "") + (o.quick ? " --quick" : "");
+  rep["build"] = build_info();
   rep["quick"] = o.quick;
   rep["quick_duration"] = o.quick ? json(kQuickDuration) : json(nullptr);
   json jc = json::array();

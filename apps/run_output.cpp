@@ -1,5 +1,7 @@
 #include "run_output.hpp"
 
+#include "build_info.hpp"
+
 #include <unistd.h>
 #include <sys/wait.h>
 
@@ -93,6 +95,7 @@ ScenarioRun run_scenario(const sim::Scenario& sc, const std::string& backend, co
     close_written(ts, *dir / "timeseries.csv"), close_written(ev, *dir / "events.csv");
     nlohmann::ordered_json scores = nlohmann::ordered_json::object();
     if (walk) scores["walk"] = walk->to_json();
+    scores["build"] = build_info();
     std::ofstream js = open_for_writing(*dir / "summary.json");
     js << sim::summary_json(sc, r, &scores);
     close_written(js, *dir / "summary.json");

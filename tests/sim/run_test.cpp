@@ -725,6 +725,39 @@ TEST(SimulateCli, CartPoleReachesItsStopAndPlots) {
   }
 }
 
+// Every summary.json records what produced it (version, commit, build type), `dyadic --version`
+// says the same, and the same scenario run twice gives byte-identical files (the seeded noise too).
+TEST(SimulateCli, ResultsRecordTheirBuildAndRepeatBitForBit) {
+  if (!plant_available("native")) GTEST_SKIP() << "the native plant is not part of this build";
+  const std::string a = ::testing::TempDir() + "/sim_cli_repeat_a", b = ::testing::TempDir() + "/sim_cli_repeat_b";
+  for (const std::string& dir : {a, b}) {
+    std::filesystem::remove_all(dir);
+    const Result r = run_cli("simulate " + kExamples + "/cartpole/cases/case7.yaml --out '" + dir + "' --quiet");
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+  const auto slurp = [](const std::string& f) {
+    std::ifstream in(f, std::ios::binary);
+    std::stringstream t;
+    t << in.rdbuf();
+    return t.str();
+  };
+  for (const char* f : {"/timeseries.csv", "/events.csv"}) {
+    const std::string x = slurp(a + f);
+    EXPECT_GT(x.size(), 100u) << f;  // events: the end-stop hits
+    EXPECT_TRUE(x == slurp(b + f)) << f << " differs between two runs";
+  }
+  std::ifstream in(a + "/summary.json");
+  const auto j = nlohmann::json::parse(in);
+  ASSERT_TRUE(j.contains("build")) << j.dump(2);
+  EXPECT_EQ(j["build"]["version"], "0.1.0");
+  const std::string commit = j["build"]["commit"];
+  EXPECT_TRUE(commit == "unknown" || (commit.size() >= 40 && commit.find_first_not_of("0123456789abcdef") >= 40)) << commit;
+  EXPECT_FALSE(j["build"]["build_type"].get<std::string>().empty());
+  const Result v = run_cli("--version");
+  EXPECT_EQ(v.code, 0);
+  EXPECT_NE(v.out.find("dyadic 0.1.0 (commit " + commit), std::string::npos) << v.out;
+}
+
 // A legged run's summary.json has the walk scores (sim::WalkRecorder), and its time series the
 // body poses they come from.
 TEST(SimulateCli, BipedStandingSummaryHasTheWalkScores) {
