@@ -96,6 +96,9 @@ ScenarioRun run_scenario(const sim::Scenario& sc, const std::string& backend, co
     nlohmann::ordered_json scores = nlohmann::ordered_json::object();
     if (walk) scores["walk"] = walk->to_json();
     scores["build"] = build_info();
+    nlohmann::ordered_json warnings = nlohmann::ordered_json::object();  // the plant's (MuJoCo's), by kind
+    for (const auto& [kind, n] : plant->warning_counts()) warnings[kind] = n;
+    scores["plant_warnings"] = warnings;
     std::ofstream js = open_for_writing(*dir / "summary.json");
     js << sim::summary_json(sc, r, &scores);
     close_written(js, *dir / "summary.json");

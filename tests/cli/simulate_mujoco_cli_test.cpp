@@ -54,6 +54,26 @@ TEST_F(SimulateMujoco, InstabilityEndsTheRunWithOneLineTheTimeAndTheDof) {
   EXPECT_EQ(static_cast<long long>(rows.size()), j["samples"].get<long long>() + 1);  // the header and every sample
   EXPECT_FALSE(std::filesystem::exists(dir_ / "MUJOCO_LOG.TXT"));
   EXPECT_FALSE(std::filesystem::exists(dir_ / "out" / "MUJOCO_LOG.TXT"));
+  EXPECT_GE(j["plant_warnings"]["bad_qacc"].get<long>() + j["plant_warnings"]["bad_qvel"].get<long>() +
+                j["plant_warnings"]["bad_qpos"].get<long>(), 1) << j["plant_warnings"];
+}
+
+// on_warning: count lets MuJoCo go on as it does (it resets the state) and counts what it warned.
+TEST_F(SimulateMujoco, CountedWarningsRunThroughAndAreInTheSummary) {
+  write_scenario("{timestep: 0.01, integrator: Euler, on_warning: count}");
+  const auto r = run("simulate stiff_run.yaml --out out --plant mujoco --quiet");
+  if (r.err.find("not part of this build") != std::string::npos) GTEST_SKIP() << r.err;
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(dyadic::testing::read_text(dir_ / "out" / "summary.json"));
+  EXPECT_EQ(j["completed"], true);
+  long n = 0;
+  for (const auto& [k, v] : j["plant_warnings"].items()) n += v.get<long>();
+  EXPECT_GE(n, 1) << j["plant_warnings"];
+  write_scenario("{on_warning: maybe}");
+  const auto bad = run("simulate stiff_run.yaml --out out2 --plant mujoco --quiet");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("stiff_run.yaml:7: plant.mujoco.on_warning:"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("expected stop or count"), std::string::npos) << bad.err;
 }
 
 TEST_F(SimulateMujoco, AStableStepRunsThrough) {

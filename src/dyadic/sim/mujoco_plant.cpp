@@ -330,6 +330,12 @@ long MujocoPlant::warning_count() const {
   return n;
 }
 
+std::vector<std::pair<std::string, long>> MujocoPlant::warning_counts() const {
+  std::vector<std::pair<std::string, long>> c;
+  for (int k = 0; k < mjNWARNING; ++k) c.emplace_back(warning_name(k), warnings_[k]);
+  return c;
+}
+
 const char* MujocoPlant::warning_name(int kind) {
   static const char* const names[mjNWARNING] = {"inertia",  "contact_full", "constraint_full", "vgeom_full",
                                                 "bad_qpos", "bad_qvel",     "bad_qacc",        "bad_ctrl"};

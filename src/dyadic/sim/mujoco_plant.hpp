@@ -98,6 +98,7 @@ class MujocoPlant final : public Plant {
   /// those of the step that stopped the run.
   const std::array<long, mjNWARNING>& warnings() const { return warnings_; }
   long warning_count() const;  ///< sum of warnings()
+  std::vector<std::pair<std::string, long>> warning_counts() const override;  ///< every kind, by warning_name
   /// Short name of a mjtWarning kind: "inertia", "contact_full", "constraint_full", "vgeom_full",
   /// "bad_qpos", "bad_qvel", "bad_qacc", "bad_ctrl".
   static const char* warning_name(int kind);

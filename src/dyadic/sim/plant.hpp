@@ -9,6 +9,7 @@
 
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dyadic/model/model.hpp"
@@ -50,6 +51,8 @@ class Plant {
   virtual std::vector<PlantEvent> take_events() = 0;
   /// Kinetic + gravitational potential energy (+ spring energy) of the current state [J].
   virtual double energy() const = 0;
+  /// The simulator's warnings so far, by kind (MuJoCo's instability, bad qacc, ...); none by default.
+  virtual std::vector<std::pair<std::string, long>> warning_counts() const { return {}; }
 };
 
 }  // namespace dyadic::sim

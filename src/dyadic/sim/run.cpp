@@ -279,6 +279,8 @@ std::unique_ptr<Plant> make_plant(const std::string& backend, const Scenario& sc
     if (sc.mujoco.integrator) o.integrator = *sc.mujoco.integrator;
     if (!sc.mujoco.drop_hinges.empty()) o.drop_hinges = sc.mujoco.drop_hinges;
     if (sc.mujoco.contacts) o.contacts = *sc.mujoco.contacts;
+    if (sc.mujoco.on_warning)
+      o.on_warning = *sc.mujoco.on_warning == "count" ? MujocoPlantOptions::OnWarning::count : MujocoPlantOptions::OnWarning::stop;
     return std::make_unique<MujocoPlant>(sc.model, o);
 #else
     throw std::runtime_error("the MuJoCo plant is not part of this build (src/dyadic/sim/mujoco_plant.cpp missing); "

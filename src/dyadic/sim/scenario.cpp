@@ -48,7 +48,7 @@ const std::vector<std::string> kTopKeys = {"name",    "version",         "model"
 const std::vector<std::string> kInitialKeys = {"position", "rate"};
 const std::vector<std::string> kPlantKeys = {"method",   "rtol",           "atol",  "max_step",
                                              "rk4_step", "projection_tol", "mujoco"};
-const std::vector<std::string> kMujocoKeys = {"timestep", "integrator", "drop_hinges", "contacts"};
+const std::vector<std::string> kMujocoKeys = {"timestep", "integrator", "drop_hinges", "contacts", "on_warning"};
 const std::vector<std::string> kMeasurementKeys = {"dofs", "noise", "seed", "contact_tolerance"};
 const std::vector<std::string> kNoiseKeys = {"q", "qdot"};
 const std::vector<std::string> kControllerKeys = {"type", "delay", "u", "gains"};
@@ -278,6 +278,11 @@ void ScenarioLoader::read_plant(const Field& f) {
       }
     }
     if (auto v = mm.optional("contacts")) j.contacts = boolean(*v);
+    if (auto v = mm.optional("on_warning")) {
+      j.on_warning = text(*v);
+      if (*j.on_warning != "stop" && *j.on_warning != "count")
+        fail(*v, fmt::format("expected stop or count, got {}", quote(*j.on_warning)));
+    }
   }
 }
 

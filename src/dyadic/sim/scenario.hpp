@@ -55,6 +55,7 @@ struct MujocoSpec {
   std::optional<std::string> integrator;    ///< "Euler", "RK4" or "implicit"
   std::vector<std::string> drop_hinges;     ///< hinge names of the plant's model
   std::optional<bool> contacts;             ///< ground-contact hinges as MuJoCo contacts
+  std::optional<std::string> on_warning;    ///< "stop" (end the run at an instability) or "count"
 };
 
 /// A controller type the scenario loader accepts besides zero, constant and pd, registered in one
