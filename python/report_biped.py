@@ -286,11 +286,11 @@ def velocity_figure(case, ts, figures):
 
 
 def stick_window(case, t):
-    """[t0, t1] of the stick figures: the last second up to just after a fall, else one second from
-    the steady state (5 s) or the end."""
+    """[t0, t1] of the stick figures: the last second up to the fall (after it the plant's state
+    can be far off the ground), else one second from the steady state (5 s) or the end."""
     tf = t_fall(case)
     if tf is not None:
-        t1 = min(t[-1], tf + 0.2)
+        t1 = min(t[-1], tf)
         return max(t[0], t1 - STICK_WINDOW), t1
     t0 = max(t[0], min(5.0, t[-1] - STICK_WINDOW))
     return t0, min(t[-1], t0 + STICK_WINDOW)
@@ -308,8 +308,8 @@ def sticks_figure(case, ts, skeleton, figures):
         color = cmap(n / max(1, len(idx) - 1))
         for name, pts in world_lines(ts, skeleton, k):
             p = np.array(pts)
-            if not np.isfinite(p).all():
-                continue
+            if not np.isfinite(p).all() or p[:, 1].min() < -0.5 or p[:, 1].max() > 3.0:
+                continue  # not a pose: a state the plant reached while failing
             ax.plot(p[:, 0], p[:, 1], color=color, linewidth=1.0, alpha=0.75, solid_capstyle="round")
             xs.extend(p[:, 0])
     xs = np.array(xs) if xs else np.array([0.0])
