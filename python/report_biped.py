@@ -23,11 +23,10 @@ import csv
 import json
 import math
 import os
-import re
 import sys
 
 import report_common
-from report_common import fmt, number, to_html, to_markdown
+from report_common import case_title, fmt, number, write_report, yes_no
 
 PROG = "report_biped.py"
 
@@ -62,39 +61,9 @@ CONTACT_LABELS = {"heel_r": "right heel", "ball_r": "right ball", "heel_l": "lef
 # Input
 
 
-def load_report(out):
-    path = os.path.join(out, "report.json")
-    if not os.path.isfile(path):
-        fail(f"{path} is missing (run `dyadic report biped --out {out}` first)")
-    try:
-        with open(path) as f:
-            report = json.load(f)
-    except (OSError, ValueError) as e:
-        fail(f"{path} is not valid JSON: {e}")
-    problem = check_report(report)
-    if problem:
-        fail(f"{path} is malformed: {problem}")
-    return report
-
-
 def check_report(report):
-    """The first schema violation that would stop the report, or None."""
-    if not isinstance(report, dict):
-        return "top level is not an object"
-    if not isinstance(report.get("cases"), list) or not report["cases"]:
-        return '"cases" is missing or not a non-empty list'
-    names = set()
+    """After report_common.check_cases: the first violation of this report's own keys, or None."""
     for i, case in enumerate(report["cases"]):
-        if not isinstance(case, dict):
-            return f"cases[{i}] is not an object"
-        for key in ("name", "dir"):
-            if not isinstance(case.get(key), str) or not case[key]:
-                return f'cases[{i}] has no string "{key}"'
-        if not re.fullmatch(r"[A-Za-z0-9_.-]+", case["name"]):
-            return f'cases[{i}] name "{case["name"]}" is not usable in a file name'
-        if case["name"] in names:
-            return f'case name "{case["name"]}" appears twice'
-        names.add(case["name"])
         if case.get("walk") is not None and not isinstance(case["walk"], dict):
             return f'cases[{i}] "walk" is not an object'
     skeleton = report.get("skeleton")
@@ -210,10 +179,6 @@ def mark_events(ax, case):
     ended = case.get("ended") or {}
     if case.get("completed") is False and isinstance(ended.get("t"), (int, float)):
         ax.axvline(ended["t"], color="0.3", linestyle=":", linewidth=1.2, label=f"run ended at {ended['t']:.2f} s")
-
-
-def case_title(case):
-    return case.get("title") or case["name"]
 
 
 def contacts_figure(case, ts, figures):
@@ -441,10 +406,6 @@ def animation(case, ts, skeleton, out):
 # Report
 
 
-def yes_no(value):
-    return {True: "yes", False: "no"}.get(value, "—")
-
-
 def peak_u(case, before_fall=True):
     """The largest applied |u| over the actuators (up to the fall if the robot fell)."""
     src = (case.get("before_fall") or {}) if before_fall and case.get("before_fall") else case
@@ -585,7 +546,7 @@ def main(argv):
     if len(argv) != 2 or argv[1] in ("-h", "--help"):
         fail("usage: report_biped.py DIR (the --out directory of `dyadic report biped`)")
     out = argv[1]
-    report = load_report(out)
+    report = report_common.load_report(PROG, out, "biped", check_report)
     cases = report["cases"]
     skeleton = report.get("skeleton") or {"bodies": []}
     bodies = [b["name"] for b in skeleton["bodies"]] or [TORSO]
@@ -618,10 +579,7 @@ def main(argv):
         blocks.append(("p", f"Quick mode: every run cut to {fmt(report.get('quick_duration'), 1)} s (for tests)."))
     blocks += summary_blocks(report, cases) + contact_blocks(cases) + input_blocks(cases) + sweep_blocks(report)
     blocks += figure_blocks(cases, made)
-    with open(os.path.join(out, "report.md"), "w") as f:
-        f.write(to_markdown(title, blocks))
-    with open(os.path.join(out, "report.html"), "w") as f:
-        f.write(to_html(title, blocks))
+    write_report(out, title, blocks)
     print(f"{PROG}: wrote {os.path.join(out, 'report.md')}, report.html, {len(os.listdir(figures))} figures in "
           f"{figures} and the animations in {os.path.join(out, 'animations')}")
 

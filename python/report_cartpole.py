@@ -21,14 +21,13 @@ missing or unreadable is reported (stderr and report) and left without figures, 
 case does not hide the others.
 """
 import csv
-import json
 import math
 import os
 import re
 import sys
 
 import report_common
-from report_common import fmt, number, to_html, to_markdown
+from report_common import case_title, fmt, number, write_report, yes_no
 
 PROG = "report_cartpole.py"
 
@@ -82,39 +81,9 @@ CONTROLLER_TITLES = {"hierarchical": "hierarchical", "af_fragile": "Astrom-Furut
 # Input
 
 
-def load_report(out):
-    path = os.path.join(out, "report.json")
-    if not os.path.isfile(path):
-        fail(f"{path} is missing (run `dyadic report cartpole --out {out}` first)")
-    try:
-        with open(path) as f:
-            report = json.load(f)
-    except (OSError, ValueError) as e:
-        fail(f"{path} is not valid JSON: {e}")
-    problem = check_report(report)
-    if problem:
-        fail(f"{path} is malformed: {problem}")
-    return report
-
-
 def check_report(report):
-    """The first schema violation that would stop the report, or None."""
-    if not isinstance(report, dict):
-        return "top level is not an object"
-    if not isinstance(report.get("cases"), list) or not report["cases"]:
-        return '"cases" is missing or not a non-empty list'
-    names = set()
+    """After report_common.check_cases: the first violation of this report's own keys, or None."""
     for i, case in enumerate(report["cases"]):
-        if not isinstance(case, dict):
-            return f"cases[{i}] is not an object"
-        for key in ("name", "dir"):
-            if not isinstance(case.get(key), str) or not case[key]:
-                return f'cases[{i}] has no string "{key}"'
-        if not re.fullmatch(r"[A-Za-z0-9_.-]+", case["name"]):
-            return f'cases[{i}] name "{case["name"]}" is not usable in a file name'
-        if case["name"] in names:
-            return f'case name "{case["name"]}" appears twice'
-        names.add(case["name"])
         groups = case.get("groups")
         if groups is not None and not (isinstance(groups, list) and all(isinstance(g, str) for g in groups)):
             return f'cases[{i}] "groups" is not a list of strings'
@@ -418,14 +387,6 @@ def baseline_figure(report, cases, figures):
 #   ("h", level, text) ("p", text) ("list", [text]) ("table", header, rows) ("fig", file, caption)
 
 
-def case_title(case):
-    return case.get("title") or case["name"]
-
-
-def yes_no(value):
-    return {True: "yes", False: "no"}.get(value, "—")
-
-
 def summary_blocks(report, cases):
     band = report.get("upright_band_deg", 10)
     header = ["case", "thesis says", "ours", "success", f"time to ±{band:g}° [s]", "× min time", "swings",
@@ -538,7 +499,7 @@ def main(argv):
     if len(argv) != 2 or argv[1] in ("-h", "--help"):
         fail("usage: report_cartpole.py DIR (the --out directory of `dyadic report cartpole`)")
     out = argv[1]
-    report = load_report(out)
+    report = report_common.load_report(PROG, out, "cartpole", check_report)
     cases = report["cases"]
     band = number(report.get("upright_band_deg", 10))
     band = 10.0 if not np.isfinite(band) else band
@@ -569,10 +530,7 @@ def main(argv):
     blocks = [("p", "Produced by:"), ("code", report.get("command") or f"dyadic report cartpole --out {out}")]
     blocks += summary_blocks(report, cases) + threshold_blocks(report) + benchmark_blocks(report)
     blocks += figure_blocks(report, cases, made)
-    with open(os.path.join(out, "report.md"), "w") as f:
-        f.write(to_markdown(title, blocks))
-    with open(os.path.join(out, "report.html"), "w") as f:
-        f.write(to_html(title, blocks))
+    write_report(out, title, blocks)
     print(f"{PROG}: wrote {os.path.join(out, 'report.md')}, report.html and "
           f"{len(os.listdir(figures))} figures in {figures}")
 

@@ -1,6 +1,6 @@
 """What the benchmark report scripts share (python/report_cartpole.py, python/report_biped.py):
-one-line errors, numbers from CSV and JSON, and the report as a list of blocks rendered once as
-Markdown and once as HTML, so that the two cannot drift:
+one-line errors, reading and checking report.json, numbers from CSV and JSON, and the report as a
+list of blocks rendered once as Markdown and once as HTML, so that the two cannot drift:
 
     ("h", level, text) ("p", text) ("code", text) ("list", [text]) ("table", header, rows)
     ("fig", file, caption)   a file of DIR/figures
@@ -9,7 +9,10 @@ Markdown and once as HTML, so that the two cannot drift:
 Standard library only (the scripts import numpy and matplotlib themselves).
 """
 import html
+import json
 import math
+import os
+import re
 import sys
 
 
@@ -20,6 +23,61 @@ def fail(prog, message):
 
 def warn(prog, message):
     sys.stderr.write(f"{prog}: warning: {message}\n")
+
+
+def load_report(prog, out, benchmark, check):
+    """DIR/report.json, stopped with one line if it is missing, not JSON, or fails check_cases() or
+    the benchmark's own check(report) (each returns the first problem, or None)."""
+    path = os.path.join(out, "report.json")
+    if not os.path.isfile(path):
+        fail(prog, f"{path} is missing (run `dyadic report {benchmark} --out {out}` first)")
+    try:
+        with open(path) as f:
+            report = json.load(f)
+    except (OSError, ValueError) as e:
+        fail(prog, f"{path} is not valid JSON: {e}")
+    problem = check_cases(report) or check(report)
+    if problem:
+        fail(prog, f"{path} is malformed: {problem}")
+    return report
+
+
+def check_cases(report):
+    """The first violation of what both reports need — an object with a non-empty list "cases" of
+    objects with a string "name" (usable in a file name, unique) and "dir" — or None."""
+    if not isinstance(report, dict):
+        return "top level is not an object"
+    if not isinstance(report.get("cases"), list) or not report["cases"]:
+        return '"cases" is missing or not a non-empty list'
+    names = set()
+    for i, case in enumerate(report["cases"]):
+        if not isinstance(case, dict):
+            return f"cases[{i}] is not an object"
+        for key in ("name", "dir"):
+            if not isinstance(case.get(key), str) or not case[key]:
+                return f'cases[{i}] has no string "{key}"'
+        if not re.fullmatch(r"[A-Za-z0-9_.-]+", case["name"]):
+            return f'cases[{i}] name "{case["name"]}" is not usable in a file name'
+        if case["name"] in names:
+            return f'case name "{case["name"]}" appears twice'
+        names.add(case["name"])
+    return None
+
+
+def write_report(out, title, blocks):
+    """DIR/report.md and DIR/report.html from the same blocks."""
+    with open(os.path.join(out, "report.md"), "w") as f:
+        f.write(to_markdown(title, blocks))
+    with open(os.path.join(out, "report.html"), "w") as f:
+        f.write(to_html(title, blocks))
+
+
+def case_title(case):
+    return case.get("title") or case["name"]
+
+
+def yes_no(value):
+    return {True: "yes", False: "no"}.get(value, "—")
 
 
 def number(value):

@@ -253,25 +253,36 @@ TEST(DynamicalConstraints, AForceFloorKeepsAHeldContactFromPulling) {
 
 // ---- Boundary Test of contacts (Table 6.16)
 
-TEST(BipedBoundaryTest, AHeelLandsSticksSlidesAndLifts) {
+// The boundary test of the right heel alone, on the standing state, its inputs set by hand.
+class BipedBoundaryTest : public ::testing::Test {
+ protected:
   const model::Model m = biped();
-  const control::BipedParts parts(m);
-  const mechanics::StateVector sv(m);
-  control::BoundaryTestOptions o;
+  const control::BipedParts parts{m};
+  const mechanics::StateVector sv{m};
   const control::BipedContact& heel = parts.contacts[1];
-  o.contacts = {heel.normal}, o.k = 100, o.contact_eps = 0.01;
+  const int N = m.num_bodies();
+  const model::State st = standing_state();
   control::Graph g;
-  g.input("estimate", sv.size()), g.input("accelerations", control::accelerations_width(m)),
-      g.input("constraint forces", static_cast<int>(m.dofs.size())), g.input("meas.contact", parts.num_switches);
-  g.add(std::make_unique<control::BoundaryTest>(m, o));
-  g.finalize();
-  g.reset();
-  auto& s = g.signals();
-  model::State st = standing_state();
-  sv.pack(st, s[s.id("estimate")]);
+  // With keep: the boundary test's contact_keep reads the input signal "keep" [1].
+  control::Signals& build(bool keep = false) {
+    control::BoundaryTestOptions o;
+    o.contacts = {heel.normal}, o.k = 100, o.contact_eps = 0.01;
+    g.input("estimate", sv.size()), g.input("accelerations", control::accelerations_width(m)),
+        g.input("constraint forces", static_cast<int>(m.dofs.size())), g.input("meas.contact", parts.num_switches);
+    if (keep) o.contact_keep = "keep", g.input("keep", 1);
+    g.add(std::make_unique<control::BoundaryTest>(m, o));
+    g.finalize();
+    g.reset();
+    control::Signals& s = g.signals();
+    sv.pack(st, s[s.id("estimate")]);
+    return s;
+  }
+};
+
+TEST_F(BipedBoundaryTest, AHeelLandsSticksSlidesAndLifts) {
+  auto& s = build();
   const auto active = s[s.id("boundary active")], sliding = s[s.id("boundary sliding")];
   auto acc = s[s.id("accelerations")], cf = s[s.id("constraint forces")], sw = s[s.id("meas.contact")];
-  const int N = m.num_bodies();
   // In the air: free.
   g.cycle();
   EXPECT_EQ(active[0], 0.0);
@@ -307,28 +318,13 @@ TEST(BipedBoundaryTest, AHeelLandsSticksSlidesAndLifts) {
   EXPECT_EQ(active[0], 0.0);
 }
 
-TEST(BipedBoundaryTest, AKeptContactIsNotReleasedByAPredictedLiftButByItsSwitch) {
+TEST_F(BipedBoundaryTest, AKeptContactIsNotReleasedByAPredictedLiftButByItsSwitch) {
   // With `contact_keep`, a contact the coordination level keeps (>= 0.5) stays active when the
   // predicted motion lifts it (our change to Remark 6.2's rule); one it gives up is released.
-  const model::Model m = biped();
-  const control::BipedParts parts(m);
-  const mechanics::StateVector sv(m);
-  control::BoundaryTestOptions o;
-  const control::BipedContact& heel = parts.contacts[1];
-  o.contacts = {heel.normal}, o.k = 100, o.contact_eps = 0.01, o.contact_keep = "keep";
-  control::Graph g;
-  g.input("estimate", sv.size()), g.input("accelerations", control::accelerations_width(m)),
-      g.input("constraint forces", static_cast<int>(m.dofs.size())), g.input("meas.contact", parts.num_switches),
-      g.input("keep", 1);
-  g.add(std::make_unique<control::BoundaryTest>(m, o));
-  g.finalize();
-  g.reset();
-  auto& s = g.signals();
-  sv.pack(standing_state(), s[s.id("estimate")]);
+  auto& s = build(true);
   const auto active = s[s.id("boundary active")];
   auto acc = s[s.id("accelerations")], cf = s[s.id("constraint forces")], sw = s[s.id("meas.contact")];
   auto keep = s[s.id("keep")];
-  const int N = m.num_bodies();
   sw[heel.switch_index] = 1.0, acc[6 * N + heel.normal] = -1.0, keep[0] = 1.0;
   g.cycle();
   ASSERT_EQ(active[0], 1.0);
@@ -383,13 +379,20 @@ TEST(BipedEstimate, RecoversTheTorsoPitchAndHeightFromJointAnglesAndContacts) {
 
 // ---- closed loop
 
-TEST(BipedController, StandsTenSecondsOnTheNativePlant) {
-  sim::Scenario sc = control::load_scenario_file(kExamples + "/biped/cases/stand.yaml");
-  sc.periods = sim::sampling_periods(10.0, sc.sampling_period);
+namespace {
+// The scenario's first `seconds` on the native plant with its own controller and sensors.
+sim::RunSummary run_for(const sim::Scenario& scenario, double seconds, sim::RunObserver* observer = nullptr) {
+  sim::Scenario sc = scenario;
+  sc.periods = sim::sampling_periods(seconds, sc.sampling_period);
   auto plant = sim::make_plant("native", sc);
   auto c = sim::make_controller(sc);
   sim::Sensors sensors(sc.model, sc.measurement);
-  const sim::RunSummary r = sim::run(*plant, *c, sensors, sim::initial_state(sc), sim::run_setup(sc));
+  return sim::run(*plant, *c, sensors, sim::initial_state(sc), sim::run_setup(sc), observer);
+}
+}  // namespace
+
+TEST(BipedController, StandsTenSecondsOnTheNativePlant) {
+  const sim::RunSummary r = run_for(control::load_scenario_file(kExamples + "/biped/cases/stand.yaml"), 10.0);
   EXPECT_GT(r.final_state.X[1].y, 1.15);
   EXPECT_LT(std::abs(2.0 * std::atan2(r.final_state.R[1].b.z, r.final_state.R[1].a)), 0.05);
   EXPECT_LT(std::abs(r.final_state.X[1].x), 0.05);
@@ -411,12 +414,8 @@ struct FirstStep : sim::RunObserver {
 FirstStep first_step(bool swing_lift) {
   sim::Scenario sc = control::load_scenario_file(kExamples + "/biped/cases/walk_0.5.yaml");
   std::any_cast<control::BipedControllerOptions&>(sc.controller.external).swing_lift = swing_lift;
-  sc.periods = sim::sampling_periods(1.0, sc.sampling_period);
-  auto plant = sim::make_plant("native", sc);
-  auto c = sim::make_controller(sc);
-  sim::Sensors sensors(sc.model, sc.measurement);
   FirstStep o;
-  sim::run(*plant, *c, sensors, sim::initial_state(sc), sim::run_setup(sc), &o);
+  run_for(sc, 1.0, &o);
   return o;
 }
 }  // namespace
@@ -437,11 +436,7 @@ TEST(BipedController, WalksWithContactSensingForSevenSeconds) {
   // The experiment of docs/biped.md: the contact dofs measured too (not the thesis' sensors) and
   // our options dynamics_d1 = 100, foot_level_k = 30. The coordination level then walks: over 7 s
   // at least 6 foot strikes, 3 m travelled, the torso above 0.9 m. (It falls at about 8 s.)
-  sim::Scenario sc = control::load_scenario_file(kExamples + "/biped/cases/experiments/walk_0.5_contact_sensing.yaml");
-  sc.periods = sim::sampling_periods(7.0, sc.sampling_period);
-  auto plant = sim::make_plant("native", sc);
-  auto c = sim::make_controller(sc);
-  sim::Sensors sensors(sc.model, sc.measurement);
+  const sim::Scenario sc = control::load_scenario_file(kExamples + "/biped/cases/experiments/walk_0.5_contact_sensing.yaml");
   struct Strikes : sim::RunObserver {
     std::array<bool, 2> was_off{false, false};
     int strikes = 0;
@@ -455,7 +450,7 @@ TEST(BipedController, WalksWithContactSensingForSevenSeconds) {
       min_y = std::min(min_y, s.state->X[1].y);
     }
   } o;
-  const sim::RunSummary r = sim::run(*plant, *c, sensors, sim::initial_state(sc), sim::run_setup(sc), &o);
+  const sim::RunSummary r = run_for(sc, 7.0, &o);
   EXPECT_GE(o.strikes, 6);
   EXPECT_GT(r.final_state.X[1].x - sim::initial_state(sc).X[1].x, 3.0);
   EXPECT_GT(o.min_y, 0.9);

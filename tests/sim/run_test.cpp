@@ -623,6 +623,13 @@ struct Result {
   std::string out, err;
 };
 
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 // Output files named after the running test: ctest runs the tests of this binary in parallel
 // processes, which must not share capture files.
 Result run_cli(const std::string& args) {
@@ -633,14 +640,8 @@ Result run_cli(const std::string& args) {
   const int status = std::system(cmd.c_str());
   Result r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  const auto slurp = [](const std::string& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
-  r.out = slurp(out);
-  r.err = slurp(err);
+  r.out = read_text(out);
+  r.err = read_text(err);
   return r;
 }
 
@@ -735,16 +736,10 @@ TEST(SimulateCli, ResultsRecordTheirBuildAndRepeatBitForBit) {
     const Result r = run_cli("simulate " + kExamples + "/cartpole/cases/case7.yaml --out '" + dir + "' --quiet");
     ASSERT_EQ(r.code, 0) << r.err;
   }
-  const auto slurp = [](const std::string& f) {
-    std::ifstream in(f, std::ios::binary);
-    std::stringstream t;
-    t << in.rdbuf();
-    return t.str();
-  };
   for (const char* f : {"/timeseries.csv", "/events.csv"}) {
-    const std::string x = slurp(a + f);
+    const std::string x = read_text(a + f);
     EXPECT_GT(x.size(), 100u) << f;  // events: the end-stop hits
-    EXPECT_TRUE(x == slurp(b + f)) << f << " differs between two runs";
+    EXPECT_TRUE(x == read_text(b + f)) << f << " differs between two runs";
   }
   std::ifstream in(a + "/summary.json");
   const auto j = nlohmann::json::parse(in);
@@ -799,10 +794,7 @@ TEST(SimulateCli, AFallIsAnOutcomeInTheSummary) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   {
-    std::ifstream in(kExamples + "/biped/cases/passive.yaml");
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string yaml = text.str();
+    std::string yaml = read_text(kExamples + "/biped/cases/passive.yaml");
     yaml.replace(yaml.find("model: ../biped.yaml"), 20, "model: " + kExamples + "/biped/biped.yaml");
     yaml.replace(yaml.find("duration: 3 "), 12, "duration: 1 ");
     std::ofstream(dir + "/passive.yaml") << yaml;

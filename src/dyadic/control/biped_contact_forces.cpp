@@ -1,5 +1,6 @@
 #include "dyadic/control/biped_contact_forces.hpp"
 
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -86,16 +87,18 @@ void DemandedContactForces::compute(const model::State& s, std::span<const doubl
   // Our change: the balances with free forces can ask a foot to pull (Example 6.3's situation).
   // Hold every vertical force that falls below its floor at the floor and solve again, so the
   // accelerations handed on are ones the support can carry (an active set on f^_a2 >= floor).
-  if (o_.realisable)
+  if (o_.realisable) {
+    std::array<bool, 4> held{};
     for (int pass = 0; pass < 4; ++pass) {
       bool changed = false;
       for (int c = 0; c < 4; ++c) {
         const double floor = o_.min_normal * f[TB_d4 + c];
-        if (v.d0[fy(c)] < 1.0 && lsq_.z()[fy(c)] < floor - 1e-9) v.zd[fy(c)] = floor, v.d0[fy(c)] = 1.0, changed = true;
+        if (!held[c] && lsq_.z()[fy(c)] < floor - 1e-9) v.zd[fy(c)] = floor, v.d0[fy(c)] = 1.0, held[c] = changed = true;
       }
       if (!changed) break;
       lsq_.solve();
     }
+  }
   const auto z = lsq_.z();
   torso[0] = z[W1], torso[1] = z[A1], torso[2] = z[A2];
   // Post-processing (6.33): heel and ball of one foot share a deficit below 2 N; then (6.32).

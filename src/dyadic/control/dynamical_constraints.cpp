@@ -10,16 +10,12 @@ namespace dyadic::control {
 namespace {
 // The task's pattern, with z_d possibly non-zero also on every column a demand or a force floor
 // sets (the dynamical task marks only u, the accelerations and the dofs; (5.29) lets any of z_dyn
-// be demanded, e.g. the contact forces of the biped). Unknown columns are reported by the ctor.
+// be demanded, e.g. the contact forces of the biped). column_of reports an unknown column.
 lsq::Pattern demand_pattern(const mechanics::Task& task, const DynamicalConstraintsOptions& o) {
   const lsq::Pattern& p = task.pattern();
   std::vector<char> zd(p.zd_nonzero().begin(), p.zd_nonzero().end());
-  auto mark = [&](const std::string& name) {
-    for (int c = 0; c < task.n(); ++c)
-      if (task.column_name(c) == name) zd[c] = 1;
-  };
-  for (const DemandRow& r : o.demands) mark(r.column);
-  for (const ForceFloor& f : o.floors) mark(f.column);
+  for (const DemandRow& r : o.demands) zd[column_of(task, r.column, "dynamical constraints")] = 1;
+  for (const ForceFloor& f : o.floors) zd[column_of(task, f.column, "dynamical constraints")] = 1;
   return p.with_zd_nonzero(std::move(zd));
 }
 }  // namespace
@@ -79,6 +75,7 @@ DynamicalConstraints::DynamicalConstraints(const model::Model& model, DynamicalC
     if (f.index < 0 || f.index >= f.width) throw std::invalid_argument(this->name() + ": force floor on '" + f.column + "': index outside its signal");
     floor_col_.push_back(column_of(task_, f.column, this->name()));
     floor_bound_.push_back(static_cast<int>(it - o_.bounded.begin()));
+    floor_held_.push_back(0);
     declare(f.hold, f.width, "contacts to keep");
   }
   const int nb = static_cast<int>(o_.bounded.size());
@@ -158,12 +155,13 @@ void DynamicalConstraints::evaluate(Signals& sig) {
   lsq_.solve();
   if (!floor_col_.empty()) {
     const auto a = sig[ba_];
+    std::fill(floor_held_.begin(), floor_held_.end(), 0);
     for (int pass = 0; pass < o_.floor_passes; ++pass) {
       bool held = false;
       for (size_t i = 0; i < floor_col_.size(); ++i) {
         const int c = floor_col_[i];
-        if (a[floor_bound_[i]] < 0.5 || sig[floor_hold_[i]][o_.floors[i].index] < 0.5 || v.d0[c] == o_.floor_weight) continue;
-        if (lsq_.z()[c] < o_.floor_force) v.zd[c] = o_.floor_force, v.d0[c] = o_.floor_weight, held = true;
+        if (floor_held_[i] || a[floor_bound_[i]] < 0.5 || sig[floor_hold_[i]][o_.floors[i].index] < 0.5) continue;
+        if (lsq_.z()[c] < o_.floor_force) v.zd[c] = o_.floor_force, v.d0[c] = o_.floor_weight, floor_held_[i] = held = true;
       }
       if (!held) break;
       lsq_.solve();

@@ -99,6 +99,7 @@ class DynamicalConstraints final : public Node {
   SignalId state_, u_, acc_, cf_, hf_, ba_, bw_, bd_, bs_;
   std::vector<SignalId> demand_value_, demand_weight_, floor_hold_;
   std::vector<int> floor_col_, floor_bound_;  ///< per floor: its column, its index in `bounded`
+  std::vector<char> floor_held_;              ///< per floor: held at the floor in this cycle's re-solves
 };
 
 }  // namespace dyadic::control
