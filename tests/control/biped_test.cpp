@@ -147,20 +147,37 @@ model::State standing_state() {
   return plant->state();
 }
 
-TEST(BipedContactForces, BalancesHoldAndThePostProcessingKeepsForcesPushingAndInTheCone) {
+namespace {
+// Demanded contact forces on the standing biped, both feet down and kept, the torso moving back at
+// 0.4 m/s against a demanded 0.5 m/s: Xddot_d1_1 = limit(2 sqrt 5 * 0.9) = 2.
+struct StandingForces {
+  std::vector<double> z;  ///< the solve's z (6.31), before post-processing
+  std::array<double, 3> torso{}, torso_w{};
+  std::array<double, 8> f{}, fw{};
+};
+StandingForces standing_forces(const control::ContactForcesOptions& o) {
   const model::Model m = biped();
   const control::BipedParts parts(m);
   auto est = std::make_shared<control::EstimateKinematics>(m);
-  control::DemandedContactForces node(m, parts, est, {});
+  control::DemandedContactForces node(m, parts, est, o);
   model::State s = standing_state();
-  s.Xdot[parts.torso].x = -0.4;  // the demanded velocity is 0.5: Xddot_d1_1 = limit(2 sqrt 5 * 0.9) = 2
+  s.Xdot[parts.torso].x = -0.4;
   std::array<double, fz::count> fuzzy{};
   fuzzy[fz::CR] = fuzzy[fz::CL] = 1.0;
   for (int i = 0; i < 4; ++i) fuzzy[fz::TB_d4 + i] = 1.0;
-  std::array<double, 3> torso{}, torso_w{};
-  std::array<double, 8> f{}, fw{};
-  node.compute(s, fuzzy, 0.5, torso, torso_w, f, fw);
-  const auto z = node.z();
+  StandingForces r;
+  node.compute(s, fuzzy, 0.5, r.torso, r.torso_w, r.f, r.fw);
+  r.z.assign(node.z().begin(), node.z().end());
+  return r;
+}
+}  // namespace
+
+TEST(BipedContactForces, BalancesHoldAndThePostProcessingKeepsForcesPushingAndInTheCone) {
+  const control::BipedParts parts(biped());
+  const StandingForces r = standing_forces({});
+  const auto& z = r.z;
+  const auto& f = r.f;
+  const auto& torso_w = r.torso_w;
   const double g = 9.81, m1 = 47.0;
   double fx = 0, fy = 0;
   for (int c = 0; c < 4; ++c) fx += z[3 + 2 * c], fy += z[4 + 2 * c];
@@ -183,21 +200,11 @@ TEST(BipedContactForces, BalancesHoldAndThePostProcessingKeepsForcesPushingAndIn
 }
 
 TEST(BipedContactForces, TheThesisSingleSolveLetsABallPullForTheFullDemand) {
-  const model::Model m = biped();
-  const control::BipedParts parts(m);
-  auto est = std::make_shared<control::EstimateKinematics>(m);
   control::ContactForcesOptions o;
   o.realisable = false;
-  control::DemandedContactForces node(m, parts, est, o);
-  model::State s = standing_state();
-  s.Xdot[parts.torso].x = -0.4;
-  std::array<double, fz::count> fuzzy{};
-  fuzzy[fz::CR] = fuzzy[fz::CL] = 1.0;
-  for (int i = 0; i < 4; ++i) fuzzy[fz::TB_d4 + i] = 1.0;
-  std::array<double, 3> torso{}, torso_w{};
-  std::array<double, 8> f{}, fw{};
-  node.compute(s, fuzzy, 0.5, torso, torso_w, f, fw);
-  const auto z = node.z();
+  const StandingForces r = standing_forces(o);
+  const auto& z = r.z;
+  const auto& f = r.f;
   EXPECT_GT(z[1], 1.5);  // the demand passes nearly as it is (the torso rotation (6.25) takes a little)
   EXPECT_LT(std::min(z[4], z[8]), -10.0);  // and the balls would have to pull
   EXPECT_GE(f[1], 2.0);  // which (6.33) hides from the dynamics
