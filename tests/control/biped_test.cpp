@@ -212,8 +212,13 @@ TEST(BipedContactForces, TheThesisSingleSolveLetsABallPullForTheFullDemand) {
 
 namespace {
 // The dynamical constraints of the biped standing on its four (active) contacts, u free, with one
-// demand and optionally force floors on the contacts; returns the contacts' normal hinge forces.
-std::vector<double> standing_dynamics(const std::string& column, double value, double weight, bool floors) {
+// demand and optionally force floors on the contacts, their tangential dofs held static too
+// (static_tangents) and friction caps; returns per contact its hinge force (x, y).
+struct ContactForces {
+  std::vector<double> t, n;  // contacts: ball_r, heel_r, ball_l, heel_l
+};
+ContactForces standing_dynamics(const std::string& column, double value, double weight, bool floors, bool static_tangents = false,
+                                bool caps = false) {
   const model::Model m = biped();
   const control::BipedParts parts(m);
   const mechanics::StateVector sv(m);
@@ -222,8 +227,10 @@ std::vector<double> standing_dynamics(const std::string& column, double value, d
   o.demands = {{column, "a", "w"}};
   for (const control::BipedContact& c : parts.contacts) {
     o.bounded.push_back(c.normal);
-    if (floors) o.floors.push_back({c.normal, "f:" + m.hinges[c.hinge].name + ".y", "hold"});
+    if (static_tangents) o.bounded.push_back(c.tangent);
+    if (floors) o.floors.push_back({c.normal, "f:" + m.hinges[c.hinge].name + ".y", "hold", 0, 1, caps});
   }
+  if (caps) o.floor_passes = 4;
   control::Graph g;
   const int nb = static_cast<int>(o.bounded.size());
   g.input("estimate", sv.size()), g.input("a", 1), g.input("w", 1), g.input("hold", 1);
@@ -235,27 +242,45 @@ std::vector<double> standing_dynamics(const std::string& column, double value, d
   s.scalar(s.id("a")) = value, s.scalar(s.id("w")) = weight, s.scalar(s.id("hold")) = 1.0;
   for (int i = 0; i < nb; ++i) s[s.id("boundary active")][i] = 1.0, s[s.id("boundary weight")][i] = 1.0;
   g.cycle();
-  std::vector<double> fn;
+  ContactForces f;
   const auto hf = s[s.id("hinge forces")];
-  for (const control::BipedContact& c : parts.contacts) fn.push_back(hf[3 * c.hinge + 2]);
-  return fn;
+  for (const control::BipedContact& c : parts.contacts) f.t.push_back(hf[3 * c.hinge + 1]), f.n.push_back(hf[3 * c.hinge + 2]);
+  return f;
 }
 }  // namespace
 
 TEST(DynamicalConstraints, ADemandOnAContactForceIsMet) {
   // The dynamical task marks z_d non-zero only on u, the accelerations and the dofs; a demand on a
   // hinge force column (the demanded contact forces of section 6.2.2) must reach the solve too.
-  const auto f = standing_dynamics("f:heel_r.y", 300.0, 1e-2, false);
+  const auto f = standing_dynamics("f:heel_r.y", 300.0, 1e-2, false).n;
   EXPECT_NEAR(f[1], 300.0, 1e-3);  // contacts: ball_r, heel_r, ball_l, heel_l
 }
 
 TEST(DynamicalConstraints, AForceFloorKeepsAHeldContactFromPulling) {
   // The torso demanded down at 30 m/s^2 (faster than g) with weight 1: the solve pulls the feet to
   // do it. With floors on the held contacts' normal forces every one stays at or above 2 N.
-  const auto free = standing_dynamics("ddX:torso.y", -30.0, 1.0, false);
-  const auto held = standing_dynamics("ddX:torso.y", -30.0, 1.0, true);
+  const auto free = standing_dynamics("ddX:torso.y", -30.0, 1.0, false).n;
+  const auto held = standing_dynamics("ddX:torso.y", -30.0, 1.0, true).n;
   EXPECT_LT(*std::min_element(free.begin(), free.end()), -10.0);
   for (double f : held) EXPECT_GE(f, 2.0 - 1e-6);
+}
+
+TEST(DynamicalConstraints, AFrictionCapKeepsAStaticContactInsideItsCone) {
+  // The torso demanded forward at 8 m/s^2 with weight 1: the feet would have to push about 650 N
+  // horizontally on about 830 N of weight, beyond mu = 0.5. Without caps the static plan asks
+  // more than mu f_n of some contact (the boundary test would flag it sliding next cycle); with
+  // caps every contact stays within friction_margin (0.8) of its cone, and still pushes forward.
+  const auto free = standing_dynamics("ddX:torso.x", 8.0, 1.0, true, true, false);
+  const auto capped = standing_dynamics("ddX:torso.x", 8.0, 1.0, true, true, true);
+  double worst_free = 0.0, push = 0.0;
+  for (int c = 0; c < 4; ++c) {
+    worst_free = std::max(worst_free, std::abs(free.t[c]) / std::max(free.n[c], 1e-9));
+    EXPECT_LE(std::abs(capped.t[c]), 0.8 * 0.5 * capped.n[c] + 1e-6) << "contact " << c;
+    EXPECT_GE(capped.n[c], 2.0 - 1e-6) << "contact " << c;
+    push += capped.t[c];
+  }
+  EXPECT_GT(worst_free, 0.5);
+  EXPECT_GT(push, 0.0);  // the demand is still served, in the cones
 }
 
 // ---- Boundary Test of contacts (Table 6.16)
@@ -483,6 +508,16 @@ TEST(BipedScenario, VelocityScheduleAndItsErrors) {
     FAIL() << "unmeasured actuated joints must be rejected";
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("must be measured"), std::string::npos) << e.what();
+  }
+  const sim::Scenario capped = control::load_scenario_string(head + "controller: {type: biped_hierarchical, friction_margin: 0.8}\n");
+  EXPECT_EQ(std::any_cast<const control::BipedControllerOptions&>(capped.controller.external).friction_margin, 0.8);
+  try {
+    control::load_scenario_string(head + "controller: {type: biped_hierarchical, friction_margin: 1.5}\n", "walk.yaml");
+    FAIL() << "a friction margin beyond the cone must be rejected";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("walk.yaml:6"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("friction_margin"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("at most 1"), std::string::npos) << e.what();
   }
 }
 

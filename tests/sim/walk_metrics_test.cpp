@@ -33,11 +33,15 @@ int body(const model::Model& m, const std::string& name) {
   return 0;
 }
 
-WalkMetrics run_walk(const Scenario& sc, Controller& controller) {
+void record_walk(const Scenario& sc, Controller& controller, WalkRecorder& rec) {
   auto plant = make_plant("native", sc);
   Sensors sensors(sc.model, sc.measurement);
-  WalkRecorder rec(sc.model);
   run(*plant, controller, sensors, initial_state(sc), run_setup(sc), &rec);
+}
+
+WalkMetrics run_walk(const Scenario& sc, Controller& controller) {
+  WalkRecorder rec(sc.model);
+  record_walk(sc, controller, rec);
   return rec.metrics();
 }
 
@@ -67,6 +71,24 @@ TEST(WalkRecorder, StandingBipedNeitherFallsNorSteps) {
   EXPECT_GT(m.work, 0.0);  // the PD laws do work while the stance settles
   // 2 s is shorter than the 5 s before the gait is measured; no distance, no cost of transport.
   EXPECT_FALSE(m.mean_velocity || m.step_length || m.step_frequency || m.cost_of_transport);
+}
+
+// A run the plant ends early is a fall at its end unless the robot had fallen before.
+TEST(WalkRecorder, APlantThatFailsEndsTheWalkAsAFall) {
+  if (!plant_available("native")) GTEST_SKIP() << "the native plant is not part of this build";
+  const Scenario sc = standing();
+  const auto controller = make_controller(sc);
+  WalkRecorder walk(sc.model);
+  record_walk(sc, *controller, walk);
+  ASSERT_FALSE(walk.metrics().fell);
+  walk.plant_failed(1.25);
+  const WalkMetrics m = walk.metrics();
+  EXPECT_TRUE(m.fell);
+  EXPECT_EQ(m.fall_cause, "plant failed");
+  ASSERT_TRUE(m.t_fall.has_value());
+  EXPECT_DOUBLE_EQ(*m.t_fall, 1.25);
+  walk.plant_failed(1.5);  // the first end stands
+  EXPECT_DOUBLE_EQ(*walk.metrics().t_fall, 1.25);
 }
 
 // Without torques the joints fold and the biped collapses.

@@ -69,6 +69,7 @@ std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::
   bt.dofs = {p.knee_r, p.ankle_r, p.knee_l, p.ankle_l, p.arm_dofs[1], p.arm_dofs[3]};
   for (const BipedContact& c : p.contacts) bt.contacts.push_back(c.normal);
   bt.k = 1.0 / o.period, bt.contact_eps = o.contact_eps, bt.contact_weight = "contact weights";
+  bt.static_speed = o.static_speed;
   if (o.keep_contacts) bt.contact_keep = "contacts kept";
   const std::vector<int> bounded = bounded_dofs(m, bt);
   StateDetectionOptions sd;
@@ -108,7 +109,10 @@ std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::
   dyn.bounded = bounded;
   // The contacts state detection wants kept (TB_d_a2 of Table 6.10) never pull (docs/biped.md).
   for (int c = 0; c < 4 && o.force_floors; ++c)
-    dyn.floors.push_back({p.contacts[c].normal, "f:" + m.hinges[p.contacts[c].hinge].name + ".y", "fuzzy", fuzzy::TB_d4 + c, fuzzy::count});
+    dyn.floors.push_back({p.contacts[c].normal, "f:" + m.hinges[p.contacts[c].hinge].name + ".y", "fuzzy", fuzzy::TB_d4 + c, fuzzy::count,
+                          o.friction_margin > 0});
+  dyn.friction_margin = o.friction_margin;
+  dyn.floor_passes = o.friction_margin > 0 ? 4 : 3;  // a cap may need one pass more
   dyn.predict_with_limits = true;
   dyn.d1 = o.dynamics_d1;
   g->add(std::make_unique<DynamicalConstraints>(m, dyn));

@@ -41,6 +41,10 @@ struct BipedControllerOptions {
   /// 100) the predicted motion obeys the model's dynamics rather than trading them for the demands.
   double dynamics_d1 = 1.0;
   double foot_level_k = 1.0;   ///< [1/s^2] a foot's levelling in the air (Table 6.14: 1)
+  /// Ours: a kept contact's planned friction stays within this fraction of its cone (0: off;
+  /// DynamicalConstraintsOptions::friction_margin).
+  double friction_margin = 0.0;
+  double static_speed = 1e-3;  ///< [m/s] Table 6.16: |sdot'_t| below which a contact may be static
   BipedNames names;
 };
 

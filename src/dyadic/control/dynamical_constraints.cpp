@@ -76,6 +76,13 @@ DynamicalConstraints::DynamicalConstraints(const model::Model& model, DynamicalC
     floor_col_.push_back(column_of(task_, f.column, this->name()));
     floor_bound_.push_back(static_cast<int>(it - o_.bounded.begin()));
     floor_held_.push_back(0);
+    const int t = f.cap_friction ? model.friction_dof(f.dof) : -1;
+    const auto bt = std::find(o_.bounded.begin(), o_.bounded.end(), t);
+    if (f.cap_friction && (t < 0 || bt == o_.bounded.end()))
+      throw std::invalid_argument(this->name() + ": friction cap on '" + f.column + "': its contact has no bounded tangential dof");
+    cap_dof_.push_back(t);
+    cap_bound_.push_back(t < 0 ? -1 : static_cast<int>(bt - o_.bounded.begin()));
+    cap_held_.push_back(0);
     declare(f.hold, f.width, "contacts to keep");
   }
   const int nb = static_cast<int>(o_.bounded.size());
@@ -156,12 +163,26 @@ void DynamicalConstraints::evaluate(Signals& sig) {
   if (!floor_col_.empty()) {
     const auto a = sig[ba_];
     std::fill(floor_held_.begin(), floor_held_.end(), 0);
+    std::fill(cap_held_.begin(), cap_held_.end(), 0);
     for (int pass = 0; pass < o_.floor_passes; ++pass) {
-      bool held = false;
+      bool held = false, refill = false;
       for (size_t i = 0; i < floor_col_.size(); ++i) {
         const int c = floor_col_[i];
-        if (floor_held_[i] || a[floor_bound_[i]] < 0.5 || sig[floor_hold_[i]][o_.floors[i].index] < 0.5) continue;
-        if (lsq_.z()[c] < o_.floor_force) v.zd[c] = o_.floor_force, v.d0[c] = o_.floor_weight, floor_held_[i] = held = true;
+        if (a[floor_bound_[i]] < 0.5 || sig[floor_hold_[i]][o_.floors[i].index] < 0.5) continue;
+        if (!floor_held_[i] && lsq_.z()[c] < o_.floor_force) v.zd[c] = o_.floor_force, v.d0[c] = o_.floor_weight, floor_held_[i] = held = true;
+        const int t = cap_dof_[i];
+        if (t < 0 || cap_held_[i] || a[cap_bound_[i]] < 0.5) continue;
+        // f_t and f_n as the joint rows see them (the constraint forces along s_t and s_n).
+        const double f_t = lsq::row_residual(task_.pattern(), v.a, v.b, lsq_.z(), task_.joint_row(t));
+        const double f_n = lsq::row_residual(task_.pattern(), v.a, v.b, lsq_.z(), task_.joint_row(o_.floors[i].dof));
+        if (std::abs(f_t) <= o_.friction_margin * m_.dofs[t].friction * std::max(f_n, 0.0)) continue;
+        sliding_[t] = -o_.friction_margin * (f_t > 0 ? 1.0 : -1.0);  // f_t + mu sigma f_n = 0
+        cap_held_[i] = held = refill = true;
+      }
+      if (refill) {
+        task_.fill(*st, *kin, v.a, v.b, sliding_);
+        for (size_t i = 0; i < cap_dof_.size(); ++i)
+          if (cap_held_[i]) v.d1[task_.joint_row(cap_dof_[i])] = o_.d1;
       }
       if (!held) break;
       lsq_.solve();

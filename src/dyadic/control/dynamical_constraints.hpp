@@ -46,11 +46,20 @@ struct DemandRow {
 /// component of the contact hinge's force) is not allowed below the floor. A solve that plans a
 /// pulling contact is repeated with that force held at the floor (an active set of at most
 /// `floor_passes` passes): the demanded motion yields instead of the plant's foot lifting.
+///
+/// With `cap_friction` it also keeps the contact's friction inside its cone: while the contact's
+/// tangential dof (Model::friction_dof, one of `bounded`) is held static, a solve that plans
+/// |f_t| > friction_margin mu f_n is repeated with that dof's joint row set to the cone's edge,
+/// f_t = friction_margin mu sgn(f_t) f_n (the Coulomb row of Task::fill with the sign of the
+/// planned force). Without it a static plan that needs more friction than the cone holds is
+/// flagged sliding by the boundary test, whose Coulomb plan is then inside the cone and flagged
+/// static again: the flags and u alternate from cycle to cycle.
 struct ForceFloor {
   int dof = -1;        ///< the contact's normal dof (one of `bounded`)
   std::string column;  ///< its force column, e.g. "f:heel_r.y"
   std::string hold;    ///< signal [width]: element `index` >= 0.5 = keep this contact
   int index = 0, width = 1;
+  bool cap_friction = false;
 };
 
 struct DynamicalConstraintsOptions {
@@ -63,6 +72,7 @@ struct DynamicalConstraintsOptions {
   double floor_force = 2.0;   ///< [N] (the floor of (6.33))
   double floor_weight = 1.0;  ///< D0 of a held force's row (as the rows' d1: a hard constraint)
   int floor_passes = 3;
+  double friction_margin = 0.8;  ///< the fraction of the friction cone a capped contact may use
   /// Optional: the kinematics of `state`, updated earlier in the cycle (saves this node's own).
   std::shared_ptr<const EstimateKinematics> kinematics;
   std::string state = "estimate", u = "u", accelerations = "accelerations", constraint_forces = "constraint forces";
@@ -99,7 +109,8 @@ class DynamicalConstraints final : public Node {
   SignalId state_, u_, acc_, cf_, hf_, ba_, bw_, bd_, bs_;
   std::vector<SignalId> demand_value_, demand_weight_, floor_hold_;
   std::vector<int> floor_col_, floor_bound_;  ///< per floor: its column, its index in `bounded`
-  std::vector<char> floor_held_;              ///< per floor: held at the floor in this cycle's re-solves
+  std::vector<int> cap_dof_, cap_bound_;      ///< per floor: its capped tangential dof and its index in `bounded`, or -1
+  std::vector<char> floor_held_, cap_held_;   ///< per floor: held at the floor / the cone's edge in this cycle's re-solves
 };
 
 }  // namespace dyadic::control

@@ -125,7 +125,7 @@ std::any read_astrom_furuta(const Reader& r, const Field& f, const sim::Scenario
 
 std::any read_biped(const Reader& r, const Field& f, const sim::Scenario& sc) {
   const Map m(r, f, "a biped_hierarchical controller", {"type", "delay", "velocity", "height", "lead", "step_height", "contact_eps",
-                                                            "dynamics_d1", "foot_level_k"});
+                                                            "dynamics_d1", "foot_level_k", "friction_margin", "static_speed"});
   BipedControllerOptions o;
   o.period = sc.sampling_period;
   if (auto v = m.optional("velocity")) {
@@ -142,6 +142,11 @@ std::any read_biped(const Reader& r, const Field& f, const sim::Scenario& sc) {
   if (auto v = m.optional("contact_eps")) o.contact_eps = r.nonnegative(*v);
   if (auto v = m.optional("dynamics_d1")) o.dynamics_d1 = r.positive(*v);
   if (auto v = m.optional("foot_level_k")) o.foot_level_k = r.positive(*v);
+  if (auto v = m.optional("friction_margin")) {
+    o.friction_margin = r.nonnegative(*v);
+    if (o.friction_margin > 1.0) r.fail(*v, "must be at most 1 (a fraction of the friction cone)");
+  }
+  if (auto v = m.optional("static_speed")) o.static_speed = r.positive(*v);
   try {
     build_biped_controller(sc.controller_model(), sc.measurement.dofs, o);
   } catch (const std::invalid_argument& e) {

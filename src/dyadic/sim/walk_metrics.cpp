@@ -140,6 +140,10 @@ void WalkRecorder::on_sample(const Sample& s) {
   t_last_ = s.t, x_last_ = x;
 }
 
+void WalkRecorder::plant_failed(double t) {
+  if (!t_fall_) t_fall_ = t, fall_cause_ = "plant failed";
+}
+
 WalkMetrics WalkRecorder::metrics() const {
   WalkMetrics m;
   m.fell = t_fall_.has_value();

@@ -40,7 +40,8 @@ struct WalkOptions {
 struct WalkMetrics {
   bool fell = false;
   std::optional<double> t_fall;   ///< the first sample at which a fall criterion held [s]
-  /// "torso low", "torso tilted", "<body> on the ground" or "<hinge> on the ground" (its joint)
+  /// "torso low", "torso tilted", "<body> on the ground", "<hinge> on the ground" (its joint) or
+  /// "plant failed"
   std::string fall_cause;
   long long steps = 0;            ///< foot strikes over the run
   double distance = 0.0;          ///< torso centre x: last sample - first [m]
@@ -60,6 +61,10 @@ class WalkRecorder final : public RunObserver {
   /// Throws std::invalid_argument if the model has no contact hinge or no torso (or it is a foot).
   explicit WalkRecorder(const model::Model& model, WalkOptions options = {});
   void on_sample(const Sample& s) override;
+
+  /// The plant ended the run early at t (it failed): a robot not yet fallen counts as fallen there,
+  /// cause "plant failed" (a run that cannot go on is not a walk that kept going).
+  void plant_failed(double t);
 
   WalkMetrics metrics() const;
   /// The object "walk" of summary.json: fell, t_fall, fall_cause, steps, distance, mean_velocity,
