@@ -106,8 +106,10 @@ std::vector<Case> cases() {
       {"case1", "case1", "Case 1: p21 = p41 = 10, p13 = -0.5", "hierarchical", "native", "A", "tuning", {}, "up in the 3rd try"},
       {"case2", "case2", "Case 2: p21 = p41 = 120, p13 = -1, no force limit", "hierarchical", "native", "A", "tuning", {},
        "up in the 1st try, peak force about 100 N",
-       "our demand weights (Fig. 6.5 is missing) were tuned for the +-20 N cases; with these gains and no limit the "
-       "demanded force grows to thousands of newtons, the cart runs into the track's end stop and the pole spins"},
+       "without the limit, in the plant and in the controller's model alike, the pole comes up, but after 10 upward "
+       "passes and with demands to about 1660 N where the thesis needs one try and about 100 N; why ours demands so "
+       "much more is not yet measured (until session 6 the scenario lifted the limit for the plant only, and the "
+       "controller, still predicting the clipped force, never brought the pole up)"},
       {"case3", "case3", "Case 3: case 2 with +-20 N (clipped)", "hierarchical", "native", "A", "tuning", {},
        "one more fall, peak demand about 200 N"},
       {"case4", "case4", "Case 4: nominal, start B", "hierarchical", "native", "B", "start", {"parameters", "noise", "sampling"},
@@ -141,37 +143,13 @@ std::vector<Case> cases() {
 
 struct Score {
   sim::SwingUpRecorder::Metrics m;
-  int swings = 0, falls = 0;
-  bool success = false;
-  double in_band_last = 0.0, rms_deg_last = 0.0;  ///< over the last kHold seconds: fraction within the band, rms angle
+  bool success = false;  ///< up, and held for the run's last kHold seconds
 };
 
 Score score(const sim::SwingUpRecorder& rec) {
   Score s;
-  s.m = rec.metrics();
+  s.m = rec.metrics(sim::kUprightTolerance, kHold);
   s.success = std::isfinite(s.m.time_to_upright) && s.m.time_to_upright + kHold <= s.m.t_end;
-  const double band = 10.0 * std::numbers::pi / 180.0;
-  // Tries: upward passes through the horizontal before the final entry into the band; falls:
-  // exits from the band before it.
-  bool in_band = false;
-  for (size_t k = 1; k < rec.t.size(); ++k) {
-    if (rec.t[k] > s.m.time_to_upright) break;
-    const double h0 = std::cos(sim::angle_from_upright(rec.phi[k - 1])), h1 = std::cos(sim::angle_from_upright(rec.phi[k]));
-    if (h0 < 0 && h1 >= 0) ++s.swings;
-    const bool now = std::abs(sim::angle_from_upright(rec.phi[k])) <= band;
-    if (in_band && !now) ++s.falls;
-    in_band = now;
-  }
-  if (s.success && s.swings == 0) s.swings = 1;
-  int n = 0, in = 0;
-  double sum2 = 0.0;
-  for (size_t k = 0; k < rec.t.size(); ++k) {
-    if (rec.t[k] < s.m.t_end - kHold) continue;
-    const double a = sim::angle_from_upright(rec.phi[k]);
-    ++n, in += std::abs(a) <= band, sum2 += a * a;
-  }
-  s.in_band_last = n ? static_cast<double>(in) / n : 0.0;
-  s.rms_deg_last = n ? std::sqrt(sum2 / n) * 180.0 / std::numbers::pi : 0.0;
   return s;
 }
 
@@ -209,9 +187,9 @@ model::Model with_error(const model::Model& m, double e) {
 std::string statement(const Score& s, const sim::RunSummary& r) {
   if (!s.success) return fmt::format("not up within the run (peak demand {:.0f} N)", r.max_abs_u_demanded);
   static const char* nth[] = {"1st", "2nd", "3rd"};
-  const std::string tries = s.swings >= 1 && s.swings <= 3 ? nth[s.swings - 1] : fmt::format("{}th", s.swings);
+  const std::string tries = s.m.swings >= 1 && s.m.swings <= 3 ? nth[s.m.swings - 1] : fmt::format("{}th", s.m.swings);
   return fmt::format("up in the {} try after {:.2f} s{}, peak demand {:.0f} N", tries, s.m.time_to_upright,
-                     s.falls ? fmt::format(" ({} fall{})", s.falls, s.falls > 1 ? "s" : "") : "", r.max_abs_u_demanded);
+                     s.m.falls ? fmt::format(" ({} fall{})", s.m.falls, s.m.falls > 1 ? "s" : "") : "", r.max_abs_u_demanded);
 }
 
 // Indicative timing of the hierarchical controller's cycle for the report (bench_control is the
@@ -292,16 +270,16 @@ int run_cartpole_report(const ReportOptions& o) {
     j.update(report::run_fields(r.summary));
     j["time_to_upright"] = s.success ? json(s.m.time_to_upright) : json(nullptr);
     j["ratio_to_min_time"] = s.success ? json(s.m.time_to_upright / kMinTime) : json(nullptr);
-    j["swings"] = s.swings, j["falls"] = s.falls;
+    j["swings"] = s.m.swings, j["falls"] = s.m.falls;
     j["max_abs_u_demanded"] = r.summary.max_abs_u_demanded, j["max_abs_u_applied"] = r.summary.max_abs_u_applied;
     j["track_usage"] = s.m.max_abs_x, j["hit_stop"] = s.m.hit_stop;
     j["ours"] = statement(s, r.summary);
     j["agrees"] = c.thesis.empty() ? json(nullptr) : json(s.success);
-    j["in_band_last_5s"] = s.in_band_last, j["rms_angle_last_5s_deg"] = s.rms_deg_last;
+    j["in_band_last_5s"] = s.m.in_band_last, j["rms_angle_last_5s_deg"] = s.m.rms_deg_last;
     std::string note = c.note;
     if (!s.success)
       note += fmt::format("{}over the last {:.0f} s: within +-10 deg {:.0f} % of the time, rms angle from upright {:.1f} deg",
-                          note.empty() ? "" : "; ", kHold, 100.0 * s.in_band_last, s.rms_deg_last);
+                          note.empty() ? "" : "; ", kHold, 100.0 * s.m.in_band_last, s.m.rms_deg_last);
     j["note"] = note;
     jc.push_back(j);
   }

@@ -88,6 +88,9 @@ std::string one_line(std::string s) {
 
 int run_simulate(const SimulateOptions& o) {
   const sim::Scenario sc = control::load_scenario_file(o.file);
+  // A controller that believes other limits than the plant has is the scenario's choice
+  // (controller_model); say so, also with --quiet.
+  for (const std::string& d : sim::limit_differences(sc)) fmt::print(stderr, "simulate: actuator limits differ: {}\n", d);
   ProgressBar bar(!o.quiet);
   const fs::path dir(o.out);
   const sim::RunSummary r =

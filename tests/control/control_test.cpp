@@ -282,6 +282,7 @@ TEST(BoundaryTest, ActivatesBeyondTheStopAndReleasesWhenTheForcePulls) {
 
 struct Outcome {
   double up = 1e9, max_abs_x = 0;
+  sim::SwingUpRecorder::Metrics m;
 };
 
 Outcome run_case(const std::string& file, const std::string& plant = "native") {
@@ -292,7 +293,7 @@ Outcome run_case(const std::string& file, const std::string& plant = "native") {
   sim::SwingUpRecorder rec(sc.model);
   sim::run(*p, *c, sensors, sim::initial_state(sc), sim::run_setup(sc), &rec);
   const auto mt = rec.metrics();
-  return {mt.time_to_upright, mt.max_abs_x};
+  return {mt.time_to_upright, mt.max_abs_x, mt};
 }
 
 TEST(CartpoleController, SwingsUpFromStartsAAndBWithinTwoSeconds) {
@@ -310,6 +311,37 @@ TEST(CartpoleController, ToleratesTheThesisParameterErrorsAndSlowSampling) {
     EXPECT_LT(o.up, 4.0) << f;
     EXPECT_LT(o.max_abs_x, 5.0) << f;
   }
+}
+
+// Cases 1-3, 7 and 8 of section 6.1.3 in closed loop, against what docs/cartpole.md reports.
+TEST(CartpoleController, TheThesisCasesOneToThreeAsReported) {
+  // Slower gains: up after 11.5 s in the 6th try, 10 falls (thesis: the 3rd try).
+  const Outcome c1 = run_case("case1.yaml");
+  EXPECT_NEAR(c1.up, 11.52, 0.5);
+  EXPECT_NEAR(c1.m.swings, 6, 1);
+  EXPECT_NEAR(c1.m.falls, 10, 2);
+  // No force limit, in the plant and (without a controller_model) in what the controller believes:
+  // up and staying from 4.9 s, with demands to about 1660 N (thesis: the 1st try, about 100 N).
+  const Outcome c2 = run_case("case2.yaml");
+  EXPECT_NEAR(c2.up, 4.90, 0.3);
+  EXPECT_NEAR(c2.m.max_abs_u_demanded, 1663.0, 50.0);
+  // Up after 14.5 s, 8 falls, 1083 N demanded (thesis: one more fall, about 200 N).
+  const Outcome c3 = run_case("case3.yaml");
+  EXPECT_NEAR(c3.up, 14.51, 0.5);
+  EXPECT_NEAR(c3.m.falls, 8, 1);
+  EXPECT_NEAR(c3.m.max_abs_u_demanded, 1083.0, 50.0);
+}
+
+TEST(CartpoleController, TheNoisyCasesSevenAndEightAsReported) {
+  // Case 7 (sigma 0.1 pi on every measurement, p = 1): balanced, 93 % of the last 5 s inside
+  // +-10 deg, rms 5 deg (thesis: stabilised).
+  const Outcome c7 = run_case("case7.yaml");
+  EXPECT_NEAR(c7.m.in_band_last, 0.93, 0.02);
+  EXPECT_NEAR(c7.m.rms_deg_last, 5.06, 0.3);
+  // Case 8 (p = 0.4), seed 1: the fused rates lose the pole again and again, 52 % in the band
+  // (thesis: much closer to the noise-free case).
+  const Outcome c8 = run_case("case8.yaml");
+  EXPECT_NEAR(c8.m.in_band_last, 0.52, 0.05);
 }
 
 TEST(CartpoleController, SwingsUpOnTheMuJoCoPlant) {

@@ -99,6 +99,24 @@ TEST(Scenario, DurationNotAWholeNumberOfPeriodsEndsAtTheNextInstant) {
   EXPECT_EQ(s.periods, 11);
 }
 
+TEST(Scenario, ActuatorLimitsChangeWhatTheControllerBelievesUnlessItHasItsOwnModel) {
+  // A limit the scenario changes is the physical actuator's: the controller, built for the same
+  // model, knows it. Only a controller_model may believe otherwise, and then the difference is said.
+  const std::string base = "model: double_pendulum.yaml\nduration: 1\nsampling_period: 0.01\nactuator_limits: {tau2: [-3, ~]}\n";
+  const Scenario same = load(base);
+  EXPECT_EQ(same.controller_model().actuators[1].lower, -3.0);
+  EXPECT_EQ(same.model.actuators[1].lower, -3.0);
+  EXPECT_TRUE(limit_differences(same).empty());
+  const Scenario own = load(base + "controller_model: double_pendulum.yaml\n");
+  EXPECT_TRUE(std::isinf(own.controller_model().actuators[1].lower));  // its file's limits
+  EXPECT_EQ(own.u_lower[1], -3.0);                                     // the plant's
+  const std::vector<std::string> d = limit_differences(own);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_NE(d[0].find("tau2"), std::string::npos) << d[0];
+  EXPECT_NE(d[0].find("[-3, inf]"), std::string::npos) << d[0];
+  EXPECT_NE(d[0].find("[-inf, inf]"), std::string::npos) << d[0];
+}
+
 TEST(Scenario, PlantLimitsOutputAndConstantInputs) {
   const Scenario s = load(R"(model: double_pendulum.yaml
 duration: 1

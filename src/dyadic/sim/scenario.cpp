@@ -293,6 +293,11 @@ void ScenarioLoader::read_limits(const Field& f) {
     const model::yaml::Limits l = limits(*m.optional(key));
     sc_.u_lower[p] = l.lower.value_or(-model::kInf);
     sc_.u_upper[p] = l.upper.value_or(model::kInf);
+    // The limit changes the physical actuator, so the plant's model; without a controller_model
+    // the controller is built for that same model and so knows the change. A controller_model
+    // keeps its own file's limits: the scenario then says that the controller believes otherwise.
+    sc_.model.actuators[p].lower = sc_.u_lower[p];
+    sc_.model.actuators[p].upper = sc_.u_upper[p];
   }
 }
 
@@ -473,6 +478,18 @@ model::State initial_state(const Scenario& sc) {
   mechanics::Kinematics kin(m);
   mechanics::complete_state(m, mechanics::spanning_tree(m), st, kin);
   return st;
+}
+
+std::vector<std::string> limit_differences(const Scenario& sc) {
+  std::vector<std::string> out;
+  if (!sc.controller_model_override) return out;
+  const auto range = [](const model::Actuator& a) { return fmt::format("[{:g}, {:g}]", a.lower, a.upper); };
+  for (std::size_t p = 0; p < sc.model.actuators.size(); ++p) {
+    const model::Actuator &plant = sc.model.actuators[p], &ctrl = sc.controller_model_override->actuators[p];
+    if (plant.lower != ctrl.lower || plant.upper != ctrl.upper)
+      out.push_back(fmt::format("{}: the plant {}, the controller's model {}", plant.name, range(plant), range(ctrl)));
+  }
+  return out;
 }
 
 }  // namespace dyadic::sim

@@ -98,6 +98,12 @@ struct Scenario {
   int csv_every = 1;                      ///< `output.csv_every`: a time-series row every N samples
 };
 
+/// Where the controller's model (`controller_model`) believes other actuator limits than the plant
+/// has: one line per such actuator, e.g. "u1: the plant [-inf, inf], the controller's model
+/// [-20, 20]". Empty without a controller_model or when they agree.
+std::vector<std::string> limit_differences(const Scenario& scenario);
+
+
 /// K of Scenario::periods: the first whole number of periods whose end is >= duration (r = duration
 /// / period rounded to the nearest whole number when within 1e-9 of it).
 long long sampling_periods(double duration, double period);

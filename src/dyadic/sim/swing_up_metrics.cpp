@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace dyadic::sim {
@@ -60,9 +61,27 @@ void SwingUpRecorder::on_event(const PlantEvent& e) {
   if (e.dof == dofs_.x && e.what.find("bound reached") != std::string::npos) hit_stop_ = true;
 }
 
-SwingUpRecorder::Metrics SwingUpRecorder::metrics(double tolerance) const {
+SwingUpRecorder::Metrics SwingUpRecorder::metrics(double tolerance, double hold) const {
   Metrics m;
   m.time_to_upright = time_to_upright(t, phi, tolerance);
+  bool in_band = false;
+  for (size_t k = 1; k < t.size() && t[k] <= m.time_to_upright; ++k) {
+    const double h0 = std::cos(angle_from_upright(phi[k - 1])), h1 = std::cos(angle_from_upright(phi[k]));
+    if (h0 < 0 && h1 >= 0) ++m.swings;
+    const bool now = std::abs(angle_from_upright(phi[k])) <= tolerance;
+    if (in_band && !now) ++m.falls;
+    in_band = now;
+  }
+  if (std::isfinite(m.time_to_upright) && m.swings == 0) m.swings = 1;  // started in the band
+  int n = 0, in = 0;
+  double sum2 = 0.0;
+  for (size_t k = 0; k < t.size(); ++k) {
+    if (t[k] < t.back() - hold) continue;
+    const double a = angle_from_upright(phi[k]);
+    ++n, in += std::abs(a) <= tolerance, sum2 += a * a;
+  }
+  m.in_band_last = n ? static_cast<double>(in) / n : 0.0;
+  m.rms_deg_last = n ? std::sqrt(sum2 / n) * 180.0 / std::numbers::pi : 0.0;
   for (double v : x) m.max_abs_x = std::max(m.max_abs_x, std::abs(v));
   for (double v : u_demanded) m.max_abs_u_demanded = std::max(m.max_abs_u_demanded, v);
   for (double v : u_applied) m.max_abs_u_applied = std::max(m.max_abs_u_applied, v);

@@ -51,13 +51,20 @@ class SwingUpRecorder final : public RunObserver {
     bool hit_stop = false;             ///< the cart reached an end stop of the track
     double x_limit = 0.0;              ///< the track's half-length from the model [m]
     double t_end = 0.0;                ///< last sample [s]
+    /// Tries: upward passes of the pole through the horizontal up to the final entry into the band
+    /// (at least 1 for a pole that comes up); falls: exits from the band before it.
+    int swings = 0, falls = 0;
+    /// Over the last `hold` seconds of the run: the fraction of samples within the band, the rms
+    /// angle from upright [deg].
+    double in_band_last = 0.0, rms_deg_last = 0.0;
     /// Upright reached and held for at least `min_hold` to the end (so a pole merely passing
     /// upright at the end does not count), the track respected (no stop reached).
     bool success(double min_hold = 5.0) const {
       return time_to_upright + min_hold <= t_end && !hit_stop && max_abs_x < x_limit;
     }
   };
-  Metrics metrics(double tolerance = kUprightTolerance) const;
+  /// `hold` [s]: the window at the end of the run for in_band_last and rms_deg_last.
+  Metrics metrics(double tolerance = kUprightTolerance, double hold = 5.0) const;
 
   std::vector<double> t, x, phi, u_demanded, u_applied;
 
