@@ -7,7 +7,8 @@ PKGS=(
   libeigen3-dev libsuitesparse-dev
   libcli11-dev libfmt-dev libyaml-cpp-dev nlohmann-json3-dev libmujoco-dev
   libgtest-dev libgmock-dev libbenchmark-dev libgmp-dev
-  python3 python3-numpy python3-matplotlib graphviz
+  python3 python3-numpy python3-matplotlib python3-yaml graphviz
+  clang-14 libclang-rt-14-dev
 )
 missing=()
 for p in "${PKGS[@]}"; do
