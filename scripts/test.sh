@@ -13,3 +13,5 @@ echo "== tests, Release build"
 ctest --test-dir build --output-on-failure -j "$jobs"
 echo "== tests, ASan+UBSan build"
 ctest --test-dir build-asan --output-on-failure -j "$jobs"
+echo "== fuzzing the input readers, 45 s each (scripts/fuzz.sh; longer runs: docs/reliability.md)"
+bash scripts/fuzz.sh 45
