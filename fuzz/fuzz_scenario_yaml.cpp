@@ -11,7 +11,9 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    (void)dyadic::control::load_scenario_string(text, "fuzz_scenario.yaml", DYADIC_FUZZ_SCENARIO_BASE);
+    const dyadic::sim::Scenario s = dyadic::control::load_scenario_string(text, "fuzz_scenario.yaml", DYADIC_FUZZ_SCENARIO_BASE);
+    dyadic::fuzz::check(s.model);
+    dyadic::fuzz::check(s.controller_model());
   } catch (const dyadic::model::ModelError& e) {
     dyadic::fuzz::check(e);
   }
