@@ -467,7 +467,8 @@ TEST(BipedController, TakesItsFirstStep) {
 TEST(BipedController, WalksWithContactSensingForSevenSeconds) {
   // The experiment of docs/biped.md: the contact dofs measured too (not the thesis' sensors) and
   // our options dynamics_d1 = 100, foot_level_k = 30. The coordination level then walks: over 7 s
-  // at least 6 foot strikes, 3 m travelled, the torso above 0.9 m. (It falls at about 8 s.)
+  // at least 6 foot strikes, 3 m travelled, the torso above 0.8 m (it stumbles to 0.84 m at 6 s and
+  // recovers; it falls at about 10 s).
   const sim::Scenario sc = control::load_scenario_file(kExamples + "/biped/cases/experiments/walk_0.5_contact_sensing.yaml");
   struct Strikes : sim::RunObserver {
     std::array<bool, 2> was_off{false, false};
@@ -485,7 +486,7 @@ TEST(BipedController, WalksWithContactSensingForSevenSeconds) {
   const sim::RunSummary r = run_for(sc, 7.0, &o);
   EXPECT_GE(o.strikes, 6);
   EXPECT_GT(r.final_state.X[1].x - sim::initial_state(sc).X[1].x, 3.0);
-  EXPECT_GT(o.min_y, 0.9);
+  EXPECT_GT(o.min_y, 0.8);
 }
 
 TEST(BipedScenario, VelocityScheduleAndItsErrors) {

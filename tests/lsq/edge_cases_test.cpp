@@ -64,10 +64,10 @@ TEST(SolverEdgeCases, WeightsAtBothEndsOfTheDoubleRange) {
 
 TEST(SolverEdgeCases, TinyRowWeightsLeaveTheDemandsAndHugeOnesTheRows) {
   // Two unknowns demanded 0 (D0 = 1) against the row z1 - z2 - 2 = 0: with D1 = 1e-300 z stays at
-  // its demand (to 1e-300); with D1 up to 1e20 times D0 the row holds and z = (1, -1), the demands
-  // split evenly. Beyond about 1e28 (here 1e30) the epsilon threshold of the row, set from its
-  // loaded weight, outlives the weight the first step leaves it: the second step is refused and
-  // z2's demand is lost, z = (2, 0) (docs/solver.md, "Epsilon rule"; a known limit, not a NaN).
+  // its demand (to 1e-300); with D1 from 1e8 to 1e300 times D0 the row holds and z = (1, -1), the
+  // demands split evenly. Beyond about 1e28 this needs the epsilon threshold to follow the row's
+  // weight as the first step scales it down (follow_weight): set once from the loaded weight, it
+  // refused the second step and z2's demand was lost, z = (2, 0) (docs/solver.md, "Epsilon rule").
   const std::vector<int> rows = {0, 0}, cols = {0, 1};
   const Pattern p = Pattern::from_coordinates(1, 2, rows, cols, {1}, {1, 1});
   ProblemData d = values(p);
@@ -77,18 +77,13 @@ TEST(SolverEdgeCases, TinyRowWeightsLeaveTheDemandsAndHugeOnesTheRows) {
     EXPECT_NEAR(s.z[0], 0.0, 1e-299);
     EXPECT_NEAR(s.z[1], 0.0, 1e-299);
   }
-  for (double d1 : {1e8, 1e16, 1e20}) {
+  for (double d1 : {1e8, 1e16, 1e20, 1e30, 1e100, 1e300}) {
     d.d1 = {d1};
     for (const Solved& s : solve_all(p, d)) {
       EXPECT_NEAR(s.z[0], 1.0, 1e-8) << d1;
       EXPECT_NEAR(s.z[1], -1.0, 1e-8) << d1;
       EXPECT_NEAR(s.J, 1.0, 1e-7) << d1;  // 1/2 (1 + 1) from the demands
     }
-  }
-  d.d1 = {1e30};
-  for (const Solved& s : solve_all(p, d)) {
-    EXPECT_EQ(s.z[0], 2.0);
-    EXPECT_EQ(s.z[1], 0.0);
   }
 }
 

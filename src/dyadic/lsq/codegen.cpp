@@ -31,7 +31,7 @@ class Emitter {
   int num_parts() const { return num_parts_; }
 
  private:
-  void open() { body_ << "static void part" << num_parts_ << "(double* __restrict B, double* __restrict d, const double* __restrict eps) {\n"; }
+  void open() { body_ << "static void part" << num_parts_ << "(double* __restrict B, double* __restrict d, double* __restrict eps) {\n"; }
   void close() {
     body_ << "}\n\n";
     parts_ << body_.str();
@@ -84,8 +84,9 @@ GeneratedCode generate_cpp(const Plan& plan, const CodegenOptions& opt) {
     bool need_kr = g2 > g1;  // k_r multiplies live entries of the r row only
     for (int g = g0; g < g1; ++g)
       for (int k = 0; k < G[g].len; ++k) need_kr = need_kr || live[G[g].r_slot + k];
+    const std::string eps = "eps[" + std::to_string(plan.steps[s].r) + "]";
     em.line(std::string("  const double c = ok ? ") + dp + " / dpn : 1.0;" + (need_kr ? " const double kr = ok ? t / dpn : 0.0;" : "") +
-            " " + dr + " = c * " + dr + "; " + dp + " = dpn;");
+            " " + dr + " = c * " + dr + "; " + dp + " = dpn; " + eps + " = follow_weight(" + eps + ", c);");
     f += FlopCount{1, 0, 3, need_kr ? 2 : 1};
     for (int g = g0; g < g1; ++g)  // (4.37), (4.38) fused on the p row's columns
       for (int k = 0; k < G[g].len; ++k) {
@@ -143,6 +144,9 @@ GeneratedCode generate_cpp(const Plan& plan, const CodegenOptions& opt) {
       << "inline double maxabs(double big, double x) { const double a = x < 0 ? -x : x; return a > big ? a : big; }\n\n"
       << "inline double threshold(double d, double big) {  // dyadic::lsq::pivot_threshold\n"
       << "  const double t = " << kPivotTolerance << " * d * big * big;\n"
+      << "  return t > " << kEpsilonFloor << " ? t : " << kEpsilonFloor << ";\n}\n\n"
+      << "inline double follow_weight(double eps, double c) {  // dyadic::lsq::follow_weight\n"
+      << "  const double t = c * eps;\n"
       << "  return t > " << kEpsilonFloor << " ? t : " << kEpsilonFloor << ";\n}\n\n";
   src << em.parts() << "}  // namespace\n\n"
       << "double " << opt.function_name

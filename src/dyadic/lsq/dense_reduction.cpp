@@ -19,7 +19,7 @@ FlopCount dense_reduction_cost(std::int64_t n, std::int64_t m) {
   return f;
 }
 
-void dense_reduction_step(int p, std::span<double> bp, std::span<double> br, double& dp, double& dr, double eps_r) {
+void dense_reduction_step(int p, std::span<double> bp, std::span<double> br, double& dp, double& dr, double& eps_r) {
   const double brp = br[p];
   const double dp_new = dp + dr * brp * brp;  // (4.36)
   double c = 1.0, kr = 0.0;
@@ -29,6 +29,7 @@ void dense_reduction_step(int p, std::span<double> bp, std::span<double> br, dou
   }
   dr = c * dr;
   dp = dp_new;
+  eps_r = follow_weight(eps_r, c);
   // (4.37) and (4.38) fused, both from the old rows: b~_pj = c b_pj + k_r b_rj equals (4.38)'s
   // b_pj + k_r b~_rj because 1 - k_r b_rp = c, but does not cancel when c << 1 (see header).
   const int cols = static_cast<int>(bp.size());

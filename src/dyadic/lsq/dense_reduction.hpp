@@ -31,6 +31,14 @@ inline double pivot_threshold(double d_r, double row_max_abs) {
   return t > kEpsilonFloor ? t : kEpsilonFloor;
 }
 
+/// eps_r after a step that scaled the r row's weight by c = d_p / d~_p: the threshold follows
+/// the weight it was set from (floored at DBL_MIN), so a row that outweighs its unknowns by any
+/// factor still takes its later steps.
+inline double follow_weight(double eps_r, double c) {
+  const double t = c * eps_r;
+  return t > kEpsilonFloor ? t : kEpsilonFloor;
+}
+
 struct DenseSolution {
   std::vector<double> z;  ///< n unknowns
   double min_objective;   ///< (4.29): 1/2 sum_r d~_r b~_{r,n+1}^2
@@ -41,13 +49,13 @@ struct DenseSolution {
 DenseSolution solve_dense(const Pattern& pattern, const ProblemValues& values);
 
 /// One reduction step (p, r) on dense rows bp, br (length n+1, both zero left of p, bp[p] = 1) with
-/// weights dp, dr and the r row's threshold eps_r: (4.36), (4.37), (4.38).
+/// weights dp, dr and the r row's threshold eps_r (updated with dr: follow_weight): (4.36), (4.37), (4.38).
 ///
 /// (4.38) is evaluated as b~_pj = c b_pj + k_r b_rj with c = d_p / d~_p, from the rows before the
 /// step, not as the thesis writes it (b_pj + k_r b~_rj, its form E4). Both are equal in exact
 /// arithmetic (1 - k_r b_rp = c), but E4 forms c b_pj as b_pj - (1 - c) b_pj and loses the digits
 /// of c when the r row dominates (c << 1, a heavy row reduced into a light p row); this is the
 /// form Gentleman (1973) recommends for that case. It costs one x more per column of the p row.
-void dense_reduction_step(int p, std::span<double> bp, std::span<double> br, double& dp, double& dr, double eps_r);
+void dense_reduction_step(int p, std::span<double> bp, std::span<double> br, double& dp, double& dr, double& eps_r);
 
 }  // namespace dyadic::lsq

@@ -11,7 +11,7 @@ namespace {
 
 // One reduction step (4.36)-(4.38) of the program at h (Plan::program) with the indices of
 // (4.62)-(4.64). Returns the next step's header.
-inline const int* reduction_step(const int* h, double* B, double* d, const double* eps, int n) {
+inline const int* reduction_step(const int* h, double* B, double* d, double* eps, int n) {
   const int rp = h[0], p = h[1], r = h[2], n_both = h[3], n_rfill = h[4], n_pfill = h[5];
   const int* q = h + 6;
   const int* next = q + 2 * (n_both + n_rfill + n_pfill);
@@ -26,6 +26,7 @@ inline const int* reduction_step(const int* h, double* B, double* d, const doubl
   }
   d[r] = c * dr;
   d[p] = dp_new;
+  eps[r - n] = follow_weight(eps[r - n], c);
   for (const int* e = q + 2 * n_both; q != e; q += 2) {  // (4.37), (4.38) fused on the p row's columns
     const double ro = B[q[1]], po = B[q[0]];
     B[q[1]] = ro - brp * po;
@@ -70,7 +71,7 @@ void load(const Plan& plan, const ProblemValues& v, Workspace& ws) {
 void run_and_record(const Plan& plan, Workspace& ws) {
   double* B = ws.values.data();
   double* d = ws.weights.data();
-  const double* eps = ws.threshold.data();
+  double* eps = ws.threshold.data();
   ws.specialised_for = plan.program.data();
   ws.steps.clear(), ws.zeroed.clear(), ws.spent.clear();
   for (int i = 0; i < plan.n + plan.m; ++i) ws.zero_weight[i] = d[i] == 0.0;
@@ -107,7 +108,7 @@ double solve(const Plan& plan, const ProblemValues& v, Workspace& ws, std::span<
   if (replay) {
     for (int e : ws.zeroed) B[e] = 0.0;
     const int* prog = plan.program.data();
-    const double* eps = ws.threshold.data();
+    double* eps = ws.threshold.data();
     for (int s : ws.steps) reduction_step(prog + s, B, d, eps, n);
     for (int r : ws.spent) replay = replay && d[r] == 0.0;
     if (!replay) load(plan, v, ws);
