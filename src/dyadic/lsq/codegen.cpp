@@ -142,12 +142,9 @@ GeneratedCode generate_cpp(const Plan& plan, const CodegenOptions& opt) {
   if (!opt.name_space.empty()) src << "namespace " << opt.name_space << " {\n\n";
   src << "namespace {\n\n"
       << "inline double maxabs(double big, double x) { const double a = x < 0 ? -x : x; return a > big ? a : big; }\n\n"
-      << "inline double threshold(double d, double big) {  // dyadic::lsq::pivot_threshold\n"
-      << "  const double t = " << kPivotTolerance << " * d * big * big;\n"
-      << "  return t > " << kEpsilonFloor << " ? t : " << kEpsilonFloor << ";\n}\n\n"
-      << "inline double follow_weight(double eps, double c) {  // dyadic::lsq::follow_weight\n"
-      << "  const double t = c * eps;\n"
-      << "  return t > " << kEpsilonFloor << " ? t : " << kEpsilonFloor << ";\n}\n\n";
+      << "inline double floored(double t) { return t > " << kEpsilonFloor << " ? t : " << kEpsilonFloor << "; }  // dyadic::lsq::floored\n"
+      << "inline double threshold(double d, double big) { return floored(" << kPivotTolerance << " * d * big * big); }  // pivot_threshold\n"
+      << "inline double follow_weight(double eps, double c) { return floored(c * eps); }  // dyadic::lsq::follow_weight\n\n";
   src << em.parts() << "}  // namespace\n\n"
       << "double " << opt.function_name
       << "(const double* a, const double* b, const double* d1, const double* zd, const double* d0, double* z) {\n"

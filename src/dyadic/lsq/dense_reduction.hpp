@@ -25,19 +25,16 @@ namespace dyadic::lsq {
 inline constexpr double kPivotTolerance = 5.0e-29;  // (64 * 2^-53)^2
 inline constexpr double kEpsilonFloor = 2.2250738585072014e-308;  // DBL_MIN
 
+/// A threshold never below DBL_MIN.
+inline double floored(double t) { return t > kEpsilonFloor ? t : kEpsilonFloor; }
+
 /// eps_r of one r row: weight d_r, largest magnitude in the row (A entries and b).
-inline double pivot_threshold(double d_r, double row_max_abs) {
-  const double t = kPivotTolerance * d_r * row_max_abs * row_max_abs;
-  return t > kEpsilonFloor ? t : kEpsilonFloor;
-}
+inline double pivot_threshold(double d_r, double row_max_abs) { return floored(kPivotTolerance * d_r * row_max_abs * row_max_abs); }
 
 /// eps_r after a step that scaled the r row's weight by c = d_p / d~_p: the threshold follows
-/// the weight it was set from (floored at DBL_MIN), so a row that outweighs its unknowns by any
-/// factor still takes its later steps.
-inline double follow_weight(double eps_r, double c) {
-  const double t = c * eps_r;
-  return t > kEpsilonFloor ? t : kEpsilonFloor;
-}
+/// the weight it was set from, so a row that outweighs its unknowns by any factor still takes its
+/// later steps.
+inline double follow_weight(double eps_r, double c) { return floored(c * eps_r); }
 
 struct DenseSolution {
   std::vector<double> z;  ///< n unknowns
