@@ -22,7 +22,7 @@ target_link_libraries(bench_accuracy PRIVATE dyadic_bench_baselines dyadic_tests
 # add_subdirectory calls does not matter. Without them BM_generated_* is not registered.
 function(dyadic_bench_use_generated_fixtures)
   if(TARGET dyadic_generated_fixtures)
-    foreach(t bench_lsq bench_accuracy)
+    foreach(t bench_lsq bench_accuracy bench_soak)
       target_link_libraries(${t} PRIVATE dyadic_generated_fixtures)
       target_compile_definitions(${t} PRIVATE DYADIC_HAVE_GENERATED=1)
     endforeach()
@@ -61,3 +61,14 @@ target_compile_definitions(bench_control PRIVATE DYADIC_EXAMPLES_DIR="${PROJECT_
 add_executable(bench_biped bench_biped.cpp)
 target_link_libraries(bench_biped PRIVATE dyadic_bench_control_replay dyadic::sim_mujoco)
 target_compile_definitions(bench_biped PRIVATE DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+
+# Soak and timing bound: 10^6 control cycles of each benchmark controller under sensor noise and
+# 10^6 solves at n = 107 (interpreter, generated code): the cycle-time distribution, allocations and
+# RSS (docs/reliability.md).
+add_executable(bench_soak bench_soak.cpp)
+target_link_libraries(bench_soak PRIVATE dyadic_bench_control_replay dyadic_testsupport CLI11::CLI11 fmt::fmt
+  nlohmann_json::nlohmann_json)
+target_compile_definitions(bench_soak PRIVATE DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+# A short soak in the test suite: fails on an allocation after the first cycle, a non-finite u or
+# RSS growth (the timing is reported, not asserted).
+add_test(NAME bench_soak_short COMMAND bench_soak --cycles 20000)

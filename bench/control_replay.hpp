@@ -96,6 +96,8 @@ class ControlReplay {
   void restart();
   /// One cycle on window sample i.
   void cycle(int i);
+  /// One cycle on any measurement (sized as the window's).
+  void step(const sim::Measurement& y) { gc_->step(y.t, y, u_out_); }
   /// u of the last cycle.
   const std::vector<double>& u() const { return u_out_; }
   /// Node j's recorded inputs of window sample i into the signals.
