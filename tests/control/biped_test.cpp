@@ -52,6 +52,21 @@ TEST(BipedStateDetection, IsStepsWhenTheCapturePointPassesTheFrontFoot) {
   EXPECT_EQ(detect(0.0, 0.0, 0.0, 0.0, {1, 1, 1, 1})[fz::IS], 0.0);     // standing over both feet
 }
 
+TEST(BipedStateDetection, IsHysteresisHoldsAStepOnceBegun) {
+  // is_hysteresis (ours): x = 0.016 (front foot at 0.082) is below the thesis' step; IS is 0 there
+  // unless it was 1 in the previous cycle and the band is 0.02; at x = -0.002 it is 0 again.
+  std::array<double, fz::count> out{};
+  const std::array<double, 4> on{1, 1, 1, 1};
+  const auto is = [&](double x7, double band, bool prev) {
+    control::StateDetection::compute(0.0, 0.5, 0.0, -0.2, 0.0, x7, 0.0, on, on, on, out, -1.0, band, prev);
+    return out[fz::IS];
+  };
+  EXPECT_EQ(is(0.082, 0.0, true), 0.0);    // the thesis' IS
+  EXPECT_EQ(is(0.082, 0.02, false), 0.0);  // not yet stepping
+  EXPECT_EQ(is(0.082, 0.02, true), 1.0);   // stepping: held
+  EXPECT_EQ(is(0.091, 0.02, true), 0.0);   // x = -0.002: below the band
+}
+
 TEST(BipedStateDetection, Example66RightStepNeedsInstabilityAndTheLeftFootDown) {
   // Unstable, right foot farther (RL = 1), not at the end of a step, left foot down: SR_d = 1, SL_d = 0.
   auto f = detect(0.3, 0.5, -0.3, 0.0, {1, 1, 1, 1});
@@ -296,9 +311,9 @@ class BipedBoundaryTest : public ::testing::Test {
   const model::State st = standing_state();
   control::Graph g;
   // With keep: the boundary test's contact_keep reads the input signal "keep" [1].
-  control::Signals& build(bool keep = false) {
+  control::Signals& build(bool keep = false, double release_force = 0.0) {
     control::BoundaryTestOptions o;
-    o.contacts = {heel.normal}, o.k = 100, o.contact_eps = 0.01;
+    o.contacts = {heel.normal}, o.k = 100, o.contact_eps = 0.01, o.release_force = release_force;
     g.input("estimate", sv.size()), g.input("accelerations", control::accelerations_width(m)),
         g.input("constraint forces", static_cast<int>(m.dofs.size())), g.input("meas.contact", parts.num_switches);
     if (keep) o.contact_keep = "keep", g.input("keep", 1);
@@ -380,6 +395,28 @@ TEST_F(BipedBoundaryTest, AKeptContactIsNotReleasedByAPredictedLiftButByItsSwitc
   EXPECT_EQ(active[0], 0.0);
 }
 
+TEST_F(BipedBoundaryTest, AGivenUpContactIsReleasedOnceItsPlannedForceIsBelowTheReleaseForce) {
+  // release_force (ours): a contact the coordination level gives up and the plan has unloaded
+  // (planned force 4 N < 5 N) is released though the predicted motion does not lift it; kept, or
+  // carrying 6 N, it stays.
+  auto& s = build(true, 5.0);
+  const auto active = s[s.id("boundary active")];
+  auto acc = s[s.id("accelerations")], cf = s[s.id("constraint forces")], sw = s[s.id("meas.contact")];
+  auto keep = s[s.id("keep")];
+  sw[heel.switch_index] = 1.0, acc[6 * N + heel.normal] = -1.0, keep[0] = 1.0;
+  g.cycle();
+  ASSERT_EQ(active[0], 1.0);
+  acc[6 * N + heel.normal] = 0.0, cf[heel.normal] = 4.0;  // kept, unloaded: stays
+  g.cycle();
+  EXPECT_EQ(active[0], 1.0);
+  keep[0] = 0.0, cf[heel.normal] = 6.0;  // given up, still carrying 6 N: stays
+  g.cycle();
+  EXPECT_EQ(active[0], 1.0);
+  cf[heel.normal] = 4.0;  // given up and unloaded: released
+  g.cycle();
+  EXPECT_EQ(active[0], 0.0);
+}
+
 // ---- the estimate (information processing level)
 
 TEST(BipedEstimate, RecoversTheTorsoPitchAndHeightFromJointAnglesAndContacts) {
@@ -432,23 +469,30 @@ TEST(BipedController, StandsTenSecondsOnTheNativePlant) {
 }
 
 namespace {
-// The first second of walk_0.5 (feet side by side, demanded 0.5 m/s): when the right foot was off
-// the ground (both switches off), and where it came down.
+// The first 1.2 s of walk_0.5 (feet side by side, demanded 0.5 m/s): when the right foot first left
+// the ground (both switches off), where it last came down, how far its knee straightened and how
+// fast it turned while lifting off (the first 0.6 s).
 struct FirstStep : sim::RunObserver {
-  double t_off = -1, x_down = 0, torso_y = 0;
+  double t_off = -1, x_down = 0, torso_y = 0, knee_min = 10, knee_rate_max = 0;
+  int knee = -1;
+  bool was_off = false;
   void on_sample(const sim::Sample& s) override {
     const bool off = s.y->contact[0] < 0.5 && s.y->contact[1] < 0.5;  // ball_r, heel_r
     if (off && t_off < 0) t_off = s.t;
-    if (!off && t_off >= 0 && x_down == 0) x_down = s.state->X[4].x;  // foot_r
+    if (!off && was_off) x_down = s.state->X[4].x;  // foot_r
+    was_off = off;
     torso_y = s.state->X[1].y;
+    if (s.t <= 0.6) knee_min = std::min(knee_min, s.q[knee]), knee_rate_max = std::max(knee_rate_max, std::abs(s.qdot[knee]));
   }
 };
-FirstStep first_step(bool swing_lift) {
+FirstStep first_step(bool swing_lift, double knee_flex = control::BipedControllerOptions{}.knee_flex) {
   sim::Scenario sc = control::load_scenario_file(kExamples + "/biped/cases/walk_0.5.yaml");
-  std::any_cast<control::BipedControllerOptions&>(sc.controller.external).swing_lift = swing_lift;
-  FirstStep o;
-  run_for(sc, 1.0, &o);
-  return o;
+  auto& o = std::any_cast<control::BipedControllerOptions&>(sc.controller.external);
+  o.swing_lift = swing_lift, o.knee_flex = knee_flex;
+  FirstStep f;
+  f.knee = sc.model.dof_index("knee_r");
+  run_for(sc, 1.2, &f);
+  return f;
 }
 }  // namespace
 
@@ -460,8 +504,23 @@ TEST(BipedController, TakesItsFirstStep) {
   EXPECT_LT(with.t_off, 0.5);
   EXPECT_GT(with.x_down, 0.3);
   EXPECT_GT(with.torso_y, 1.0);
-  // Without it the stepping foot stays on its ball (the floor of (6.33) holds it down).
-  EXPECT_LT(first_step(false).t_off, 0.0);
+  // Without the swing lift the foot leaves only once the boundary test's release of an unloaded
+  // contact lets it go, more than 0.3 s later.
+  const FirstStep without = first_step(false);
+  EXPECT_TRUE(without.t_off < 0 || without.t_off > with.t_off + 0.3) << without.t_off;
+}
+
+TEST(BipedController, FlexesTheKneeBeforeLiftingTheFoot) {
+  // knee_flex (ours): the stepping knee bends before the foot's height is demanded. Without it
+  // the lift-off whips the nearly straight knee towards its stop (measured: down to -0.03 rad at
+  // 12 rad/s); with it the knee never straightens below its start of 0.1 rad and turns at most
+  // 8 rad/s.
+  const FirstStep flexed = first_step(true);
+  EXPECT_GE(flexed.knee_min, 0.1 - 1e-3);
+  EXPECT_LT(flexed.knee_rate_max, 8.0);
+  const FirstStep whipped = first_step(true, 0.0);
+  EXPECT_LT(whipped.knee_min, 0.0);
+  EXPECT_GT(whipped.knee_rate_max, 10.0);
 }
 
 TEST(BipedController, WalksWithContactSensingForSevenSeconds) {

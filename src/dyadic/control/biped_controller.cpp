@@ -70,10 +70,11 @@ std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::
   for (const BipedContact& c : p.contacts) bt.contacts.push_back(c.normal);
   bt.k = 1.0 / o.period, bt.contact_eps = o.contact_eps, bt.contact_weight = "contact weights";
   bt.static_speed = o.static_speed;
-  if (o.keep_contacts) bt.contact_keep = "contacts kept";
+  if (o.keep_contacts) bt.contact_keep = "contacts kept", bt.release_force = o.release_force;
   const std::vector<int> bounded = bounded_dofs(m, bt);
   StateDetectionOptions sd;
   sd.boundary_width = static_cast<int>(bounded.size());
+  sd.is_hysteresis = o.is_hysteresis;
   for (int i = 0; i < 4; ++i)
     sd.tb_index[i] = static_cast<int>(std::find(bounded.begin(), bounded.end(), p.contacts[i].normal) - bounded.begin());
   g->add(std::make_unique<StateDetection>(p, est, sd));
@@ -84,7 +85,7 @@ std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::
   cf.height = o.height, cf.mu0 = m.dofs[p.contacts[0].tangent].friction;
   g->add(std::make_unique<DemandedContactForces>(m, p, est, cf));
   DemandedAccelerationsOptions da;
-  da.swing_lift = o.swing_lift, da.foot_level_k = o.foot_level_k;
+  da.swing_lift = o.swing_lift, da.foot_level_k = o.foot_level_k, da.knee_flex = o.knee_flex;
   auto& acc = g->add(std::make_unique<DemandedAccelerations>(m, p, est, da));
 
   // ---- execution ----------------------------------------------------------------------------

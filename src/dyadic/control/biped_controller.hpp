@@ -43,8 +43,15 @@ struct BipedControllerOptions {
   double foot_level_k = 1.0;   ///< [1/s^2] a foot's levelling in the air (Table 6.14: 1)
   /// Ours: a kept contact's planned friction stays within this fraction of its cone (0: off;
   /// DynamicalConstraintsOptions::friction_margin).
-  double friction_margin = 0.0;
+  double friction_margin = 0.8;
   double static_speed = 1e-3;  ///< [m/s] Table 6.16: |sdot'_t| below which a contact may be static
+  /// Ours: the stepping foot's knee flexed before its lift (DemandedAccelerationsOptions::knee_flex).
+  double knee_flex = 0.8;
+  /// Ours [N]: a contact state detection gives up is released below this planned force
+  /// (BoundaryTestOptions::release_force).
+  double release_force = 5.0;
+  /// Ours [m]: IS's hysteresis band (StateDetectionOptions::is_hysteresis).
+  double is_hysteresis = 0.0;
   BipedNames names;
 };
 

@@ -82,17 +82,19 @@ void DemandedAccelerations::evaluate(Signals& sig) {
   // while it still touches, so its last contact can be released (Example 6.2, Remark 6.2).
   const double lift_r = o_.swing_lift ? f[SR] * (1.0 - f[TB_d4]) * (1.0 - f[TB_d5]) : 0.0;
   const double lift_l = o_.swing_lift ? f[SL] * (1.0 - f[TB_d9]) * (1.0 - f[TB_d10]) : 0.0;
-  w[X_FOOT_R] = 1e-5 * air_r, w[Y_FOOT_R] = 1e-4 * std::max(air_r, lift_r);
-  w[X_FOOT_L] = 1e-5 * air_l, w[Y_FOOT_L] = 1e-4 * std::max(air_l, lift_l);
+  // Joints (Table 6.14): phi' the pin angle, theta' its rate.
+  const auto phi = [&](int d) { return sim::dof_coordinate(m_, s, d); };
+  const auto rate = [&](int d) { return s.theta[m_.dofs[d].index_in_kind]; };
+  const double k10 = M_PI / 18.0, k5 = -M_PI / 36.0;
+  // Ours: the lift while touching waits for the knee's bend (knee_flex).
+  const auto bend = [&](int knee) { return o_.knee_flex > k10 ? limit(0.0, 1.0, (phi(knee) - k10) / (o_.knee_flex - k10)) : 1.0; };
+  w[X_FOOT_R] = 1e-5 * air_r, w[Y_FOOT_R] = 1e-4 * std::max(air_r, lift_r * bend(p_.knee_r));
+  w[X_FOOT_L] = 1e-5 * air_l, w[Y_FOOT_L] = 1e-4 * std::max(air_l, lift_l * bend(p_.knee_l));
   // Thighs follow their feet while behind the torso (Table 6.15).
   static const Interp behind{{-0.2, 1e-10}, {0.0, 1e-10}, {0.02, 1.0}, {0.07, 2.0}, {0.1, 2.0}};
   const double dir = sgn(s.Xdot[p_.torso].x), x1 = s.X[p_.torso].x;
   dem[X_THIGH_R] = 0.3 * dem[X_FOOT_R], w[X_THIGH_R] = w[X_FOOT_R] * behind(dir * (x1 - s.X[p_.thigh_r].x));
   dem[X_THIGH_L] = 0.3 * dem[X_FOOT_L], w[X_THIGH_L] = w[X_FOOT_L] * behind(dir * (x1 - s.X[p_.thigh_l].x));
-  // Joints (Table 6.14): phi' the pin angle, theta' its rate.
-  const auto phi = [&](int d) { return sim::dof_coordinate(m_, s, d); };
-  const auto rate = [&](int d) { return s.theta[m_.dofs[d].index_in_kind]; };
-  const double k10 = M_PI / 18.0, k5 = -M_PI / 36.0;
   const auto knee = [&](int d, double step) {
     const double q = phi(d), v = rate(d);
     return step * (200.0 * (k10 - q) - 2.0 * std::sqrt(200.0) * v) + (1.0 - step) * (50.0 * (k10 - q) - 2.0 * std::sqrt(50.0) * v);
@@ -100,6 +102,12 @@ void DemandedAccelerations::evaluate(Signals& sig) {
   static const Interp knee_w{{0.0, 1e-10}, {5.0, 1e-10}, {10.0, 1e-6}, {15.0, 1e-5}, {20.0, 1e-4}, {50.0, 1e-4}};
   dem[KNEE_R] = knee(p_.knee_r, f[SR]), w[KNEE_R] = f[SR] * knee_w(dem[KNEE_R]) + 1e-6 * (1.0 - f[SR]);
   dem[KNEE_L] = knee(p_.knee_l, f[SL]), w[KNEE_L] = f[SL] * knee_w(dem[KNEE_L]) + 1e-6 * (1.0 - f[SL]);
+  if (o_.knee_flex > k10) {  // ours: a stepping foot that still touches flexes its knee first
+    const auto flex = [&](int d) { return 200.0 * (o_.knee_flex - phi(d)) - 2.0 * std::sqrt(200.0) * rate(d); };
+    const double touch_r = lift_r * (1.0 - air_r), touch_l = lift_l * (1.0 - air_l);
+    if (touch_r > 0) dem[KNEE_R] = flex(p_.knee_r), w[KNEE_R] = std::max(w[KNEE_R], 1e-5 * touch_r);
+    if (touch_l > 0) dem[KNEE_L] = flex(p_.knee_l), w[KNEE_L] = std::max(w[KNEE_L], 1e-5 * touch_l);
+  }
   const auto ankle = [&](int d) { return 50.0 * (k5 - phi(d)) - 2.0 * std::sqrt(50.0) * rate(d); };
   dem[ANKLE_R] = ankle(p_.ankle_r), w[ANKLE_R] = 1e-5 * f[SR] + 1e-10 * (1.0 - f[SR]);
   dem[ANKLE_L] = ankle(p_.ankle_l), w[ANKLE_L] = 1e-5 * f[SL] + 1e-10 * (1.0 - f[SL]);

@@ -49,6 +49,12 @@ struct DemandedAccelerationsOptions {
   /// Stiffness [1/s^2] of a foot's levelling while it is in the air (Table 6.14: 1, with damping 1);
   /// above 1 the damping is critical, 2 sqrt(k).
   double foot_level_k = 1.0;
+  /// Ours [rad] (0: off): while the stepping foot still touches (the swing lift above), its knee is
+  /// flexed towards this angle (stiffness 200, critical damping, weight 1e-5) and the foot's
+  /// vertical demand is weighted only in proportion to the knee's bend beyond Table 6.14's pi/18,
+  /// reaching full weight at this angle: lifting a foot on a nearly straight knee is singular, and
+  /// the optimum whipped the leg (docs/biped.md).
+  double knee_flex = 0.0;
 };
 
 class DemandedAccelerations final : public Node {

@@ -33,14 +33,16 @@ void StateDetection::bind(const Signals& s) {
 
 void StateDetection::compute(double x1, double v1, double v1y, double x4, double v4, double x7, double v7,
                              const std::array<double, 4>& c, const std::array<double, 4>& tb,
-                             const std::array<double, 4>& tbd, std::span<double> out, double rl) {
+                             const std::array<double, 4>& tbd, std::span<double> out, double rl, double is_band,
+                             bool is_prev) {
   using namespace fuzzy;
   // Table 6.8. IS steps from 0 to 1 at x = 0.02 (the text's 0.02 + 1e-20 is 0.02 in doubles).
   static const Interp is_f{{0.0, 0.0}, {0.02, 0.0}, {std::nextafter(0.02, 1.0), 1.0}, {0.03, 1.0}};
   static const Interp rl_f{{-0.1, 0.0}, {-0.05, 0.0}, {0.05, 1.0}, {0.1, 1.0}};
   static const Interp end_f{{0.0, 0.0}, {0.4, 0.0}, {0.6, 1.0}, {1.0, 1.0}};
   static const Interp st_f{{-1.5, 1.0}, {-1.0, 1.0}, {-0.7, 0.0}, {0.0, 0.0}};
-  out[IS] = is_f(2.0 * (x1 + 0.18 * v1) - (x4 + x7) - sgn(v1) * std::abs(x4 - x7));
+  const double is_x = 2.0 * (x1 + 0.18 * v1) - (x4 + x7) - sgn(v1) * std::abs(x4 - x7);
+  out[IS] = is_prev && is_band > 0 && is_x > 0.02 - is_band ? 1.0 : is_f(is_x);
   const double rl_x = std::abs(x1 - x4) - std::abs(x1 - x7);
   out[RL] = rl >= 0 ? rl : rl_f(rl_x);
   out[ER] = end_f(sgn(v1) * (x4 + 0.05 * v4 - (x7 + 0.05 * v7)));
@@ -77,7 +79,8 @@ void StateDetection::evaluate(Signals& sig) {
   if (rl_x > o_.rl_hysteresis) right_ = true;
   else if (rl_x < -o_.rl_hysteresis) right_ = false;
   compute(x1, s.Xdot[p_.torso].x, s.Xdot[p_.torso].y, x4, s.Xdot[p_.foot_r].x, x7, s.Xdot[p_.foot_l].x, c, tb, tbd, out,
-          o_.rl_hysteresis > 0 ? (right_ ? 1.0 : 0.0) : -1.0);
+          o_.rl_hysteresis > 0 ? (right_ ? 1.0 : 0.0) : -1.0, o_.is_hysteresis, is_);
+  is_ = out[fuzzy::IS] > 0.5;
   auto kept = sig[kept_];
   for (int i = 0; i < 4; ++i) kept[i] = out[fuzzy::TB_d4 + i];
 }

@@ -20,6 +20,10 @@
 // than the band, 0 once the left is, and unchanged inside the band (the right foot first from
 // level feet). The thesis' fuzzy RL is 0.5 for level feet, so SR_d = SL_d = IS / 2: both feet are
 // half released at once and a start from feet side by side falls (docs/biped.md).
+// Ours (`is_hysteresis` > 0): once IS is 1 it stays 1 until its argument x falls below
+// 0.02 - is_hysteresis. With the thesis' step at 0.02, IS flickered from cycle to cycle when the
+// torso crept forward at a small demanded velocity, and each flicker gave up and took back the
+// stepping heel (docs/biped.md).
 //
 // Inputs: the contact switches [model's contacts], the boundary flags [bounded dofs] (TB_a2 at
 // the contacts' normal dofs), its own output (previous cycle); the estimate through a shared
@@ -49,6 +53,7 @@ struct StateDetectionOptions {
   int boundary_width = 0;             ///< width of the boundary flags' signal
   std::array<int, 4> tb_index{};      ///< where TB_a2 of ball_r, heel_r, ball_l, heel_l sit in it
   double rl_hysteresis = 0.02;        ///< [m] binary RL with this band; 0: the thesis' fuzzy RL
+  double is_hysteresis = 0.0;         ///< IS's band below its step at x = 0.02; 0: the thesis' IS
 };
 
 class StateDetection final : public Node {
@@ -57,7 +62,7 @@ class StateDetection final : public Node {
                  StateDetectionOptions options, std::string name = "state detection");
   void bind(const Signals& signals) override;
   void evaluate(Signals& signals) override;
-  void reset() override { right_ = true; }
+  void reset() override { right_ = true, is_ = false; }
 
   /// Tables 6.8-6.10 as a pure function (tested on constructed cases): x1, v1 torso x and xdot,
   /// v1y torso ydot, x4, v4, x7, v7 the feet's x and xdot, c = switches of ball_r, heel_r, ball_l,
@@ -65,13 +70,15 @@ class StateDetection final : public Node {
   /// rl >= 0 replaces Table 6.8's RL (the hysteresis decision).
   static void compute(double x1, double v1, double v1y, double x4, double v4, double x7, double v7,
                       const std::array<double, 4>& c, const std::array<double, 4>& tb,
-                      const std::array<double, 4>& tb_d_prev, std::span<double> out, double rl = -1.0);
+                      const std::array<double, 4>& tb_d_prev, std::span<double> out, double rl = -1.0,
+                      double is_band = 0.0, bool is_prev = false);
 
  private:
   BipedParts p_;  ///< indices only: copied, so the node needs nothing outside the graph
   std::shared_ptr<const EstimateKinematics> est_;
   StateDetectionOptions o_;
   bool right_ = true;
+  bool is_ = false;  ///< IS of the previous cycle (is_hysteresis)
   SignalId contact_, tb_, out_, kept_;
 };
 

@@ -105,7 +105,8 @@ void BoundaryTest::evaluate(Signals& sig) {
     char& touching = touching_[c];
     if (!touching) {
       if (on && (d_acc > 0 || f_n > 0)) touching = 1;
-    } else if (!on || f_n < 0 || (d_acc <= -o_.contact_eps && !(keep_.valid() && sig[keep_][c] >= 0.5))) {
+    } else if (!on || f_n < 0 || (d_acc <= -o_.contact_eps && !(keep_.valid() && sig[keep_][c] >= 0.5)) ||
+               (keep_.valid() && sig[keep_][c] < 0.5 && f_n < o_.release_force)) {
       touching = 0;
     }
     const double scale = cw_.valid() ? std::max(0.0, sig[cw_][c]) : o_.bound_d0;

@@ -54,6 +54,10 @@ struct BoundaryTestOptions {
   /// A kept contact is released only by its switch or a pulling force, not by a predicted lift:
   /// Remark 6.2's lift rule is for the contacts the coordination level gives up (Example 6.2).
   std::string contact_keep;
+  /// [N] With contact_keep: a contact the coordination level gives up (< 0.5) is also released once
+  /// its planned normal force falls below this (the plan has unloaded it); 0: off. Remark 6.2's lift
+  /// rule alone never released a given-up heel that nothing lifted.
+  double release_force = 0.0;
   std::string active = "boundary active", weight = "boundary weight", demand = "boundary demand", sliding = "boundary sliding";
 };
 

@@ -125,7 +125,7 @@ std::any read_astrom_furuta(const Reader& r, const Field& f, const sim::Scenario
 
 std::any read_biped(const Reader& r, const Field& f, const sim::Scenario& sc) {
   const Map m(r, f, "a biped_hierarchical controller", {"type", "delay", "velocity", "height", "lead", "step_height", "contact_eps",
-                                                            "dynamics_d1", "foot_level_k", "friction_margin", "static_speed"});
+                                                            "dynamics_d1", "foot_level_k", "friction_margin", "static_speed", "knee_flex", "release_force", "is_hysteresis"});
   BipedControllerOptions o;
   o.period = sc.sampling_period;
   if (auto v = m.optional("velocity")) {
@@ -147,6 +147,9 @@ std::any read_biped(const Reader& r, const Field& f, const sim::Scenario& sc) {
     if (o.friction_margin > 1.0) r.fail(*v, "must be at most 1 (a fraction of the friction cone)");
   }
   if (auto v = m.optional("static_speed")) o.static_speed = r.positive(*v);
+  if (auto v = m.optional("knee_flex")) o.knee_flex = r.nonnegative(*v);
+  if (auto v = m.optional("release_force")) o.release_force = r.nonnegative(*v);
+  if (auto v = m.optional("is_hysteresis")) o.is_hysteresis = r.nonnegative(*v);
   try {
     build_biped_controller(sc.controller_model(), sc.measurement.dofs, o);
   } catch (const std::invalid_argument& e) {

@@ -3,7 +3,9 @@
 # landing, and two of our options (docs/biped.md, "Why it does not walk yet"): the dynamical task's
 # rows weighted 100 (dynamics_d1) and a foot in the air levelled with stiffness 30 (foot_level_k).
 # It separates the coordination level's walking from the estimate's: with the thesis' sensors the
-# same controller falls at about 2 s.
+# same controller falls at about 2 s. It predates the lift-off changes of session 7 (knee_flex,
+# release_force, friction_margin, is_hysteresis on by default), which are switched off here: with them this
+# experiment falls at 2.5 s (docs/biped.md).
 name: walk_0.5_contact_sensing
 version: 1
 model: ../../biped.yaml
@@ -33,4 +35,8 @@ controller:
   velocity: 0.5
   dynamics_d1: 100
   foot_level_k: 30
+  knee_flex: 0
+  release_force: 0
+  friction_margin: 0
+  is_hysteresis: 0
   delay: 1

@@ -1,0 +1,113 @@
+#!/usr/bin/env python3
+"""The biped's walking over a grid of starting postures and demanded velocities (docs/biped.md).
+
+Runs `dyadic simulate` on walk_0.5.yaml (or the contact-sensing experiment) with the initial
+posture and the demanded velocity of each grid point changed, and the controller keys given
+(`key=value`), and prints per point the time to the fall (the run's duration if it did not fall)
+and the foot strikes, then the mean. Two grids, so that what is tuned on one is measured on the
+other:
+
+  tuning    3 postures (the scenario's, knees 0.2 / ankles -0.25, hips 0.1 / ankles -0.2) x
+            0.3, 0.5, 0.7, 0.9 m/s
+  holdout   2 postures (knees 0.15 / ankles -0.2 / hips 0.08, knees 0.05 / ankles -0.1) x
+            0.2, 0.4, 0.6, 0.8, 1.0 m/s
+
+  python3 python/biped_grid.py --grid holdout --duration 12 knee_flex=0 release_force=0
+Writes the results as JSON with --json FILE. Runs two simulations at a time.
+"""
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+from concurrent.futures import ThreadPoolExecutor
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+GRIDS = {
+    'tuning': ([0.3, 0.5, 0.7, 0.9],
+               [{}, {'knee_r': 0.2, 'knee_l': 0.2, 'ankle_r': -0.25, 'ankle_l': -0.25},
+                {'hip_r': 0.1, 'hip_l': 0.1, 'ankle_r': -0.2, 'ankle_l': -0.2}]),
+    'holdout': ([0.2, 0.4, 0.6, 0.8, 1.0],
+                [{'knee_r': 0.15, 'knee_l': 0.15, 'ankle_r': -0.2, 'ankle_l': -0.2, 'hip_r': 0.08, 'hip_l': 0.08},
+                 {'knee_r': 0.05, 'knee_l': 0.05, 'ankle_r': -0.1, 'ankle_l': -0.1}]),
+}
+BASES = {'thesis': 'examples/biped/cases/walk_0.5.yaml',
+         'sensing': 'examples/biped/cases/experiments/walk_0.5_contact_sensing.yaml'}
+
+
+def scenario_text(base, duration, velocity, posture, keys):
+    path = os.path.join(ROOT, BASES[base])
+    text = open(path).read()
+    model = os.path.join(ROOT, 'examples/biped/biped.yaml')
+    text = re.sub(r'^model: .*$', f'model: {model}', text, flags=re.M)
+    text = re.sub(r'^duration: \S+', f'duration: {duration}', text, flags=re.M)
+    text, n = re.subn(r'^  velocity: \S+', f'  velocity: {velocity}', text, flags=re.M)
+    if n != 1:
+        sys.exit(f'biped_grid: {path} has no "  velocity:" line to replace')
+    for dof, value in posture.items():
+        text, n = re.subn(rf'^  {re.escape(dof)}: [^ #\n]+', f'  {dof}: {value}', text, flags=re.M)
+        if n != 1:
+            sys.exit(f'biped_grid: {path} has no initial value of {dof} to replace')
+    for key, value in keys:
+        text, n = re.subn(rf'^  {re.escape(key)}: .*$', f'  {key}: {value}', text, flags=re.M)
+        if n == 0:
+            text += f'  {key}: {value}\n'  # the controller section is the file's last
+    return text
+
+
+def run_point(dyadic, work, base, duration, velocity, k, posture, keys):
+    tag = f'{base}_{velocity}_{k}'
+    case = os.path.join(work, tag + '.yaml')
+    with open(case, 'w') as f:
+        f.write(scenario_text(base, duration, velocity, posture, keys))
+    out = os.path.join(work, tag)
+    p = subprocess.run([dyadic, 'simulate', case, '--out', out, '--quiet'], capture_output=True, text=True)
+    try:
+        summary = json.load(open(os.path.join(out, 'summary.json')))
+    except (OSError, ValueError):
+        sys.exit(f'biped_grid: {tag}: no summary.json ({p.stderr.strip()})')
+    walk = summary.get('walk', {})
+    end = summary['ended']['t'] if summary.get('ended') else summary['duration']
+    t = walk['t_fall'] if walk.get('t_fall') is not None else end
+    return {'velocity': velocity, 'posture': k, 'initial': posture, 't_fall_or_end': round(min(t, end), 2),
+            'fell': bool(walk.get('fell')), 'steps': walk.get('steps')}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    ap.add_argument('keys', nargs='*', help='controller keys, key=value')
+    ap.add_argument('--grid', choices=sorted(GRIDS), default='tuning')
+    ap.add_argument('--base', choices=sorted(BASES), default='thesis',
+                    help="thesis: walk_0.5.yaml, the thesis' sensors; sensing: the contact-sensing experiment")
+    ap.add_argument('--duration', type=float, default=12.0, help='[s] per run')
+    ap.add_argument('--dyadic', default=os.path.join(ROOT, 'build/apps/dyadic'))
+    ap.add_argument('--json', help='write the results to this file')
+    a = ap.parse_args()
+    keys = []
+    for kv in a.keys:
+        if '=' not in kv:
+            ap.error(f'"{kv}" is not key=value')
+        keys.append(tuple(kv.split('=', 1)))
+    velocities, postures = GRIDS[a.grid]
+    points = [(v, k, p) for k, p in enumerate(postures) for v in velocities]
+    with tempfile.TemporaryDirectory() as work, ThreadPoolExecutor(2) as ex:
+        results = list(ex.map(lambda x: run_point(a.dyadic, work, a.base, a.duration, *x, keys), points))
+    print(f'grid {a.grid}, base {a.base}, {a.duration} s, keys {dict(keys) or "(defaults)"}')
+    print('posture | ' + ' '.join(f'{v:>9}' for v in velocities) + '   (time to the fall or the end [s] / strikes)')
+    for k in range(len(postures)):
+        row = [r for r in results if r['posture'] == k]
+        print(f'{k:7d} | ' + ' '.join(f"{r['t_fall_or_end']:5.1f}/{r['steps'] or 0:<3d}" for r in row))
+    falls = sorted(r['t_fall_or_end'] for r in results if r['fell'])
+    median = falls[len(falls) // 2] if len(falls) % 2 else 0.5 * (falls[len(falls) // 2 - 1] + falls[len(falls) // 2]) if falls else None
+    no_step = sum(1 for r in results if not r['steps'])
+    print(f'{len(results) - len(falls)} of {len(results)} runs did not fall; {no_step} took no step; '
+          f'median time to the fall {median if median is None else round(median, 2)} s')
+    if a.json:
+        with open(a.json, 'w') as f:
+            json.dump({'grid': a.grid, 'base': a.base, 'duration': a.duration, 'keys': dict(keys), 'runs': results}, f, indent=1)
+
+
+if __name__ == '__main__':
+    main()
