@@ -324,6 +324,18 @@ class BipedBoundaryTest : public ::testing::Test {
     sv.pack(st, s[s.id("estimate")]);
     return s;
   }
+  // With keep: the heel lands (switch on, predicted into the ground) kept, one cycle.
+  struct Io {
+    std::span<double> active, acc, cf, sw, keep;
+  };
+  Io landed_and_kept(double release_force) {
+    auto& s = build(true, release_force);
+    Io io{s[s.id("boundary active")], s[s.id("accelerations")], s[s.id("constraint forces")], s[s.id("meas.contact")],
+          s[s.id("keep")]};
+    io.sw[heel.switch_index] = 1.0, io.acc[6 * N + heel.normal] = -1.0, io.keep[0] = 1.0;
+    g.cycle();
+    return io;
+  }
 };
 
 TEST_F(BipedBoundaryTest, AHeelLandsSticksSlidesAndLifts) {
@@ -368,12 +380,7 @@ TEST_F(BipedBoundaryTest, AHeelLandsSticksSlidesAndLifts) {
 TEST_F(BipedBoundaryTest, AKeptContactIsNotReleasedByAPredictedLiftButByItsSwitch) {
   // With `contact_keep`, a contact the coordination level keeps (>= 0.5) stays active when the
   // predicted motion lifts it (our change to Remark 6.2's rule); one it gives up is released.
-  auto& s = build(true);
-  const auto active = s[s.id("boundary active")];
-  auto acc = s[s.id("accelerations")], cf = s[s.id("constraint forces")], sw = s[s.id("meas.contact")];
-  auto keep = s[s.id("keep")];
-  sw[heel.switch_index] = 1.0, acc[6 * N + heel.normal] = -1.0, keep[0] = 1.0;
-  g.cycle();
+  auto [active, acc, cf, sw, keep] = landed_and_kept(0.0);
   ASSERT_EQ(active[0], 1.0);
   cf[heel.normal] = 300.0, acc[6 * N + heel.normal] = 0.05;  // kept and predicted to lift: stays
   g.cycle();
@@ -399,12 +406,7 @@ TEST_F(BipedBoundaryTest, AGivenUpContactIsReleasedOnceItsPlannedForceIsBelowThe
   // release_force (ours): a contact the coordination level gives up and the plan has unloaded
   // (planned force 4 N < 5 N) is released though the predicted motion does not lift it; kept, or
   // carrying 6 N, it stays.
-  auto& s = build(true, 5.0);
-  const auto active = s[s.id("boundary active")];
-  auto acc = s[s.id("accelerations")], cf = s[s.id("constraint forces")], sw = s[s.id("meas.contact")];
-  auto keep = s[s.id("keep")];
-  sw[heel.switch_index] = 1.0, acc[6 * N + heel.normal] = -1.0, keep[0] = 1.0;
-  g.cycle();
+  auto [active, acc, cf, sw, keep] = landed_and_kept(5.0);
   ASSERT_EQ(active[0], 1.0);
   acc[6 * N + heel.normal] = 0.0, cf[heel.normal] = 4.0;  // kept, unloaded: stays
   g.cycle();
