@@ -31,3 +31,10 @@ target_link_libraries(dyadic PRIVATE dyadic::control_baseline)
 if(TARGET CLI11::CLI11)
   target_link_libraries(dyadic PRIVATE CLI11::CLI11)
 endif()
+
+# The measurements of docs/baseline.md (the Åström–Furuta baseline's swing-ups, its tuning search).
+if(TARGET CLI11::CLI11)
+  add_executable(baseline_measurements ${PROJECT_SOURCE_DIR}/tools/baseline_measurements.cpp)
+  target_link_libraries(baseline_measurements PRIVATE dyadic::control_baseline dyadic::model CLI11::CLI11 fmt::fmt)
+  target_compile_definitions(baseline_measurements PRIVATE DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+endif()

@@ -167,21 +167,7 @@ RunResult run_case(const sim::Scenario& sc, const std::string& plant_name, const
 
 // The thesis' parameter error "in the worst direction" (section 6.1.3): the controller believes a
 // lighter cart and a heavier, longer pole: m1 (1 - e), m2 (1 + e), l (1 + e).
-model::Model with_error(const model::Model& m, double e) {
-  model::Model c = m;
-  const auto beta_of = [&](const char* dof) {
-    const int d = m.dof_index(dof);
-    if (d < 0) throw std::invalid_argument(std::string("report: the cart-pole model has no dof '") + dof + "'");
-    return m.hinges[m.dofs[d].hinge].beta;
-  };
-  const int cart = beta_of("x"), pole = beta_of("phi");
-  c.bodies[cart].mass *= 1.0 - e;
-  c.bodies[pole].mass *= 1.0 + e;
-  for (auto& h : c.hinges)
-    if (h.beta == pole)
-      for (auto& link : h.links) link.offset = (1.0 + e) * link.offset;
-  return c;
-}
+model::Model with_error(const model::Model& m, double e) { return sim::scale_cartpole(m, 1.0 - e, 1.0 + e, 1.0 + e); }
 
 std::string statement(const Score& s, const sim::RunSummary& r) {
   if (!s.success) return fmt::format("not up within the run (peak demand {:.0f} N)", r.max_abs_u_demanded);

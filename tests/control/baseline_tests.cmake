@@ -1,6 +1,6 @@
 # The Åström–Furuta baseline for the cart-pole (src/dyadic/control/astrom_furuta.*): LQR and
 # linearisation checks, energy, swing-ups on the native plant. Test names carry the prefix "baseline.".
-# DISABLED_ tests hold the measurement sweeps of docs/baseline.md (--gtest_also_run_disabled_tests).
+# The measurement sweeps of docs/baseline.md are build/apps/baseline_measurements.
 add_executable(baseline_tests ${CMAKE_CURRENT_SOURCE_DIR}/control/astrom_furuta_test.cpp)
 target_link_libraries(baseline_tests PRIVATE dyadic::control_baseline dyadic::sim dyadic::sim_native GTest::gtest_main)
 target_compile_definitions(baseline_tests PRIVATE DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -135,8 +135,8 @@ Dlqr dlqr(const LinearModel& d, const Eigen::Matrix4d& Q, double R) {
 
 // ---- presets ------------------------------------------------------------------------------------
 
-// Both found by random search over these fields (tests/control/astrom_furuta_test.cpp,
-// Measurements.DISABLED_Search), then rounded and re-checked; docs/baseline.md.
+// Both found by random search over these fields (tools/baseline_measurements.cpp, `search`),
+// then rounded and re-checked; docs/baseline.md.
 
 // One swing: e_0 ~ 1 keeps the energy term saturated (bang-bang on sign(phidot sin phi)) through
 // the pole's passage over horizontal, so the cart is braked while the pole is above it and the

@@ -24,6 +24,16 @@ CartPoleDofs find_cartpole_dofs(const model::Model& model, const std::string& x,
   return {dof_by_name(model, x), dof_by_name(model, phi)};
 }
 
+model::Model scale_cartpole(model::Model m, double f_m1, double f_m2, double f_l) {
+  const CartPoleDofs d = find_cartpole_dofs(m);
+  const model::Hinge& track = m.hinges[m.dofs[d.x].hinge];
+  model::Hinge& pivot = m.hinges[m.dofs[d.phi].hinge];
+  m.bodies[track.beta].mass *= f_m1;
+  m.bodies[pivot.beta].mass *= f_m2;
+  for (int j = 0; j < m.dofs[d.phi].link; ++j) pivot.links[j].offset *= f_l;
+  return m;
+}
+
 double angle_from_upright(double phi) {
   double th = std::remainder(phi - 0.5 * kPi, 2.0 * kPi);  // in [-pi, pi]
   if (th <= -kPi) th += 2.0 * kPi;

@@ -26,6 +26,11 @@ struct CartPoleDofs {
 /// The dofs named `x` and `phi`. Throws std::invalid_argument if one is missing.
 CartPoleDofs find_cartpole_dofs(const model::Model& model, const std::string& x = "x", const std::string& phi = "phi");
 
+/// The cart-pole with its cart mass, pole mass and pole length (the offsets of the pole's pin
+/// links) scaled by f_m1, f_m2, f_l: a controller's wrong model. The thesis' parameter error e
+/// "in the worst direction" (section 6.1.3) is (1 - e, 1 + e, 1 + e). Throws as find_cartpole_dofs.
+model::Model scale_cartpole(model::Model model, double f_m1, double f_m2, double f_l);
+
 /// The band of the benchmark's success criterion: +-10 degrees of upright.
 inline constexpr double kUprightTolerance = 10.0 * std::numbers::pi / 180.0;
 
