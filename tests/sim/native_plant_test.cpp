@@ -202,3 +202,65 @@ TEST(NativePlant, DroppedFootLandsOnHeelAndBallWithoutPenetration) {
 
 }  // namespace
 }  // namespace dyadic::sim
+
+// ---- numerical edge cases (docs/reliability.md) ----------------------------------------------
+
+namespace dyadic::sim {
+namespace {
+
+model::Model pendulum(double mass, double length) {
+  return model::load_model_string("name: pendulum\nspace: planar\ngravity: [0, -9.81]\nbodies:\n  - {name: bob, mass: " +
+                                      std::to_string(mass) + ", inertia: 0}\nhinges:\n  - name: pivot\n    alpha: ground\n"
+                                      "    beta: bob\n    links:\n      - offset: [0, -" + std::to_string(length) +
+                                      "]\n      - rotation: pin\n        dof: {name: phi}\n",
+                                  "pendulum.yaml");
+}
+
+TEST(NativePlantEdgeCases, ThePendulumPeriodIsTheSameFromAGramToTenTonnes) {
+  // A 1 g bob on 1 cm and a 10 t bob on 10 m (and 1 kg on 1 m): the period of a 0.05 rad swing is
+  // 2 pi sqrt(l / g) (1 + theta0^2 / 16) whatever the mass, and energy is conserved relatively.
+  for (const auto& [mass, length] : {std::pair{1e-3, 0.01}, std::pair{1.0, 1.0}, std::pair{1e4, 10.0}}) {
+    const model::Model m = pendulum(mass, length);
+    NativePlant plant(m);
+    plant.reset(pins_at(m, {0.05}));
+    plant.set_input(std::vector<double>{});
+    const double E0 = plant.energy(), T_exact = 2.0 * M_PI * std::sqrt(length / 9.81) * (1.0 + 0.05 * 0.05 / 16.0);
+    const double dt = T_exact / 2000.0;
+    std::vector<double> crossings;  // downward zero crossings of phi
+    double prev = 0.05, drift = 0.0;
+    for (int k = 1; k <= 7000; ++k) {
+      plant.advance(k * dt);
+      const ga::Spinor& r = plant.state().link_spinor[m.hinges[0].links[1].spinor];
+      const double phi = 2.0 * std::atan2(r.b.z, r.a);  // the pin's angle
+      if (prev > 0 && phi <= 0) crossings.push_back((k - 1) * dt + dt * prev / (prev - phi));
+      prev = phi;
+      drift = std::max(drift, std::abs(plant.energy() - E0) / std::abs(E0));
+    }
+    ASSERT_GE(crossings.size(), 3u) << mass;
+    const double T = (crossings.back() - crossings.front()) / double(crossings.size() - 1);
+    EXPECT_NEAR(T / T_exact, 1.0, 1e-6) << "mass " << mass << " length " << length;
+    EXPECT_LT(drift, 1e-6) << "mass " << mass;
+  }
+}
+
+TEST(NativePlantEdgeCases, AToleranceItCannotMeetIsAClearErrorWithTheTime) {
+  // rtol = atol = 1e-300: only steps too small to change the state pass the error test. The plant
+  // stops after NativePlantOptions::max_steps of them (0.1 s here, 12 s with the integrator's own
+  // limit of 10^7) with an error naming the time and the tolerance.
+  const model::Model m = pendulum(1.0, 1.0);
+  NativePlantOptions o;
+  o.rtol = o.atol = 1e-300;
+  NativePlant plant(m, o);
+  plant.reset(pins_at(m, {0.5}));
+  plant.set_input(std::vector<double>{});
+  try {
+    plant.advance(0.01);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("integration failed at t = 0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("tolerance"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace dyadic::sim

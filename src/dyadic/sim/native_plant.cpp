@@ -127,11 +127,11 @@ struct NativePlant::Impl final : OdeSystem {
     }
     if (opt.method == NativePlantOptions::Method::kutta_merson) {
       KuttaMersonOptions k;
-      k.rtol = opt.rtol, k.atol = opt.atol, k.max_step = opt.max_step;
+      k.rtol = opt.rtol, k.atol = opt.atol, k.max_step = opt.max_step, k.max_steps = opt.max_steps;
       integrator = std::make_unique<KuttaMerson>(ny, k);
     } else {
       Rk4Options r;
-      r.step = opt.rk4_step;
+      r.step = opt.rk4_step, r.max_steps = opt.max_steps;
       integrator = std::make_unique<ClassicalRk4>(ny, r);
     }
   }
@@ -399,6 +399,12 @@ void NativePlant::advance(double t_end) {
   while (p.t < t_end) {
     const AdvanceResult r = p.integrator->advance(p, p.t, p.y, t_end);
     if (r.outcome == Outcome::reached_end) break;
+    if (r.outcome == Outcome::step_too_small)
+      throw std::runtime_error("native plant: integration failed at t = " + std::to_string(p.t) +
+                               ": the error test needs a step below the smallest one (tolerance too tight or the dynamics singular)");
+    if (r.outcome == Outcome::too_many_steps)
+      throw std::runtime_error("native plant: integration failed at t = " + std::to_string(p.t) + ": more than " +
+                               std::to_string(p.opt.max_steps) + " steps in one sampling interval (tolerance too tight?)");
     if (r.outcome != Outcome::event) throw std::runtime_error("native plant: integration failed at t = " + std::to_string(p.t));
     p.unpack(p.y, p.st);
     for (const EventHit& e : r.events) {

@@ -22,6 +22,9 @@ struct NativePlantOptions {
   double max_step = 0.01;            ///< [s] also bounds how far an event can hide inside a step
   double rk4_step = 1e-3;            ///< [s] fixed step of RK4
   double projection_tol = 1e-12;     ///< positional residual the projection iterates down to
+  /// Integrator steps (accepted + rejected) one advance call may take before it fails with an error
+  /// naming the time: a tolerance the integrator cannot meet ends the run instead of crawling.
+  std::size_t max_steps = 100'000;
 };
 
 class NativePlant final : public Plant {
