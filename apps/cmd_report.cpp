@@ -98,6 +98,21 @@ struct Case {
   std::string note = {};  ///< where and why ours differs, when it does
 };
 
+// The numbers the thesis states for a case (section 6.1.3), each compared within its tolerance:
+// the try in which the pole comes up (exactly: ours counts upward passes through the horizontal),
+// the peak demanded force (within kForceTolerance of the thesis' "about" value). Zero: not stated.
+struct ThesisNumbers {
+  int tries = 0;
+  double peak_force = 0.0;  // [N]
+};
+constexpr double kForceTolerance = 0.5;  // |ours / thesis - 1| <= 0.5
+ThesisNumbers thesis_numbers(const std::string& name) {
+  if (name == "case1") return {3, 0.0};      // "up in the 3rd try"
+  if (name == "case2") return {1, 100.0};    // "1st try, about 100 N"
+  if (name == "case3") return {2, 200.0};    // "one more fall" than case 2, "about 200 N"
+  return {};
+}
+
 // The report's cases: the thesis' (section 6.1.3, Table 6.3; docs/cartpole.md), the baseline, MuJoCo.
 std::vector<Case> cases() {
   std::vector<Case> c = {
@@ -259,9 +274,24 @@ int run_cartpole_report(const ReportOptions& o) {
     j["max_abs_u_demanded"] = r.summary.max_abs_u_demanded, j["max_abs_u_applied"] = r.summary.max_abs_u_applied;
     j["track_usage"] = s.m.max_abs_x, j["hit_stop"] = s.m.hit_stop;
     j["ours"] = statement(s, r.summary);
-    j["agrees"] = c.thesis.empty() ? json(nullptr) : json(s.success);
+    // agrees: it succeeds as the thesis' case does, and every number the thesis states is within
+    // its tolerance.
+    const ThesisNumbers tn = thesis_numbers(c.name);
+    json cmp = json::array();
+    std::string differs;
+    const auto compare = [&](const char* quantity, double thesis, double ours, bool ok, const std::string& tolerance) {
+      cmp.push_back({{"quantity", quantity}, {"thesis", thesis}, {"ours", ours}, {"tolerance", tolerance}, {"agrees", ok}});
+      if (!ok) differs += fmt::format("{}{} (thesis {:g}, ours {:g})", differs.empty() ? "" : ", ", quantity, thesis, ours);
+    };
+    if (tn.tries > 0) compare("tries", tn.tries, s.m.swings, s.success && s.m.swings == tn.tries, "exact");
+    if (tn.peak_force > 0)
+      compare("peak demanded force [N]", tn.peak_force, r.summary.max_abs_u_demanded,
+              std::abs(r.summary.max_abs_u_demanded / tn.peak_force - 1.0) <= kForceTolerance,
+              fmt::format("within {:.0f} %", 100.0 * kForceTolerance));
+    j["comparison"] = cmp;
+    j["agrees"] = c.thesis.empty() ? json(nullptr) : json(s.success && differs.empty());
     j["in_band_last_5s"] = s.m.in_band_last, j["rms_angle_last_5s_deg"] = s.m.rms_deg_last;
-    std::string note = c.note;
+    std::string note = differs.empty() ? c.note : "differs in " + differs + (c.note.empty() ? "" : "; " + c.note);
     if (!s.success)
       note += fmt::format("{}over the last {:.0f} s: within +-10 deg {:.0f} % of the time, rms angle from upright {:.1f} deg",
                           note.empty() ? "" : "; ", kHold, 100.0 * s.m.in_band_last, s.m.rms_deg_last);

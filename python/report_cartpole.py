@@ -390,15 +390,20 @@ def baseline_figure(report, cases, figures):
 def summary_blocks(report, cases):
     band = report.get("upright_band_deg", 10)
     header = ["case", "thesis says", "ours", "success", f"time to ±{band:g}° [s]", "× min time", "swings",
-              "falls", "peak |u| demanded / applied [N]", "track usage [m]", "agrees"]
+              "falls", "peak |u| demanded / applied [N]", "track usage [m]", "thesis' numbers: thesis / ours (tolerance)",
+              "agrees"]
     rows = []
     for case in cases:
+        numbers = "; ".join(f"{c['quantity']}: {fmt(c['thesis'], 0)} / {fmt(c['ours'], 0)} ({c['tolerance']})"
+                            for c in case.get("comparison") or []) or "—"
         rows.append([f"{case['name']}: {case_title(case)}", case.get("thesis") or "—", case.get("ours") or "—",
                      yes_no(case.get("success")), fmt(case.get("time_to_upright")),
                      fmt(case.get("ratio_to_min_time")), fmt(case.get("swings")), fmt(case.get("falls")),
                      f"{fmt(case.get('max_abs_u_demanded'), 1)} / {fmt(case.get('max_abs_u_applied'), 1)}",
-                     fmt(case.get("track_usage")), yes_no(case.get("agrees"))])
-    blocks = [("h", 2, "Cases"), ("table", header, rows)]
+                     fmt(case.get("track_usage")), numbers, yes_no(case.get("agrees"))])
+    blocks = [("h", 2, "Cases"), ("table", header, rows),
+              ("p", "agrees: the case succeeds as the thesis' does, and every number the thesis states for it "
+                    "is within its tolerance (tries exactly, the peak demanded force within 50 %).")]
     min_time = report.get("min_time")
     if isinstance(min_time, (int, float)):
         blocks.append(("p", f"× min time: time to the ±{band:g}° band over the bang-bang minimum-time "
@@ -410,7 +415,7 @@ def summary_blocks(report, cases):
         blocks.append(("list", [f"{c['name']} ({case_title(c)}): thesis: {c.get('thesis') or '—'}; ours: "
                                 f"{c.get('ours') or '—'}. {c.get('note') or '(no note)'}" for c in differ]))
     else:
-        blocks.append(("p", "No case disagrees qualitatively with the thesis."))
+        blocks.append(("p", "No case disagrees with the thesis."))
     return blocks
 
 

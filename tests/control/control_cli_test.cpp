@@ -43,6 +43,15 @@ TEST_F(ControlCli, ReportCartpoleWritesEveryCaseAndTheSweeps) {
     EXPECT_TRUE(std::filesystem::exists(dir_ / "rep" / "cases" / n / "timeseries.csv")) << n;
   }
   EXPECT_LT(by["nominal"]["time_to_upright"].get<double>(), 2.0);
+  // "agrees" compares the thesis' numbers: case 1 comes up, but in the 6th try, not the 3rd.
+  EXPECT_TRUE(by["nominal"]["agrees"].get<bool>());
+  EXPECT_TRUE(by["case1"]["success"].get<bool>());
+  EXPECT_FALSE(by["case1"]["agrees"].get<bool>());
+  ASSERT_EQ(by["case1"]["comparison"].size(), 1u);
+  EXPECT_EQ(by["case1"]["comparison"][0]["quantity"], "tries");
+  EXPECT_EQ(by["case1"]["comparison"][0]["thesis"].get<double>(), 3.0);
+  EXPECT_EQ(by["case2"]["comparison"].size(), 2u);
+  EXPECT_NE(by["case2"]["note"].get<std::string>().find("peak demanded force"), std::string::npos);
   EXPECT_LT(by["case4"]["time_to_upright"].get<double>(), 2.0);
   // --quick sweeps the error only to 0.45 (all must succeed; the full sweep reaches the documented
   // 0.75, docs/cartpole.md); the period sweep is the full one: 0.14 s as documented (the thesis: < 0.07 s).

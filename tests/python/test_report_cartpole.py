@@ -57,6 +57,7 @@ CASES = [
     case("af_fragile_b", "Astrom-Furuta fragile, start B", "af_fragile", "B", "baseline", "", True, 2.4, False,
          note="our energy pump overshoots once"),
 ]
+CASES[1]["comparison"] = [{"quantity": "tries", "thesis": 3.0, "ours": 6.0, "tolerance": "exact", "agrees": False}]
 
 
 def report_json():
@@ -115,6 +116,7 @@ class ReportCartpoleTest(unittest.TestCase):
                 if c["thesis"]:
                     self.assertIn(c["thesis"], text, name)
             self.assertIn("our energy pump overshoots once", text, name)  # where we differ
+            self.assertIn("tries: 3 / 6 (exact)", text, name)  # the thesis' numbers beside ours
             self.assertIn("Fig. 6.6", text, name)
             self.assertIn("Fig. 6.9", text, name)
             # "case4" is case 4 by its name although third in report order; the baseline case after
