@@ -422,30 +422,39 @@ TEST_F(BipedBoundaryTest, AGivenUpContactIsReleasedOnceItsPlannedForceIsBelowThe
 // ---- the estimate (information processing level)
 
 TEST(BipedEstimate, RecoversTheTorsoPitchAndHeightFromJointAnglesAndContacts) {
-  const sim::Scenario sc = control::load_scenario_file(kExamples + "/biped/cases/stand.yaml");
-  auto plant = sim::make_plant("native", sc);
-  plant->reset(sim::initial_state(sc), 0.0);
-  sim::Sensors sensors(sc.model, sc.measurement);
-  sensors.reset(plant->state());
-  const sim::Measurement& y = sensors.measure(0.0, plant->state(), plant->dof_held());
-  auto g = control::make_graph(sc);
-  auto& s = g->signals();
-  const mechanics::StateVector sv(sc.model);
-  model::State e(sc.model);
-  const model::State& truth = plant->state();
-  const auto pitch = [](const model::State& x) { return 2.0 * std::atan2(x.R[1].b.z, x.R[1].a); };
-  for (int k = 0; k < 40; ++k) {
-    std::copy(y.q.begin(), y.q.end(), s[s.id("meas.q")].begin());
-    std::copy(y.qdot.begin(), y.qdot.end(), s[s.id("meas.qdot")].begin());
-    for (size_t i = 0; i < y.contact.size(); ++i) s[s.id("meas.contact")][i] = y.contact[i];
-    for (control::Node* n : g->order())
-      if (n->level() == control::Level::information) n->evaluate(s);
+  // The standing posture, and the singular one of straight legs (knees, ankles and hips at 0: the
+  // feet's height does not depend on the knees to first order): the estimate is the truth.
+  for (const bool straight : {false, true}) {
+    sim::Scenario sc = control::load_scenario_file(kExamples + "/biped/cases/stand.yaml");
+    if (straight)
+      for (const char* d : {"knee_r", "knee_l", "ankle_r", "ankle_l", "hip_r", "hip_l"}) sc.initial_q[sc.model.dof_index(d)] = 0.0;
+    auto plant = sim::make_plant("native", sc);
+    plant->reset(sim::initial_state(sc), 0.0);
+    sim::Sensors sensors(sc.model, sc.measurement);
+    sensors.reset(plant->state());
+    const sim::Measurement& y = sensors.measure(0.0, plant->state(), plant->dof_held());
+    auto g = control::make_graph(sc);
+    auto& s = g->signals();
+    const mechanics::StateVector sv(sc.model);
+    model::State e(sc.model);
+    const model::State& truth = plant->state();
+    const auto pitch = [](const model::State& x) { return 2.0 * std::atan2(x.R[1].b.z, x.R[1].a); };
+    for (int k = 0; k < 40; ++k) {
+      std::copy(y.q.begin(), y.q.end(), s[s.id("meas.q")].begin());
+      std::copy(y.qdot.begin(), y.qdot.end(), s[s.id("meas.qdot")].begin());
+      for (size_t i = 0; i < y.contact.size(); ++i) s[s.id("meas.contact")][i] = y.contact[i];
+      for (control::Node* n : g->order())
+        if (n->level() == control::Level::information) n->evaluate(s);
+    }
+    sv.unpack(s[s.id("estimate")], e);
+    EXPECT_NEAR(pitch(e), pitch(truth), 1e-6) << straight;
+    EXPECT_NEAR(e.X[1].y, truth.X[1].y, 1e-6) << straight;
+    // The horizontal position is only known through the feet: the estimate's torso stands over its feet as the true one does.
+    EXPECT_NEAR(e.X[1].x - e.X[4].x, truth.X[1].x - truth.X[4].x, 1e-6) << straight;
+    if (straight) {
+      EXPECT_GT(truth.X[1].y, 1.215);  // the legs are straight: higher than standing (1.214)
+    }
   }
-  sv.unpack(s[s.id("estimate")], e);
-  EXPECT_NEAR(pitch(e), pitch(truth), 1e-6);
-  EXPECT_NEAR(e.X[1].y, truth.X[1].y, 1e-6);
-  // The horizontal position is only known through the feet: the estimate's torso stands over its feet as the true one does.
-  EXPECT_NEAR(e.X[1].x - e.X[4].x, truth.X[1].x - truth.X[4].x, 1e-6);
 }
 
 // ---- closed loop
