@@ -180,10 +180,6 @@ RunResult run_case(const sim::Scenario& sc, const std::string& plant_name, const
   return r;
 }
 
-// The thesis' parameter error "in the worst direction" (section 6.1.3): the controller believes a
-// lighter cart and a heavier, longer pole: m1 (1 - e), m2 (1 + e), l (1 + e).
-model::Model with_error(const model::Model& m, double e) { return sim::scale_cartpole(m, 1.0 - e, 1.0 + e, 1.0 + e); }
-
 std::string statement(const Score& s, const sim::RunSummary& r) {
   if (!s.success) return fmt::format("not up within the run (peak demand {:.0f} N)", r.max_abs_u_demanded);
   static const char* nth[] = {"1st", "2nd", "3rd"};
@@ -312,7 +308,7 @@ int run_cartpole_report(const ReportOptions& o) {
     for (int k = 0; k < ne; ++k) {
       const double e = 0.05 * k;
       sim::Scenario sc = base;
-      sc.controller_model_override = with_error(base.model, e);
+      sc.controller_model_override = sim::cartpole_with_error(base.model, e);
       const RunResult r = run_case(sc, "native", nullptr);
       ok_e = ok_e && r.score.success;
       if (ok_e) max_e = e;

@@ -387,6 +387,12 @@ def baseline_figure(report, cases, figures):
 #   ("h", level, text) ("p", text) ("list", [text]) ("table", header, rows) ("fig", file, caption)
 
 
+def comparison_text(case):
+    """The thesis' numbers beside ours: "tries: 3 / 6 (exact); ...", or "—" where none are stated."""
+    return "; ".join(f"{c['quantity']}: {fmt(c['thesis'], 0)} / {fmt(c['ours'], 0)} ({c['tolerance']})"
+                     for c in case.get("comparison") or []) or "—"
+
+
 def summary_blocks(report, cases):
     band = report.get("upright_band_deg", 10)
     header = ["case", "thesis says", "ours", "success", f"time to ±{band:g}° [s]", "× min time", "swings",
@@ -394,13 +400,11 @@ def summary_blocks(report, cases):
               "agrees"]
     rows = []
     for case in cases:
-        numbers = "; ".join(f"{c['quantity']}: {fmt(c['thesis'], 0)} / {fmt(c['ours'], 0)} ({c['tolerance']})"
-                            for c in case.get("comparison") or []) or "—"
         rows.append([f"{case['name']}: {case_title(case)}", case.get("thesis") or "—", case.get("ours") or "—",
                      yes_no(case.get("success")), fmt(case.get("time_to_upright")),
                      fmt(case.get("ratio_to_min_time")), fmt(case.get("swings")), fmt(case.get("falls")),
                      f"{fmt(case.get('max_abs_u_demanded'), 1)} / {fmt(case.get('max_abs_u_applied'), 1)}",
-                     fmt(case.get("track_usage")), numbers, yes_no(case.get("agrees"))])
+                     fmt(case.get("track_usage")), comparison_text(case), yes_no(case.get("agrees"))])
     blocks = [("h", 2, "Cases"), ("table", header, rows),
               ("p", "agrees: the case succeeds as the thesis' does, and every number the thesis states for it "
                     "is within its tolerance (tries exactly, the peak demanded force within 50 %).")]
@@ -511,11 +515,9 @@ def doc_table(cases):
     for c in cases:
         if not c.get("thesis"):
             continue
-        numbers = "; ".join(f"{x['quantity']}: {fmt(x['thesis'], 0)} / {fmt(x['ours'], 0)} ({x['tolerance']})"
-                            for x in c.get("comparison") or []) or "—"
         verdict = {True: "yes", False: "**no**"}.get(c.get("agrees"), "—")
         lines.append("| " + " | ".join(md_cell(x) for x in [f"{c['name']} ({c.get('plant', 'native')})", c["thesis"],
-                                                                 c.get("ours") or "—", numbers]) +
+                                                                 c.get("ours") or "—", comparison_text(c)]) +
                      f" | {verdict} | {md_cell(c.get('note') or '')} |")
     return "\n".join(lines)
 

@@ -37,7 +37,7 @@ struct Start {
 constexpr Start kA{"A", 1.0}, kB{"B", 0.0};
 
 model::Model cartpole() { return model::load_model_file(DYADIC_EXAMPLES_DIR "/cartpole/cartpole.yaml"); }
-model::Model uniform_error(double e) { return sim::scale_cartpole(cartpole(), 1.0 - e, 1.0 + e, 1.0 + e); }
+model::Model uniform_error(double e) { return sim::cartpole_with_error(cartpole(), e); }
 
 AstromFurutaRun swing_up(const AstromFurutaParams& p, const Start& s, const model::Model& controller_model, double T = 0.01) {
   return control::run_astrom_furuta(p, cartpole(), controller_model, s.x, T);
@@ -46,9 +46,7 @@ std::string outcome(const AstromFurutaRun& o) {
   return o.metrics.success() ? fmt::format("{:.2f}", o.metrics.time_to_upright) : "fail";
 }
 void report(const std::string& what, const AstromFurutaRun& o) {
-  fmt::print("  {:<34} t_up {:6.3f} s  catch {:6.3f} s  max|x| {:5.2f} m  max|u| {:6.1f}/{:4.1f} N  switches {}{}\n", what,
-             o.metrics.time_to_upright, o.catch_time, o.metrics.max_abs_x, o.metrics.max_abs_u_demanded,
-             o.metrics.max_abs_u_applied, o.switches, o.metrics.success() ? "" : "  FAILED");
+  fmt::print("  {:<34} {}\n", what, control::describe(o));
 }
 const std::vector<std::pair<std::string, AstromFurutaParams>>& tunings() {
   static const std::vector<std::pair<std::string, AstromFurutaParams>> t{{"fragile", AstromFurutaParams::fragile()},

@@ -32,10 +32,8 @@ constexpr double kMinimumTime = 1.12;  // bang-bang swing-up to upright at rest 
 
 model::Model cartpole() { return model::load_model_file(kExamples + "/cartpole/cartpole.yaml"); }
 
-/// The cart-pole with the cart mass, pole mass and pole length scaled (a controller's wrong model).
-model::Model scaled(const model::Model& m, double f_m1, double f_m2, double f_l) { return sim::scale_cartpole(m, f_m1, f_m2, f_l); }
 /// The thesis' "worst direction" with uniform error e: m1 (1 - e), m2 (1 + e), l (1 + e).
-model::Model uniform_error(double e) { return scaled(cartpole(), 1.0 - e, 1.0 + e, 1.0 + e); }
+model::Model uniform_error(double e) { return sim::cartpole_with_error(cartpole(), e); }
 
 struct Start {
   const char* name;
@@ -64,7 +62,7 @@ TEST(CartPoleParams, ComeFromTheModel) {
   EXPECT_DOUBLE_EQ(p.l, 1.0);
   EXPECT_DOUBLE_EQ(p.inertia, 0.0);
   EXPECT_DOUBLE_EQ(p.g, 9.81);
-  const CartPoleParams q = cartpole_params(scaled(m, 0.8, 1.2, 1.2), d);
+  const CartPoleParams q = cartpole_params(sim::scale_cartpole(m, 0.8, 1.2, 1.2), d);
   EXPECT_DOUBLE_EQ(q.m1, 0.8);
   EXPECT_DOUBLE_EQ(q.m2, 0.12);
   EXPECT_DOUBLE_EQ(q.l, 1.2);
@@ -198,9 +196,7 @@ void expect_on_track(const Outcome& o, const std::string& what) {
 }
 
 void report(const std::string& what, const Outcome& o) {
-  std::printf("  %-34s t_up %6.3f s  catch %6.3f s  max|x| %5.2f m  max|u| %6.1f/%4.1f N  switches %d%s\n", what.c_str(),
-              o.metrics.time_to_upright, o.catch_time, o.metrics.max_abs_x, o.metrics.max_abs_u_demanded,
-              o.metrics.max_abs_u_applied, o.switches, o.metrics.success() ? "" : "  FAILED");
+  std::printf("  %-34s %s\n", what.c_str(), describe(o).c_str());
 }
 
 TEST(SwingUp, FragileReachesUprightFastFromAAndB) {
@@ -234,7 +230,7 @@ TEST(SwingUp, RobustSucceedsWithTwentyPercentModelErrors) {
     for (double f2 : {0.8, 1.2})
       for (double fl : {0.8, 1.2})
         for (const Start& s : {kA, kB}) {
-          const Outcome o = swing_up(AstromFurutaParams::robust(), s, scaled(cartpole(), f1, f2, fl));
+          const Outcome o = swing_up(AstromFurutaParams::robust(), s, sim::scale_cartpole(cartpole(), f1, f2, fl));
           char what[64];
           std::snprintf(what, sizeof what, "robust %s m1 x%.1f m2 x%.1f l x%.1f", s.name, f1, f2, fl);
           report(what, o);

@@ -1,6 +1,7 @@
 #include "dyadic/control/astrom_furuta_run.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "dyadic/sim/native_plant.hpp"
@@ -37,6 +38,14 @@ AstromFurutaRun run_astrom_furuta(const AstromFurutaParams& params, const model:
   sim::run(plant, controller, sensors, initial, setup, &rec);
   if (keep) *keep = rec;
   return {rec.metrics(), controller.catch_time(), controller.mode_switches()};
+}
+
+std::string describe(const AstromFurutaRun& o) {
+  char line[160];
+  std::snprintf(line, sizeof line, "t_up %6.3f s  catch %6.3f s  max|x| %5.2f m  max|u| %6.1f/%4.1f N  switches %d%s",
+                o.metrics.time_to_upright, o.catch_time, o.metrics.max_abs_x, o.metrics.max_abs_u_demanded,
+                o.metrics.max_abs_u_applied, o.switches, o.metrics.success() ? "" : "  FAILED");
+  return line;
 }
 
 }  // namespace dyadic::control

@@ -4,6 +4,8 @@
 // the benchmark's ±20 N, scored by sim::SwingUpRecorder from the plant's true state.
 #pragma once
 
+#include <string>
+
 #include "dyadic/control/astrom_furuta.hpp"
 #include "dyadic/model/model.hpp"
 #include "dyadic/sim/swing_up_metrics.hpp"
@@ -20,5 +22,9 @@ struct AstromFurutaRun {
 /// nominal run); T the sampling period, `duration` the run's length. `keep` receives the recorder.
 AstromFurutaRun run_astrom_furuta(const AstromFurutaParams& params, const model::Model& plant, const model::Model& controller_model,
                                   double x0, double T = 0.01, double duration = 10.0, sim::SwingUpRecorder* keep = nullptr);
+
+/// One line: time to upright, catch time, track usage, peak |u| demanded / applied, mode switches,
+/// and "FAILED" unless the run succeeded.
+std::string describe(const AstromFurutaRun& run);
 
 }  // namespace dyadic::control

@@ -73,14 +73,14 @@ void StateDetection::evaluate(Signals& sig) {
     tb[i] = tbs[o_.tb_index[i]];
     tbd[i] = out[fuzzy::TB_d4 + i];
   }
+  const bool is_prev = out[fuzzy::IS] > 0.5;  // the previous cycle's IS (feedback, as TB_d)
   const double x1 = s.X[p_.torso].x, x4 = s.X[p_.foot_r].x, x7 = s.X[p_.foot_l].x;
   // Ours: RL decided with hysteresis (see the header).
   const double rl_x = std::abs(x1 - x4) - std::abs(x1 - x7);
   if (rl_x > o_.rl_hysteresis) right_ = true;
   else if (rl_x < -o_.rl_hysteresis) right_ = false;
   compute(x1, s.Xdot[p_.torso].x, s.Xdot[p_.torso].y, x4, s.Xdot[p_.foot_r].x, x7, s.Xdot[p_.foot_l].x, c, tb, tbd, out,
-          o_.rl_hysteresis > 0 ? (right_ ? 1.0 : 0.0) : -1.0, o_.is_hysteresis, is_);
-  is_ = out[fuzzy::IS] > 0.5;
+          o_.rl_hysteresis > 0 ? (right_ ? 1.0 : 0.0) : -1.0, o_.is_hysteresis, is_prev);
   auto kept = sig[kept_];
   for (int i = 0; i < 4; ++i) kept[i] = out[fuzzy::TB_d4 + i];
 }

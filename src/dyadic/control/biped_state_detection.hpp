@@ -62,7 +62,7 @@ class StateDetection final : public Node {
                  StateDetectionOptions options, std::string name = "state detection");
   void bind(const Signals& signals) override;
   void evaluate(Signals& signals) override;
-  void reset() override { right_ = true, is_ = false; }
+  void reset() override { right_ = true; }
 
   /// Tables 6.8-6.10 as a pure function (tested on constructed cases): x1, v1 torso x and xdot,
   /// v1y torso ydot, x4, v4, x7, v7 the feet's x and xdot, c = switches of ball_r, heel_r, ball_l,
@@ -78,7 +78,6 @@ class StateDetection final : public Node {
   std::shared_ptr<const EstimateKinematics> est_;
   StateDetectionOptions o_;
   bool right_ = true;
-  bool is_ = false;  ///< IS of the previous cycle (is_hysteresis)
   SignalId contact_, tb_, out_, kept_;
 };
 

@@ -103,10 +103,10 @@ void BoundaryTest::evaluate(Signals& sig) {
     const double demand = -o_.k * mechanics::dof_rate(m_, s_, n);
     const double d_acc = demand - acc[6 * N + n], f_n = cf[n];
     char& touching = touching_[c];
+    const bool kept = keep_.valid() && sig[keep_][c] >= 0.5, given_up = keep_.valid() && !kept;
     if (!touching) {
       if (on && (d_acc > 0 || f_n > 0)) touching = 1;
-    } else if (!on || f_n < 0 || (d_acc <= -o_.contact_eps && !(keep_.valid() && sig[keep_][c] >= 0.5)) ||
-               (keep_.valid() && sig[keep_][c] < 0.5 && f_n < o_.release_force)) {
+    } else if (!on || f_n < 0 || (d_acc <= -o_.contact_eps && !kept) || (given_up && f_n < o_.release_force)) {
       touching = 0;
     }
     const double scale = cw_.valid() ? std::max(0.0, sig[cw_][c]) : o_.bound_d0;

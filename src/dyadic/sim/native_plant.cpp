@@ -399,13 +399,13 @@ void NativePlant::advance(double t_end) {
   while (p.t < t_end) {
     const AdvanceResult r = p.integrator->advance(p, p.t, p.y, t_end);
     if (r.outcome == Outcome::reached_end) break;
-    if (r.outcome == Outcome::step_too_small)
-      throw std::runtime_error("native plant: integration failed at t = " + std::to_string(p.t) +
-                               ": the error test needs a step below the smallest one (tolerance too tight or the dynamics singular)");
-    if (r.outcome == Outcome::too_many_steps)
-      throw std::runtime_error("native plant: integration failed at t = " + std::to_string(p.t) + ": more than " +
-                               std::to_string(p.opt.max_steps) + " steps in one sampling interval (tolerance too tight?)");
-    if (r.outcome != Outcome::event) throw std::runtime_error("native plant: integration failed at t = " + std::to_string(p.t));
+    if (r.outcome != Outcome::event) {
+      const std::string why =
+          r.outcome == Outcome::step_too_small ? ": the error test needs a step below the smallest one (tolerance too tight or the dynamics singular)"
+          : r.outcome == Outcome::too_many_steps ? ": more than " + std::to_string(p.opt.max_steps) + " steps in one sampling interval (tolerance too tight?)"
+                                                 : "";
+      throw std::runtime_error("native plant: integration failed at t = " + std::to_string(p.t) + why);
+    }
     p.unpack(p.y, p.st);
     for (const EventHit& e : r.events) {
       if (e.index >= 2 * p.unilateral.size()) {

@@ -34,6 +34,8 @@ model::Model scale_cartpole(model::Model m, double f_m1, double f_m2, double f_l
   return m;
 }
 
+model::Model cartpole_with_error(const model::Model& m, double e) { return scale_cartpole(m, 1.0 - e, 1.0 + e, 1.0 + e); }
+
 double angle_from_upright(double phi) {
   double th = std::remainder(phi - 0.5 * kPi, 2.0 * kPi);  // in [-pi, pi]
   if (th <= -kPi) th += 2.0 * kPi;

@@ -30,6 +30,8 @@ CartPoleDofs find_cartpole_dofs(const model::Model& model, const std::string& x 
 /// links) scaled by f_m1, f_m2, f_l: a controller's wrong model. The thesis' parameter error e
 /// "in the worst direction" (section 6.1.3) is (1 - e, 1 + e, 1 + e). Throws as find_cartpole_dofs.
 model::Model scale_cartpole(model::Model model, double f_m1, double f_m2, double f_l);
+/// scale_cartpole with the thesis' error e in the worst direction: m1 (1 - e), m2 (1 + e), l (1 + e).
+model::Model cartpole_with_error(const model::Model& model, double e);
 
 /// The band of the benchmark's success criterion: +-10 degrees of upright.
 inline constexpr double kUprightTolerance = 10.0 * std::numbers::pi / 180.0;
