@@ -18,6 +18,7 @@
 #include "command.hpp"
 #include "run_output.hpp"
 #include "dyadic/control/scenario_controllers.hpp"
+#include "dyadic/control/signal_trace.hpp"
 #include "dyadic/sim/run.hpp"
 #include "dyadic/sim/scenario.hpp"
 #include "dyadic/sim/sensors.hpp"
@@ -35,6 +36,7 @@ constexpr const char* kFooter =
     "dof's q and qdot, every body's X, R and velocities, u demanded and applied, dof forces, held flags,\n"
     "measurements, contact switches, energy), DIR/events.csv (t, dof, what, value) and DIR/summary.json\n"
     "(with the walking scores - fell, steps, distance, cost of transport, ... - for a model with contacts);\n"
+    "--trace SIGNALS also DIR/controller.csv, a row per cycle with the controller graph's signals.\n"
     "--plot also DIR/*.png through python/plot_run.py (needs /usr/bin/python3 with numpy, matplotlib).\n"
     "A plant that fails during the run (e.g. the native plant's integration after a fall) ends it at the\n"
     "last sample: the files are written up to there, summary.json says \"completed\": false and \"ended\"\n"
@@ -42,7 +44,7 @@ constexpr const char* kFooter =
     "A progress bar appears on stderr (if it is a terminal) once the run takes more than a second.";
 
 struct SimulateOptions {
-  std::string file, out, plant = "native";
+  std::string file, out, plant = "native", trace;
   bool plot = false, quiet = false;
 };
 
@@ -95,7 +97,8 @@ int run_simulate(const SimulateOptions& o) {
   const fs::path dir(o.out);
   const sim::RunSummary r =
       run_scenario(sc, o.plant, &dir, nullptr,
-                   [&](long long k, long long periods) { bar.update(k, periods, sc.sampling_period); })
+                   [&](long long k, long long periods) { bar.update(k, periods, sc.sampling_period); },
+                   control::split_signal_list(o.trace))
           .summary;
   bar.finish();
   // A plant that fails (e.g. the native plant's integration after the robot fell) ends the run:
@@ -130,6 +133,10 @@ Command add_simulate_command(CLI::App& app) {
   cmd->add_option("--plant", o->plant, "the plant backend: native | mujoco")
       ->check(CLI::IsMember({"native", "mujoco"}))
       ->capture_default_str();
+  cmd->add_option("--trace", o->trace,
+                  "also write DIR/controller.csv: per cycle the controller graph's signals of this comma-separated "
+                  "list, or 'all' (names: dyadic controller show SCENARIO)")
+      ->type_name("SIGNALS");
   cmd->add_flag("--plot", o->plot, "also write PNG plots (python/plot_run.py)");
   cmd->add_flag("--quiet", o->quiet, "no progress bar and no report on stdout");
   return {cmd, [o] { return run_simulate(*o); }};

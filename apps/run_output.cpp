@@ -13,7 +13,9 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include "dyadic/control/graph_controller.hpp"
 #include "dyadic/control/scenario_controllers.hpp"
+#include "dyadic/control/signal_trace.hpp"
 
 #ifndef DYADIC_PYTHON_DIR
 #define DYADIC_PYTHON_DIR "python"
@@ -58,7 +60,8 @@ void run_python(const std::string& name, const std::string& dir, const std::stri
 }
 
 ScenarioRun run_scenario(const sim::Scenario& sc, const std::string& backend, const fs::path* dir,
-                         sim::RunObserver* extra, std::function<void(long long, long long)> progress) {
+                         sim::RunObserver* extra, std::function<void(long long, long long)> progress,
+                         const std::vector<std::string>& trace) {
   const std::unique_ptr<sim::Plant> plant = sim::make_plant(backend, sc);
   const std::unique_ptr<sim::Controller> controller = sim::make_controller(sc);
   sim::Sensors sensors(sc.model, sc.measurement);
@@ -85,6 +88,16 @@ ScenarioRun run_scenario(const sim::Scenario& sc, const std::string& backend, co
     csv = std::make_unique<sim::CsvRecorder>(sc.model, sensors, &ts, &ev, sc.csv_every, sc.periods);
     observers.to.push_back(csv.get());
   }
+  std::ofstream tr;
+  std::unique_ptr<control::SignalTrace> tracer;
+  if (!trace.empty()) {
+    const auto* graph = dynamic_cast<const control::GraphController*>(controller.get());
+    if (!graph) throw std::invalid_argument("--trace: the scenario's controller is not a controller graph");
+    if (!dir) throw std::invalid_argument("--trace needs an output directory");
+    tr = open_for_writing(*dir / "controller.csv");
+    tracer = std::make_unique<control::SignalTrace>(graph->graph(), trace, tr);
+    observers.to.push_back(tracer.get());
+  }
   sim::RunSetup setup = sim::run_setup(sc);
   setup.progress = std::move(progress);
   ScenarioRun out;
@@ -94,6 +107,7 @@ ScenarioRun run_scenario(const sim::Scenario& sc, const std::string& backend, co
   if (walk) out.walk = walk->metrics();
   if (dir) {
     close_written(ts, *dir / "timeseries.csv"), close_written(ev, *dir / "events.csv");
+    if (tracer) close_written(tr, *dir / "controller.csv");
     nlohmann::ordered_json scores = nlohmann::ordered_json::object();
     if (walk) scores["walk"] = walk->to_json();
     scores["build"] = build_info();

@@ -7,6 +7,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "dyadic/sim/run.hpp"
 #include "dyadic/sim/scenario.hpp"
@@ -31,6 +32,7 @@ struct ScenarioRun {
 /// `extra` (may be null) also observes the run; `progress` as RunSetup::progress. A plant failure
 /// ends the run (summary.completed false) and is no error: the files are written all the same.
 ScenarioRun run_scenario(const sim::Scenario& scenario, const std::string& backend, const std::filesystem::path* dir,
-                         sim::RunObserver* extra = nullptr, std::function<void(long long, long long)> progress = {});
+                         sim::RunObserver* extra = nullptr, std::function<void(long long, long long)> progress = {},
+                         const std::vector<std::string>& trace = {});
 
 }  // namespace dyadic::app

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The biped's walking over a grid of starting postures and demanded velocities (docs/biped.md).
 
-Runs `dyadic simulate` on walk_0.5.yaml (or the contact-sensing experiment) with the initial
+Runs `dyadic simulate` on walk_0.5.yaml (or the scenario given by --scenario) with the initial
 posture and the demanded velocity of each grid point changed, and the controller keys given
 (`key=value`), and prints per point the time to the fall (the run's duration if it did not fall)
 and the foot strikes, then the mean. Two grids, so that what is tuned on one is measured on the
@@ -33,12 +33,11 @@ GRIDS = {
                 [{'knee_r': 0.15, 'knee_l': 0.15, 'ankle_r': -0.2, 'ankle_l': -0.2, 'hip_r': 0.08, 'hip_l': 0.08},
                  {'knee_r': 0.05, 'knee_l': 0.05, 'ankle_r': -0.1, 'ankle_l': -0.1}]),
 }
-BASES = {'thesis': 'examples/biped/cases/walk_0.5.yaml',
-         'sensing': 'examples/biped/cases/experiments/walk_0.5_contact_sensing.yaml'}
+DEFAULT_SCENARIO = os.path.join(ROOT, 'examples/biped/cases/walk_0.5.yaml')
 
 
 def scenario_text(base, duration, velocity, posture, keys):
-    path = os.path.join(ROOT, BASES[base])
+    path = base
     text = open(path).read()
     model = os.path.join(ROOT, 'examples/biped/biped.yaml')
     text = re.sub(r'^model: .*$', f'model: {model}', text, flags=re.M)
@@ -58,7 +57,7 @@ def scenario_text(base, duration, velocity, posture, keys):
 
 
 def run_point(dyadic, work, base, duration, velocity, k, posture, keys):
-    tag = f'{base}_{velocity}_{k}'
+    tag = f'{velocity}_{k}'
     case = os.path.join(work, tag + '.yaml')
     with open(case, 'w') as f:
         f.write(scenario_text(base, duration, velocity, posture, keys))
@@ -79,8 +78,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     ap.add_argument('keys', nargs='*', help='controller keys, key=value')
     ap.add_argument('--grid', choices=sorted(GRIDS), default='tuning')
-    ap.add_argument('--base', choices=sorted(BASES), default='thesis',
-                    help="thesis: walk_0.5.yaml, the thesis' sensors; sensing: the contact-sensing experiment")
+    ap.add_argument('--scenario', default=DEFAULT_SCENARIO,
+                    help='the biped scenario whose posture, velocity and controller keys are varied (default: walk_0.5.yaml)')
     ap.add_argument('--duration', type=float, default=12.0, help='[s] per run')
     ap.add_argument('--dyadic', default=os.path.join(ROOT, 'build/apps/dyadic'))
     ap.add_argument('--json', help='write the results to this file')
@@ -93,8 +92,8 @@ def main():
     velocities, postures = GRIDS[a.grid]
     points = [(v, k, p) for k, p in enumerate(postures) for v in velocities]
     with tempfile.TemporaryDirectory() as work, ThreadPoolExecutor(2) as ex:
-        results = list(ex.map(lambda x: run_point(a.dyadic, work, a.base, a.duration, *x, keys), points))
-    print(f'grid {a.grid}, base {a.base}, {a.duration} s, keys {dict(keys) or "(defaults)"}')
+        results = list(ex.map(lambda x: run_point(a.dyadic, work, a.scenario, a.duration, *x, keys), points))
+    print(f'grid {a.grid}, scenario {os.path.relpath(a.scenario, ROOT)}, {a.duration} s, keys {dict(keys) or "(defaults)"}')
     print('posture | ' + ' '.join(f'{v:>9}' for v in velocities) + '   (time to the fall or the end [s] / strikes)')
     for k in range(len(postures)):
         row = [r for r in results if r['posture'] == k]
@@ -106,7 +105,7 @@ def main():
           f'median time to the fall {median if median is None else round(median, 2)} s')
     if a.json:
         with open(a.json, 'w') as f:
-            json.dump({'grid': a.grid, 'base': a.base, 'duration': a.duration, 'keys': dict(keys), 'runs': results}, f, indent=1)
+            json.dump({'grid': a.grid, 'scenario': os.path.relpath(a.scenario, ROOT), 'duration': a.duration, 'keys': dict(keys), 'runs': results}, f, indent=1)
 
 
 if __name__ == '__main__':

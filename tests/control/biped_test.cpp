@@ -18,6 +18,7 @@
 #include "dyadic/control/scenario_controllers.hpp"
 #include "dyadic/model/load_model.hpp"
 #include "dyadic/sim/run.hpp"
+#include "dyadic/sim/walk_metrics.hpp"
 
 namespace {
 
@@ -457,6 +458,39 @@ TEST(BipedEstimate, RecoversTheTorsoPitchAndHeightFromJointAnglesAndContacts) {
   }
 }
 
+TEST(BipedEstimate, AContactThatIsOnHoldsItsPointThroughTheExtrapolation) {
+  // A switch that is on measures its point held (s' on the surface, sdot' = 0) at t + dt as well:
+  // the predicted acceleration of a contact the dynamics let slide or lift (a landing foot, while
+  // the boundary test has not yet made it active) is not extrapolated into its rates. Before, a
+  // landed ball that stood still in the plant was estimated sliding at 0.3-0.6 m/s, alternating
+  // in sign from cycle to cycle, and walk_0.5 fell at 2.5 s. Off, the contact point follows the
+  // prediction (6.6).
+  const sim::Scenario sc = control::load_scenario_file(kExamples + "/biped/cases/stand.yaml");
+  const model::Model& m = sc.model;
+  auto g = control::make_graph(sc);
+  auto& s = g->signals();
+  for (size_t i = 0; i < 4; ++i) s[s.id("meas.contact")][i] = 1.0;
+  control::Node* update = g->order()[0];
+  ASSERT_EQ(update->name(), "update & extrapolation");
+  update->evaluate(s);  // the first cycle's consistent estimate
+  const int N = m.num_bodies(), t = m.dof_index("ball_r.2.t1"), n = m.dof_index("ball_r.2.t2");
+  auto acc = s[s.id("accelerations")];
+  acc[6 * N + t] = 50.0, acc[6 * N + n] = 30.0;
+  const mechanics::StateVector sv(m);
+  model::State e(m);
+  std::copy(s[s.id("extrapolated")].begin(), s[s.id("extrapolated")].end(), s[s.id("estimate")].begin());
+  update->evaluate(s);
+  sv.unpack(s[s.id("extrapolated")], e);
+  EXPECT_EQ(e.sdot[m.dofs[t].index_in_kind], 0.0);
+  EXPECT_EQ(e.sdot[m.dofs[n].index_in_kind], 0.0);
+  EXPECT_EQ(e.s[m.dofs[n].index_in_kind], 0.0);  // on the surface
+  s[s.id("meas.contact")][0] = 0.0;  // ball_r's switch off: the point follows the prediction
+  update->evaluate(s);
+  sv.unpack(s[s.id("extrapolated")], e);
+  EXPECT_NEAR(e.sdot[m.dofs[t].index_in_kind], 0.01 * 50.0, 1e-12);
+  EXPECT_NEAR(e.sdot[m.dofs[n].index_in_kind], 0.01 * 30.0, 1e-12);
+}
+
 // ---- closed loop
 
 namespace {
@@ -481,15 +515,15 @@ TEST(BipedController, StandsTenSecondsOnTheNativePlant) {
 
 namespace {
 // The first 1.2 s of walk_0.5 (feet side by side, demanded 0.5 m/s): when the right foot first left
-// the ground (both switches off), where it last came down, how far its knee straightened and how
-// fast it turned while lifting off (the first 0.6 s).
+// the ground (both switches off) and its knee then, where it last came down, how far its knee
+// straightened and how fast it turned while lifting off (the first 0.6 s).
 struct FirstStep : sim::RunObserver {
-  double t_off = -1, x_down = 0, torso_y = 0, knee_min = 10, knee_rate_max = 0;
+  double t_off = -1, x_down = 0, torso_y = 0, knee_min = 10, knee_rate_max = 0, knee_at_off = 0;
   int knee = -1;
   bool was_off = false;
   void on_sample(const sim::Sample& s) override {
     const bool off = s.y->contact[0] < 0.5 && s.y->contact[1] < 0.5;  // ball_r, heel_r
-    if (off && t_off < 0) t_off = s.t;
+    if (off && t_off < 0) t_off = s.t, knee_at_off = s.q[knee];
     if (!off && was_off) x_down = s.state->X[4].x;  // foot_r
     was_off = off;
     torso_y = s.state->X[1].y;
@@ -522,41 +556,33 @@ TEST(BipedController, TakesItsFirstStep) {
 }
 
 TEST(BipedController, FlexesTheKneeBeforeLiftingTheFoot) {
-  // knee_flex (ours): the stepping knee bends before the foot's height is demanded. Without it
-  // the lift-off whips the nearly straight knee towards its stop (measured: down to -0.03 rad at
-  // 12 rad/s); with it the knee never straightens below its start of 0.1 rad and turns at most
-  // 8 rad/s.
+  // knee_flex (ours): the stepping knee bends before the foot's height is demanded. With it the
+  // foot leaves the ground on a knee bent by about 0.54 rad that never straightens below its start
+  // of 0.1 rad; without it the foot is lifted off a nearly straight knee (0.07 rad), which first
+  // straightens towards its stop (0.04 rad). (Before the estimate held landed contacts through its
+  // extrapolation, the straight-knee lift-off whipped the knee to -0.03 rad at 12 rad/s.)
   const FirstStep flexed = first_step(true);
   EXPECT_GE(flexed.knee_min, 0.1 - 1e-3);
+  EXPECT_GT(flexed.knee_at_off, 0.4);
   EXPECT_LT(flexed.knee_rate_max, 8.0);
-  const FirstStep whipped = first_step(true, 0.0);
-  EXPECT_LT(whipped.knee_min, 0.0);
-  EXPECT_GT(whipped.knee_rate_max, 10.0);
+  const FirstStep straight = first_step(true, 0.0);
+  EXPECT_LT(straight.knee_at_off, 0.15);
+  EXPECT_LT(straight.knee_min, 0.06);
 }
 
-TEST(BipedController, WalksWithContactSensingForSevenSeconds) {
-  // The experiment of docs/biped.md: the contact dofs measured too (not the thesis' sensors) and
-  // our options dynamics_d1 = 100, foot_level_k = 30. The coordination level then walks: over 7 s
-  // at least 6 foot strikes, 3 m travelled, the torso above 0.8 m (it stumbles to 0.84 m at 6 s and
-  // recovers; it falls at about 10 s).
-  const sim::Scenario sc = control::load_scenario_file(kExamples + "/biped/cases/experiments/walk_0.5_contact_sensing.yaml");
-  struct Strikes : sim::RunObserver {
-    std::array<bool, 2> was_off{false, false};
-    int strikes = 0;
-    double min_y = 10;
-    void on_sample(const sim::Sample& s) override {
-      for (int foot = 0; foot < 2; ++foot) {
-        const bool off = s.y->contact[2 * foot] < 0.5 && s.y->contact[2 * foot + 1] < 0.5;
-        if (was_off[foot] && !off) ++strikes;
-        was_off[foot] = off;
-      }
-      min_y = std::min(min_y, s.state->X[1].y);
-    }
-  } o;
-  const sim::RunSummary r = run_for(sc, 7.0, &o);
-  EXPECT_GE(o.strikes, 6);
-  EXPECT_GT(r.final_state.X[1].x - sim::initial_state(sc).X[1].x, 3.0);
-  EXPECT_GT(o.min_y, 0.8);
+TEST(BipedController, WalksTenStepsAtHalfAMeterPerSecondOnTheNativePlant) {
+  // walk_0.5 with the thesis' sensors (joint angles and rates, the four contact switches): over
+  // 10 s at least 10 foot strikes, no fall, and a mean velocity after the first 5 s within
+  // 0.3-0.9 m/s of the demanded 0.5 (measured: 0.65 m/s over 30 s, 90 strikes, no fall).
+  const sim::Scenario sc = control::load_scenario_file(kExamples + "/biped/cases/walk_0.5.yaml");
+  sim::WalkRecorder walk(sc.model);
+  run_for(sc, 10.0, &walk);
+  const sim::WalkMetrics w = walk.metrics();
+  EXPECT_FALSE(w.fell) << w.fall_cause << " at " << w.t_fall.value_or(-1);
+  EXPECT_GE(w.steps, 10);
+  ASSERT_TRUE(w.mean_velocity.has_value());
+  EXPECT_GT(*w.mean_velocity, 0.3);
+  EXPECT_LT(*w.mean_velocity, 0.9);
 }
 
 TEST(BipedScenario, VelocityScheduleAndItsErrors) {

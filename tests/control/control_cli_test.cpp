@@ -1,6 +1,10 @@
 // `dyadic controller show`, `dyadic report cartpole` and `dyadic report biped` as a user runs them
 // (subprocess).
+#include <cmath>
 #include <map>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -28,6 +32,45 @@ TEST_F(ControlCli, ControllerShowOfANonGraphControllerIsAClearError) {
   const auto r = run("controller show '" + kExamples + "/scenarios/cartpole_end_stop.yaml'");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("is not a controller graph"), std::string::npos) << r.err;
+}
+
+TEST_F(ControlCli, SimulateTracesTheControllersSignalsPerCycle) {
+  const std::string scenario = "'" + kExamples + "/cartpole/cases/nominal.yaml'";
+  const auto r = run("simulate " + scenario + " --out run --quiet --trace 'u, boundary active'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto lines = [](const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string l; std::getline(in, l);) out.push_back(l);
+    return out;
+  };
+  const auto trace = lines(read_text(dir_ / "run" / "controller.csv"));
+  const auto series = lines(read_text(dir_ / "run" / "timeseries.csv"));
+  ASSERT_GE(trace.size(), 100u);
+  EXPECT_EQ(trace[0], "t,u,boundary active");
+  EXPECT_EQ(trace.size(), series.size());  // a row per cycle, as the time series
+  // The traced u is the u the time series records as demanded, cycle by cycle.
+  const auto field = [](const std::string& row, int k) {
+    std::istringstream in(row);
+    std::string f;
+    for (int i = 0; i <= k; ++i) std::getline(in, f, ',');
+    return std::stod(f);
+  };
+  std::istringstream head(series[0]);
+  int u_col = -1, i = 0;
+  for (std::string f; std::getline(head, f, ','); ++i)
+    if (f == "u.u1") u_col = i;
+  ASSERT_GE(u_col, 0) << series[0];
+  for (size_t k = 1; k < trace.size(); k += 97) {
+    EXPECT_DOUBLE_EQ(field(trace[k], 0), field(series[k], 0)) << k;
+    EXPECT_NEAR(field(trace[k], 1), field(series[k], u_col), 1e-9 * (1 + std::abs(field(trace[k], 1)))) << k;
+  }
+  const auto bad = run("simulate " + scenario + " --out run2 --quiet --trace 'u,no such signal'");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("no signal 'no such signal'"), std::string::npos) << bad.err;
+  const auto not_graph = run("simulate '" + kExamples + "/scenarios/cartpole_end_stop.yaml' --out run3 --quiet --trace u");
+  EXPECT_EQ(not_graph.exit_code, 1);
+  EXPECT_NE(not_graph.err.find("not a controller graph"), std::string::npos) << not_graph.err;
 }
 
 TEST_F(ControlCli, ReportCartpoleWritesEveryCaseAndTheSweeps) {

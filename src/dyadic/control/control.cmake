@@ -5,6 +5,7 @@ add_library(dyadic_control
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/node.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/graph.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/graph_controller.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/signal_trace.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/model_signals.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/update_extrapolation.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/constraint_fits.cpp

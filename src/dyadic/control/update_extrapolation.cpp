@@ -171,6 +171,9 @@ void UpdateExtrapolation::evaluate(Signals& sig) {
       s_.sdot[dof.index_in_kind] += dt * acc[6 * N + d];
     }
   }
+  // A switch that is on holds its point at t + dt too: the predicted acceleration of a contact the
+  // dynamics let slide or lift (a landing foot) must not extrapolate a rate the switch denies.
+  if (contact_.valid()) apply_contacts(sig[contact_]);
   sv_.pack(s_, sig[out_]);
 }
 
