@@ -99,10 +99,12 @@ def main():
         row = [r for r in results if r['posture'] == k]
         print(f'{k:7d} | ' + ' '.join(f"{r['t_fall_or_end']:5.1f}/{r['steps'] or 0:<3d}" for r in row))
     falls = sorted(r['t_fall_or_end'] for r in results if r['fell'])
-    median = falls[len(falls) // 2] if len(falls) % 2 else 0.5 * (falls[len(falls) // 2 - 1] + falls[len(falls) // 2]) if falls else None
+    median = lambda x: None if not x else round(x[len(x) // 2] if len(x) % 2 else 0.5 * (x[len(x) // 2 - 1] + x[len(x) // 2]), 2)
+    all_runs = sorted(r['t_fall_or_end'] for r in results)
     no_step = sum(1 for r in results if not r['steps'])
     print(f'{len(results) - len(falls)} of {len(results)} runs did not fall; {no_step} took no step; '
-          f'median time to the fall {median if median is None else round(median, 2)} s')
+          f'median time to the fall or the end {median(all_runs)} s (of the falls: {median(falls)} s); '
+          f'mean strikes {sum(r["steps"] or 0 for r in results) / len(results):.1f}')
     if a.json:
         with open(a.json, 'w') as f:
             json.dump({'grid': a.grid, 'scenario': os.path.relpath(a.scenario, ROOT), 'duration': a.duration, 'keys': dict(keys), 'runs': results}, f, indent=1)

@@ -226,6 +226,39 @@ TEST(BipedContactForces, TheThesisSingleSolveLetsABallPullForTheFullDemand) {
   EXPECT_GE(f[1], 2.0);  // which (6.33) hides from the dynamics
 }
 
+TEST(BipedContactForces, TheBalanceTermNeverHoldsTheRobotBackAgainstTheDemandedVelocity) {
+  // Ours: while no step is wanted (IS = 0), (6.29) gets 5 (x_support - x_com). With the upper
+  // bodies 5 cm ahead (the centre of mass about 4 cm ahead of where it stands) and the robot at
+  // rest, a demanded 0.1 m/s asks 2 sqrt 5 * 0.1 = 0.447 m/s^2 forward and the one-sided term takes
+  // nothing from it; the two-sided term holds the robot back (measured 0.30 m/s^2); at a demanded 0
+  // both pull it back over its feet alike.
+  const model::Model m = biped();
+  const control::BipedParts parts(m);
+  auto est = std::make_shared<control::EstimateKinematics>(m);
+  model::State s = standing_state();
+  double moved = 0.0;
+  for (int b = 1; b <= m.num_bodies(); ++b)
+    if (b != parts.foot_r && b != parts.foot_l) s.X[b].x += 0.05, moved += m.bodies[b].mass;
+  const double lean = 0.05 * moved / parts.total_mass;
+  std::array<double, fz::count> fuzzy{};
+  fuzzy[fz::CR] = fuzzy[fz::CL] = 1.0;
+  for (int i = 0; i < 4; ++i) fuzzy[fz::TB_d4 + i] = 1.0;
+  const auto torso_demand = [&](bool one_sided, double velocity) {
+    control::ContactForcesOptions o;
+    o.balance_one_sided = one_sided;
+    control::DemandedContactForces node(m, parts, est, o);
+    std::array<double, 3> torso{}, torso_w{};
+    std::array<double, 8> f{}, fw{};
+    node.compute(s, fuzzy, velocity, torso, torso_w, f, fw);
+    return node.z()[1];  // Xddot_1_1 of the solve: the balances allow it with both feet down
+  };
+  EXPECT_GT(lean, 0.035);
+  EXPECT_NEAR(torso_demand(true, 0.1), 2.0 * std::sqrt(5.0) * 0.1, 2e-3);
+  EXPECT_LT(torso_demand(false, 0.1), 2.0 * std::sqrt(5.0) * 0.1 - 0.1);
+  EXPECT_LT(torso_demand(true, 0.0), -0.05);
+  EXPECT_DOUBLE_EQ(torso_demand(true, 0.0), torso_demand(false, 0.0));
+}
+
 namespace {
 // The dynamical constraints of the biped standing on its four (active) contacts, u free, with one
 // demand and optionally force floors on the contacts, their tangential dofs held static too

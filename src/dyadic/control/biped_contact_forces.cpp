@@ -65,6 +65,10 @@ void DemandedContactForces::compute(const model::State& s, std::span<const doubl
     for (int c = 0; c < 4; ++c)
       if (f[TB_d4 + c] >= 0.5) support += p_.contacts[c].point(s).x, ++on;
     if (on > 0) balance = (1.0 - f[IS]) * o_.balance_gain * (support / on - mx / p_.total_mass);
+    // While a velocity is demanded the term never holds the robot back against it: walking
+    // slowly, the centre of mass must pass the front foot for IS to call a step.
+    if (o_.balance_one_sided && velocity > 0) balance = std::max(balance, 0.0);
+    if (o_.balance_one_sided && velocity < 0) balance = std::min(balance, 0.0);
   }
   v.zd[A1] = limit(-2.0, 2.0, 2.0 * std::sqrt(5.0) * (velocity - s.Xdot[t].x) + balance);  // (6.29)
   v.zd[A2] = 10.0 * (o_.height - X1.y) + 2.0 * std::sqrt(10.0) * (0.0 - s.Xdot[t].y);      // (6.30)

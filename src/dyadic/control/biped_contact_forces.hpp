@@ -46,6 +46,7 @@ struct ContactForcesOptions {
   /// Ours: [1/s^2] gain (1 - IS) k (x_support - x_com) added to (6.29), x_support the mean x of the
   /// contact points to keep (TB_d >= 0.5), x_com the whole robot's; 0 = the thesis' (6.29).
   double balance_gain = 5.0;
+  bool balance_one_sided = true;  ///< ours: the balance term does not oppose a demanded velocity
   std::string fuzzy = "fuzzy", velocity = "velocity demand";
   std::string torso_demand = "torso demand", torso_weights = "torso weights";
   std::string force_demand = "contact force demand", force_weights = "contact force weights";

@@ -125,7 +125,8 @@ std::any read_astrom_furuta(const Reader& r, const Field& f, const sim::Scenario
 
 std::any read_biped(const Reader& r, const Field& f, const sim::Scenario& sc) {
   const Map m(r, f, "a biped_hierarchical controller", {"type", "delay", "velocity", "height", "lead", "step_height", "contact_eps",
-                                                            "dynamics_d1", "foot_level_k", "friction_margin", "static_speed", "knee_flex", "release_force", "is_hysteresis"});
+                                                            "dynamics_d1", "foot_level_k", "friction_margin", "static_speed", "knee_flex", "release_force", "is_hysteresis",
+                                                            "balance_gain", "balance_one_sided"});
   BipedControllerOptions o;
   o.period = sc.sampling_period;
   if (auto v = m.optional("velocity")) {
@@ -150,6 +151,8 @@ std::any read_biped(const Reader& r, const Field& f, const sim::Scenario& sc) {
   if (auto v = m.optional("knee_flex")) o.knee_flex = r.nonnegative(*v);
   if (auto v = m.optional("release_force")) o.release_force = r.nonnegative(*v);
   if (auto v = m.optional("is_hysteresis")) o.is_hysteresis = r.nonnegative(*v);
+  if (auto v = m.optional("balance_gain")) o.balance_gain = r.nonnegative(*v);
+  if (auto v = m.optional("balance_one_sided")) o.balance_one_sided = r.boolean(*v);
   try {
     build_biped_controller(sc.controller_model(), sc.measurement.dofs, o);
   } catch (const std::invalid_argument& e) {
