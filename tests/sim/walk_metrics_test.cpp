@@ -141,6 +141,7 @@ TEST(WalkRecorder, CountsTheStrikesAndTheCostOfTransportOfHandMadeSamples) {
   const double x0 = h.st.X[torso].x;
   WalkOptions options;
   options.settle = 0.25;
+  options.min_swing = 0.05;  // the samples are 0.1 s apart: every foot up for a sample swung
   WalkRecorder rec(m, options);
   // u1 drives hip_r, u2 knee_r (coefficient 1): 10 N m at 2 rad/s and -5 N m at 1 rad/s = 25 W.
   h.u[0] = 10.0, h.qdot[m.dof_index("hip_r")] = 2.0;
@@ -191,6 +192,29 @@ TEST(WalkRecorder, CountsTheStrikesAndTheCostOfTransportOfHandMadeSamples) {
   EXPECT_TRUE(j["t_fall"].is_null());
   EXPECT_TRUE(j["fall_cause"].is_null());
   EXPECT_EQ(j["fell"], false);
+}
+
+// A foot down again within min_swing (0.1 s) of leaving the ground bounced: not a new strike.
+TEST(WalkRecorder, ABounceIsNotAStrike) {
+  const Scenario sc = standing();
+  HandSample h(sc);
+  WalkRecorder rec(sc.model);
+  long long k = 0;
+  const auto sample = [&] { rec.on_sample(h.at(k, 0.01 * static_cast<double>(k))), ++k; };
+  sample();  // both feet down at the start
+  h.foot("l", 0.02);
+  for (int i = 0; i < 20; ++i) sample();  // a swing of 0.2 s
+  h.foot("l", 0.0);
+  sample();  // strike 1
+  h.foot("l", 0.002);
+  sample(), sample();  // up for 0.02 s
+  h.foot("l", 0.0);
+  sample();  // a bounce
+  h.foot("r", 0.02);
+  for (int i = 0; i < 10; ++i) sample();  // 0.1 s
+  h.foot("r", 0.0);
+  sample();  // strike 2
+  EXPECT_EQ(rec.metrics().steps, 2);
 }
 
 // Each fall criterion on its own, at the sample where it first holds (later samples do not move t_fall).

@@ -113,8 +113,10 @@ void WalkRecorder::on_sample(const Sample& s) {
 
   for (Foot& f : feet_) {
     const bool down = std::any_of(f.normals.begin(), f.normals.end(), [&](int d) { return on_ground(s, d); });
-    // A strike: the foot comes down (feet on the ground at the start are not strikes).
-    if (down && !f.down && !first) {
+    // A strike: the foot comes down after a swing (feet on the ground at the start are not
+    // strikes, nor is a bounce: down again within min_swing).
+    if (!down && f.down) f.t_lift = s.t;
+    if (down && !f.down && !first && s.t - f.t_lift >= opt_.min_swing) {
       ++steps_;
       if (t_settle_ && s.t > *t_settle_) ++steps_after_settle_;
     }

@@ -35,6 +35,8 @@ struct WalkOptions {
   double fall_tilt = std::numbers::pi / 4;  ///< or once the torso has turned this far from its start [rad]
   double contact_tolerance = 1e-6;          ///< a contact point within this height is on the ground [m]
   double settle = 5.0;            ///< mean_velocity, step_length, step_frequency: after this time [s]
+  /// A foot that comes down after less time than this in the air bounced: not a new strike [s].
+  double min_swing = 0.1;
 };
 
 struct WalkMetrics {
@@ -80,6 +82,7 @@ class WalkRecorder final : public RunObserver {
     int body = 0;
     std::vector<int> normals;  ///< contact normal dofs of its contact hinges
     bool down = false;         ///< at least one of them on the ground at the last sample
+    double t_lift = 0.0;       ///< when it last left the ground [s]
   };
   bool on_ground(const Sample& s, int dof) const;
   double height(const ga::Vec3& p) const { return ga::dot(p, up_); }
