@@ -3,6 +3,7 @@
 // estimate of the information processing level, and the standing biped in closed loop.
 #include <gtest/gtest.h>
 
+#include <any>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -522,6 +523,40 @@ TEST(BipedEstimate, AContactThatIsOnHoldsItsPointThroughTheExtrapolation) {
   sv.unpack(s[s.id("extrapolated")], e);
   EXPECT_NEAR(e.sdot[m.dofs[t].index_in_kind], 0.01 * 50.0, 1e-12);
   EXPECT_NEAR(e.sdot[m.dofs[n].index_in_kind], 0.01 * 30.0, 1e-12);
+}
+
+TEST(BipedEstimate, AContactThatIsOffCanBeHeldOnTheSurface) {
+  // hold_off_contacts (ours, off by default): the whole robot estimated 1 cm low while every switch
+  // is off (the extrapolation clamps the contact slides to the surface). The thesis' weights
+  // (slides of a foot in the air 1e-10) put the feet 1 cm into the ground; held, the positional fit
+  // moves the robot up instead, since the switches say no point is below the ground.
+  for (const bool hold : {false, true}) {
+    sim::Scenario sc = control::load_scenario_file(kExamples + "/biped/cases/stand.yaml");
+    std::any_cast<control::BipedControllerOptions&>(sc.controller.external).hold_off_contacts = hold;
+    const model::Model& m = sc.model;
+    auto g = control::make_graph(sc);
+    auto& s = g->signals();
+    model::State x = standing_state();
+    for (int b = 1; b <= m.num_bodies(); ++b) x.X[b].y -= 0.01;
+    const mechanics::StateVector sv(m);
+    sv.pack(x, s[s.id("extrapolated")]);
+    for (size_t i = 0; i < 4; ++i) s[s.id("meas.contact")][i] = 0.0;
+    control::Node* fit = nullptr;
+    for (control::Node* n : g->order())
+      if (n->name() == "positional constraints") fit = n;
+    ASSERT_NE(fit, nullptr);
+    fit->evaluate(s);
+    model::State e(m);
+    sv.unpack(s[s.id("positions fitted")], e);
+    const double heel = e.s[m.dofs[m.dof_index("heel_r.2.t2")].index_in_kind];
+    if (hold) {
+      EXPECT_GT(heel, -5e-4);  // of the 1 cm, the weights' trade (1e-2 against the bodies' 1e-4) leaves 0.2 mm
+      EXPECT_NEAR(e.X[1].y, x.X[1].y + 0.01, 5e-4);
+    } else {
+      EXPECT_NEAR(heel, -0.01, 1e-4);
+      EXPECT_NEAR(e.X[1].y, x.X[1].y, 1e-4);
+    }
+  }
 }
 
 // ---- closed loop

@@ -44,6 +44,7 @@ std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::
                                             pos.d0["dX:" + body_name(foot) + ".y"] = 1e-8;
   vel.d0["rot:" + body_name(p.torso) + ".z"] = vel.d0["X:" + body_name(p.torso) + ".x"] = vel.d0["X:" + body_name(p.torso) + ".y"] = 1e-8;
   pos.contact = vel.contact = "meas.contact";
+  pos.hold_off_contacts_at_surface = o.hold_off_contacts;
   for (const BipedContact& c : p.contacts) {
     const std::string pin = m.dofs[c.pin].name, t = m.dofs[c.tangent].name, n = m.dofs[c.normal].name;
     pos.d0["dq:" + pin] = 0.0, pos.d0["dq:" + t] = 1.0, pos.d0["dq:" + n] = 1e-2;

@@ -56,6 +56,10 @@ struct BipedControllerOptions {
   /// balance_gain; 0 = the thesis), and whether it is one-sided (never against the demanded velocity).
   double balance_gain = 5.0;
   bool balance_one_sided = true;
+  /// Ours, off by default: a contact whose switch is off is not estimated below the ground (the
+  /// positional fit holds its point on the surface; ConstraintFitOptions::hold_off_contacts_at_surface).
+  /// On the MuJoCo plant it keeps the estimate right in single support on a ball (docs/biped.md).
+  bool hold_off_contacts = false;
   BipedNames names;
 };
 

@@ -1,6 +1,7 @@
 #include "dyadic/control/constraint_fits.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "dyadic/control/model_signals.hpp"
@@ -45,14 +46,15 @@ ConstraintFit::ConstraintFit(const model::Model& model, mechanics::TaskKind kind
     for (const auto& [col, w] : o_.d0_without_contact) {
       if (!(w >= 0)) throw std::invalid_argument(name() + ": weight of '" + col + "' must be >= 0");
       const int c = column_of(task_, col, name());
-      int contact = -1;
+      int contact = -1, normal = -1;
       for (size_t d = 0; d < model.dofs.size(); ++d) {
         if (L.col_dof(model, static_cast<int>(d)) != c) continue;
         for (size_t i = 0; i < normals.size(); ++i)
           if (model.dofs[normals[i]].hinge == model.dofs[d].hinge) contact = static_cast<int>(i);
+        if (pos && model.dofs[d].contact_normal) normal = static_cast<int>(d);
       }
       if (contact < 0) throw std::invalid_argument(name() + ": column '" + col + "' is not a dof of a contact hinge");
-      switched_.push_back({c, contact, w});
+      switched_.push_back({c, contact, w, normal});
     }
     inputs_.push_back({o_.contact, static_cast<int>(normals.size()), "contact switches (6.19)"});
   }
@@ -71,7 +73,14 @@ void ConstraintFit::evaluate(Signals& sig) {
   task_.fill(s_, kin_, v.a, v.b);
   if (!switched_.empty()) {
     const auto c = sig[contact_];
-    for (const Switched& w : switched_) v.d0[w.column] = c[w.contact] > 0.5 ? d0_[w.column] : w.off;
+    for (const Switched& w : switched_) {
+      bool on = c[w.contact] > 0.5;
+      if (!on && w.normal >= 0 && o_.hold_off_contacts_at_surface) {
+        const model::Dof& n = m_.dofs[w.normal];
+        on = s_.s[n.index_in_kind] <= (std::isfinite(n.lower) ? n.lower : 0.0);
+      }
+      v.d0[w.column] = on ? d0_[w.column] : w.off;
+    }
   }
   if (task_.kind() == mechanics::TaskKind::position) {
     lsq_.solve();  // one Gauss-Newton step per cycle, as the thesis' controller

@@ -33,6 +33,10 @@ struct ConstraintFitOptions {
   /// `contact`, the signal of the switches (one per contact normal dof of the model).
   std::map<std::string, double> d0_without_contact;
   std::string contact;
+  /// Positions: a contact whose switch is off but whose extrapolated slide lies on the surface (the
+  /// extrapolation had it below and clamped it, update_extrapolation.cpp) keeps its normal slide's
+  /// on-weight: the switch says the point is not below the ground, so the chain must move instead.
+  bool hold_off_contacts_at_surface = false;
   /// Signals; empty: positions "extrapolated" -> "positions fitted", velocities
   /// "positions fitted" -> "estimate".
   std::string input, output;
@@ -60,6 +64,7 @@ class ConstraintFit final : public Node {
   struct Switched {
     int column, contact;
     double off;
+    int normal = -1;  ///< the contact normal dof if the column is its slide (positions), else -1
   };
   std::vector<Switched> switched_;
   SignalId in_, out_, contact_;
