@@ -71,7 +71,7 @@ def run_point(dyadic, work, base, duration, velocity, k, posture, keys):
     end = summary['ended']['t'] if summary.get('ended') else summary['duration']
     t = walk['t_fall'] if walk.get('t_fall') is not None else end
     return {'velocity': velocity, 'posture': k, 'initial': posture, 't_fall_or_end': round(min(t, end), 2),
-            'fell': bool(walk.get('fell')), 'steps': walk.get('steps')}
+            'fell': bool(walk.get('fell')), 'steps': walk.get('steps'), 'mean_velocity': walk.get('mean_velocity')}
 
 
 def main():
