@@ -253,5 +253,42 @@ TEST(Tasks, BoundWeightKeepsADofAtItsStop) {
   EXPECT_LT(moved.last_residual, 1e-12);
 }
 
+// The double cover: R and -R are the same rotation, so negating any body's spinor or any link
+// spinor may at most negate whole rows (a row and its right-hand side together) of a task: the
+// least-squares correction it gives is the same. Else the information level would try to turn a
+// body through 2 pi (a spinor error of length 2 instead of 0).
+TEST(Tasks, TheSignOfASpinorChangesNoSolution) {
+  std::mt19937_64 rng(2026);
+  int negated_rows = 0;
+  for (const auto& [name, m] : testing::example_models()) {
+    for (const TaskKind kind : {TaskKind::position, TaskKind::velocity, TaskKind::dynamics}) {
+      const Task task(m, kind);
+      const lsq::Plan plan = lsq::analyze(task.pattern());
+      lsq::Workspace ws(plan);
+      const auto solve = [&](const Filled& f) {
+        lsq::ProblemData v{f.a, f.b, std::vector<double>(task.m(), 1.0), std::vector<double>(task.n(), 0.0),
+                           std::vector<double>(task.n(), 1e-6)};
+        std::vector<double> z(task.n());
+        lsq::solve(plan, v.view(), ws, z);
+        return z;
+      };
+      for (int trial = 0; trial < 3; ++trial) {
+        const model::State s = testing::random_state(m, rng);
+        model::State flipped = s;
+        for (int b = 1; b <= m.num_bodies(); ++b)
+          if ((b + trial) % 2 == 0) flipped.R[b] = -flipped.R[b];
+        for (size_t k = 0; k < flipped.link_spinor.size(); ++k)
+          if ((k + trial) % 2 == 1) flipped.link_spinor[k] = -flipped.link_spinor[k];
+        const Filled f = fill(m, task, s), g = fill(m, task, flipped);
+        for (size_t i = 0; i < f.b.size(); ++i) negated_rows += f.b[i] != 0.0 && f.b[i] == -g.b[i];
+        const std::vector<double> zf = solve(f), zg = solve(g);
+        const double scale = 1.0 + max_abs(zf);
+        for (size_t i = 0; i < zf.size(); ++i) ASSERT_NEAR(zf[i], zg[i], 1e-9 * scale) << name << " z[" << i << "]";
+      }
+    }
+  }
+  EXPECT_GT(negated_rows, 0);  // the test flips spinors that do enter rows
+}
+
 }  // namespace
 }  // namespace dyadic::mechanics
