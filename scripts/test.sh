@@ -13,5 +13,7 @@ echo "== tests, Release build"
 ctest --test-dir build --output-on-failure -j "$jobs"
 echo "== tests, ASan+UBSan build"
 ctest --test-dir build-asan --output-on-failure -j "$jobs"
+echo "== determinism: the Release and the ASan+UBSan build give byte-identical runs (scripts/determinism.sh)"
+bash scripts/determinism.sh build build-asan
 echo "== fuzzing the input readers, 45 s each (scripts/fuzz.sh; longer runs: docs/reliability.md)"
 bash scripts/fuzz.sh 45
