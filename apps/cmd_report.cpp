@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <future>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -22,6 +23,7 @@
 #include "run_output.hpp"
 #include "dyadic/sim/swing_up_metrics.hpp"
 #include "dyadic/control/cartpole_controller.hpp"
+#include "dyadic/control/cartpole_min_time.hpp"
 #include "dyadic/control/scenario_controllers.hpp"
 #include "dyadic/sim/run.hpp"
 
@@ -88,7 +90,6 @@ namespace fs = std::filesystem;
 using report::json;
 using report::ReportOptions;
 
-constexpr double kMinTime = 1.12;  // s: bang-bang swing-up to upright at rest under +-20 N (issue 5)
 constexpr double kHold = 5.0;      // s: the pole must stay within the band for the run's last 5 s
 
 struct Case {
@@ -240,7 +241,13 @@ int run_cartpole_report(const ReportOptions& o) {
   rep["title"] = "Cart-pole benchmark (thesis section 6.1)";
   rep["command"] = "dyadic report cartpole --out " + o.out;
   rep["build"] = build_info();
-  rep["min_time"] = kMinTime;
+  // The yardstick of ratio_to_min_time: the minimum-time bang-bang swing-up of the cases' model
+  // (control/cartpole_min_time.hpp), solved on a second thread while the cases run (about 11 s).
+  std::future<std::pair<control::CartPoleMinTime, control::CartPoleMinTime>> min_time = std::async(
+      std::launch::async, [m = report::load_case(cases_dir, "nominal").model] {
+        using T = control::CartPoleMinTimeOptions::Target;
+        return std::pair{control::cartpole_min_time(m, {.target = T::upright_at_rest}), control::cartpole_min_time(m, {.target = T::band})};
+      });
   rep["upright_band_deg"] = 10;
   json jc = json::array();
   const auto all = cases();
@@ -265,7 +272,7 @@ int run_cartpole_report(const ReportOptions& o) {
     j["dir"] = "cases/" + c.name, j["scenario"] = file, j["thesis"] = c.thesis, j["success"] = s.success;
     j.update(report::run_fields(r.summary));
     j["time_to_upright"] = s.success ? json(s.m.time_to_upright) : json(nullptr);
-    j["ratio_to_min_time"] = s.success ? json(s.m.time_to_upright / kMinTime) : json(nullptr);
+    j["ratio_to_min_time"] = nullptr;  // below, once the minimum time is solved
     j["swings"] = s.m.swings, j["falls"] = s.m.falls;
     j["max_abs_u_demanded"] = r.summary.max_abs_u_demanded, j["max_abs_u_applied"] = r.summary.max_abs_u_applied;
     j["track_usage"] = s.m.max_abs_x, j["hit_stop"] = s.m.hit_stop;
@@ -294,6 +301,29 @@ int run_cartpole_report(const ReportOptions& o) {
     j["note"] = note;
     jc.push_back(j);
   }
+  const auto [rest, band] = min_time.get();
+  if (!rest.found) throw std::runtime_error("report cartpole: the minimum-time swing-up was not found");
+  const double t_min = rest.best.final_time;
+  for (json& j : jc)
+    if (j["time_to_upright"].is_number()) j["ratio_to_min_time"] = j["time_to_upright"].get<double>() / t_min;
+  const auto sequence = [](const control::CartPoleMinTime& r) {
+    json by = json::array();  // from 1 switch; null: none found
+    for (double t : r.time_by_switches) by.push_back(std::isfinite(t) ? json(t) : json(nullptr));
+    return json{{"time", r.found ? json(r.best.final_time) : json(nullptr)}, {"first_arc_force", r.best.first_sign * r.best.u_max},
+                {"switch_times", r.best.switch_times}, {"residuals", r.residuals}, {"max_abs_x", r.max_abs_x},
+                {"hits_stop", r.hits_stop}, {"description", control::describe(r.best)}, {"time_by_switches", by}};
+  };
+  rep["min_time"] = t_min;
+  rep["min_time_method"] = {
+      {"description", fmt::format("bang-bang u = +-{:g} N from hanging at rest to upright at rest (pole rate and cart "
+                                  "velocity 0, cart position free), switching-time optimisation (SQP, finite-difference "
+                                  "sensitivities, 1-5 switches, several initial guesses) on the native plant: {}",
+                                  rest.best.u_max, control::describe(rest.best))},
+      {"upright_at_rest", sequence(rest)},
+      {"band", sequence(band)}};
+  rep["min_time_band"] = band.found ? json(band.best.final_time) : json(nullptr);
+  fmt::print(stderr, "minimum time: upright at rest {}; into the +-10 deg band {}\n", control::describe(rest.best),
+             control::describe(band.best));
   rep["cases"] = jc;
 
   // Robustness sweeps from start A: the largest error / longest period up to which every run succeeds.

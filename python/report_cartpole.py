@@ -413,6 +413,11 @@ def summary_blocks(report, cases):
         blocks.append(("p", f"× min time: time to the ±{band:g}° band over the bang-bang minimum-time "
                             f"swing-up under ±{U_MAX:g} N, {min_time:.2f} s. Swings: passes of the "
                             f"horizontal going up before staying up; falls: exits from the band after entering it."))
+    method = report.get("min_time_method")
+    if isinstance(method, dict) and method.get("description"):
+        band_time = (method.get("band") or {}).get("time")
+        blocks.append(("p", "Minimum time: " + method["description"] +
+                       (f"; into the ±{band:g}° band (first entry) {band_time:.3f} s." if isinstance(band_time, (int, float)) else ".")))
     differ = [c for c in cases if c.get("agrees") is False]
     blocks.append(("h", 2, "Where we differ"))
     if differ:

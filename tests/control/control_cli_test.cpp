@@ -101,6 +101,12 @@ TEST_F(ControlCli, ReportCartpoleWritesEveryCaseAndTheSweeps) {
   EXPECT_NEAR(j["thresholds"]["hierarchical"]["max_parameter_error"].get<double>(), 0.45, 1e-9);
   EXPECT_NEAR(j["thresholds"]["hierarchical"]["max_period"].get<double>(), 0.14, 1e-9);
   EXPECT_NE(r.err.find("sweeps hierarchical"), std::string::npos);
+  // The minimum time is solved per run (control/cartpole_min_time), not a constant; the ratios use it.
+  EXPECT_NEAR(j["min_time"].get<double>(), 1.12, 0.01);
+  EXPECT_EQ(j["min_time_method"]["upright_at_rest"]["switch_times"].size(), 2u);
+  EXPECT_LT(j["min_time_method"]["band"]["time"].get<double>(), j["min_time"].get<double>());
+  EXPECT_NEAR(by["nominal"]["ratio_to_min_time"].get<double>(),
+              by["nominal"]["time_to_upright"].get<double>() / j["min_time"].get<double>(), 1e-12);
 }
 
 // The biped report in its quick mode (every run cut to 1.5 s): every case with its keys, its files

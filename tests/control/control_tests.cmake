@@ -33,3 +33,11 @@ add_executable(biped_tests ${CMAKE_CURRENT_SOURCE_DIR}/control/biped_test.cpp)
 target_link_libraries(biped_tests PRIVATE dyadic::control dyadic::sim GTest::gtest_main)
 target_compile_definitions(biped_tests PRIVATE DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 gtest_discover_tests(biped_tests TEST_PREFIX "control." DISCOVERY_TIMEOUT 60)
+
+# The minimum-time bang-bang swing-up of the cart-pole (cartpole_min_time_test.cpp). One ctest for
+# the whole binary: its tests share the two solves (about 11 s in Release), which per-test
+# processes would repeat six times.
+add_executable(cartpole_min_time_tests ${CMAKE_CURRENT_SOURCE_DIR}/control/cartpole_min_time_test.cpp)
+target_link_libraries(cartpole_min_time_tests PRIVATE dyadic::control dyadic::sim dyadic::sim_native Eigen3::Eigen GTest::gtest_main)
+target_compile_definitions(cartpole_min_time_tests PRIVATE DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+add_test(NAME control.CartPoleMinTime COMMAND cartpole_min_time_tests)

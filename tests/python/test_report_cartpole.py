@@ -65,6 +65,7 @@ def report_json():
         "title": "Cart-pole benchmark (thesis section 6.1)",
         "command": "dyadic report cartpole --out DIR",
         "min_time": 1.12,
+        "min_time_method": {"description": "bang-bang (synthetic)", "band": {"time": 0.82}},
         "upright_band_deg": 10,
         "cases": CASES,
         "sweeps": {
@@ -117,6 +118,7 @@ class ReportCartpoleTest(unittest.TestCase):
                     self.assertIn(c["thesis"], text, name)
             self.assertIn("our energy pump overshoots once", text, name)  # where we differ
             self.assertIn("tries: 3 / 6 (exact)", text, name)  # the thesis' numbers beside ours
+            self.assertIn("Minimum time: bang-bang (synthetic); into the ±10° band (first entry) 0.820 s.", text, name)
             self.assertIn("Fig. 6.6", text, name)
             self.assertIn("Fig. 6.9", text, name)
             # "case4" is case 4 by its name although third in report order; the baseline case after

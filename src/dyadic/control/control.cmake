@@ -13,6 +13,7 @@ add_library(dyadic_control
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/boundary_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/cartpole_coordination.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/cartpole_controller.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/cartpole_min_time.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/biped_parts.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/biped_state_detection.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/biped_feet_coordination.cpp
@@ -23,4 +24,4 @@ add_library(dyadic_control
 )
 add_library(dyadic::control ALIAS dyadic_control)
 target_include_directories(dyadic_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dyadic_control PUBLIC dyadic::mechanics dyadic::lsq dyadic::sim yaml-cpp PRIVATE dyadic_control_baseline fmt::fmt)
+target_link_libraries(dyadic_control PUBLIC dyadic::mechanics dyadic::lsq dyadic::sim yaml-cpp PRIVATE dyadic_control_baseline dyadic::sim_native Eigen3::Eigen fmt::fmt)
