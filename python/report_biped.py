@@ -507,17 +507,57 @@ def input_blocks(cases):
             ("table", ["case"] + actuators, rows)]
 
 
+# The value of each sweep's parameter that walk_0.5 itself has (the thresholds are read from it).
+SWEEP_NOMINAL = {"velocity": 0.5, "mass_error": 0.0, "sampling": 0.01, "noise": 0.0}
+
+
+def walked(point):
+    """A sweep run that went to its end without a fall."""
+    w = point.get("walk") or {}
+    return not w.get("fell") and point.get("completed", True) is not False
+
+
+def sweep_threshold(pts, field, nominal):
+    """The contiguous range of values around the nominal one that walked, and the values that
+    bracket it (the first that fell on either side; None at the sweep's end): (lo, hi, below, above),
+    or None if the nominal value is not in the sweep or did not walk."""
+    pts = sorted((p for p in pts if isinstance(p.get(field), (int, float))), key=lambda p: p[field])
+    at = [i for i, p in enumerate(pts) if abs(p[field] - nominal) < 1e-12]
+    if not at or not walked(pts[at[0]]):
+        return None
+    lo = hi = at[0]
+    while lo > 0 and walked(pts[lo - 1]):
+        lo -= 1
+    while hi + 1 < len(pts) and walked(pts[hi + 1]):
+        hi += 1
+    below = pts[lo - 1][field] if lo > 0 else None
+    above = pts[hi + 1][field] if hi + 1 < len(pts) else None
+    return pts[lo][field], pts[hi][field], below, above
+
+
 def sweep_blocks(report):
     sweeps = report.get("sweeps") or {}
-    blocks = []
+    blocks, summary = [], []
     for key, (label, field) in SWEEP_TITLES.items():
         pts = [p for p in sweeps.get(key) or [] if isinstance(p, dict)]
         if not pts:
             continue
         rows = [[fmt(p.get(field), 3), p.get("ours") or "—"] for p in pts]
         blocks += [("h", 3, f"Sweep: {label}"), ("table", [field, "ours"], rows)]
+        th = sweep_threshold(pts, field, SWEEP_NOMINAL[key])
+        if th is None:
+            summary.append([label, "the nominal value " + fmt(SWEEP_NOMINAL[key], 3) + " does not walk", "—", "—"])
+        else:
+            lo, hi, below, above = th
+            summary.append([label, f"{fmt(lo, 3)} .. {fmt(hi, 3)}",
+                            "—" if below is None else fmt(below, 3) + " falls",
+                            "—" if above is None else fmt(above, 3) + " falls"])
     if blocks:
-        blocks.insert(0, ("h", 2, "Sweeps of walk_0.5 (--full)"))
+        blocks = [("h", 2, "Sweeps of walk_0.5 (--full)"),
+                  ("p", "Thresholds: the values around walk_0.5's own (velocity 0.5 m/s, mass error 0, period "
+                        "0.01 s, noise 0) over which every run walked to its end without a fall, and the first "
+                        "value that fell on either side (— : the sweep's end walked)."),
+                  ("table", ["sweep", "walks over", "below", "above"], summary)] + blocks
     return blocks
 
 

@@ -83,8 +83,11 @@ class ReportBipedTest(unittest.TestCase):
         report = {"title": "Biped benchmark (thesis section 6.2.3)", "command": "dyadic report biped --out DIR",
                   "quick": False, "cases": CASES, "skeleton": SKELETON,
                   "sweeps": {"velocity": [{"velocity": v, "t_end": 2.0, "ours": f"ours at {v}",
-                                           "walk": {"fell": v > 1, "t_fall": 1.0 if v > 1 else None}}
-                                          for v in (0.5, 1.0, 1.5)]}}
+                                           "walk": {"fell": v > 1 or v < 0.2, "t_fall": 1.0 if v > 1 or v < 0.2 else None}}
+                                          for v in (0.1, 0.3, 0.5, 1.0, 1.5)],
+                             "sampling": [{"period": T, "t_end": 2.0, "ours": f"ours at {T}",
+                                           "walk": {"fell": T != 0.02, "t_fall": None if T == 0.02 else 1.0}}
+                                          for T in (0.01, 0.02)]}}
         with open(os.path.join(cls.dir, "report.json"), "w") as f:
             json.dump(report, f)
         cls.result = subprocess.run([PYTHON, SCRIPT, cls.dir], capture_output=True, text=True, timeout=300)
@@ -114,6 +117,10 @@ class ReportBipedTest(unittest.TestCase):
             self.assertNotIn("1000000000.0", text, name)               # ... not after it
             self.assertIn("1.00 / 1.00 (1)", text, name)               # heel on / off (switches)
             self.assertIn("ours at 1.5", text, name)                   # the sweep
+            self.assertIn("0.300 .. 1.000", text, name)                # its threshold: 0.3 to 1.0 walk
+            self.assertIn("0.100 falls", text, name)                   # bracketed by 0.1 ...
+            self.assertIn("1.500 falls", text, name)                   # ... and 1.5
+            self.assertIn("the nominal value 0.010 does not walk", text, name)
             self.assertIn("Fig. 6.29", text, name)
         with open(os.path.join(self.dir, "report.html")) as f:
             page = f.read()
