@@ -290,5 +290,52 @@ TEST(Tasks, TheSignOfASpinorChangesNoSolution) {
   EXPECT_GT(negated_rows, 0);  // the test flips spinors that do enter rows
 }
 
+// A four-bar at a dead point (examples/four_bar.yaml, a crank-rocker: crank a = 0.1, coupler
+// b = 0.35, rocker c = 0.3, ground 0.4): with crank and coupler in line (|OP| = a + b) the rocker
+// is at its extreme, so its rate does not depend on the crank's. The velocity task with only the
+// rocker's rate given (0, weight 1) then loses rank in the crank's direction: the crank's rate is
+// set by its own weak demand alone (0.7 rad/s, weight 1e-8; the other unknowns have weight 0),
+// finite, with every velocity row holding; 0.3 rad away from the dead point the same task makes
+// the crank's rate 0 (the rocker's rate determines it).
+TEST(Tasks, AFourBarAtItsDeadPointLeavesTheUndeterminedRateAtItsDemand) {
+  const model::Model m = testing::example("four_bar.yaml");
+  const Task vel(m, TaskKind::velocity);
+  const Layout& L = vel.layout();
+  const auto tree = spanning_tree(m);
+  const lsq::Plan plan = lsq::analyze(vel.pattern());
+  lsq::Workspace ws(plan);
+  const double a = 0.1, b = 0.35, c = 0.3, g = 0.4;
+  // P on the circles |OP| = a + b and |BP| = c (B = (g, 0)), above the ground line.
+  const double r = a + b, px = (r * r - c * c + g * g) / (2 * g), py = std::sqrt(r * r - px * px);
+  const double dead = std::atan2(py, px);
+  const int crank = m.dof_index("phi_crank"), rocker = m.dof_index("phi_rocker");
+  for (const double offset : {0.0, 0.3}) {
+    // The configuration at crank angle t1 (the circle intersection, as the loop test above).
+    const double t1 = dead + offset, Ax = a * std::cos(t1), Ay = a * std::sin(t1), dx = g - Ax, dy = -Ay, d = std::hypot(dx, dy);
+    const double l = (b * b - c * c + d * d) / (2 * d), h = std::sqrt(std::max(0.0, b * b - l * l));
+    const double Px = Ax + l * dx / d - h * dy / d, Py = Ay + l * dy / d + h * dx / d;
+    const double t2 = std::atan2(Py - Ay, Px - Ax), t3 = std::atan2(Py, Px - g);
+    const double angles[4] = {t1, t2 - t1, t3, t2 - t3};
+    model::State s(m);
+    for (int k = 0; k < 4; ++k) s.link_spinor[m.hinges[k].links[1].spinor] = ga::from_axis_angle({0, 0, 1}, angles[k]);
+    Kinematics kin(m);
+    complete_state(m, tree, s, kin);
+    if (offset == 0.0) EXPECT_LT(std::abs(t2 - t1), 1e-9);  // crank and coupler in line
+    const Filled f = fill(m, vel, s);
+    lsq::ProblemData v{f.a, f.b, std::vector<double>(vel.m(), 1.0), std::vector<double>(vel.n(), 0.0),
+                       std::vector<double>(vel.n(), 0.0)};
+    v.d0[L.col_dof(m, rocker)] = 1.0;  // the rocker's rate: 0
+    v.zd[L.col_dof(m, crank)] = 0.7, v.d0[L.col_dof(m, crank)] = 1e-8;  // the crank's: 0.7, weakly
+    std::vector<double> z(vel.n());
+    lsq::solve(plan, v.view(), ws, z);
+    for (double x : z) ASSERT_TRUE(std::isfinite(x));
+    const double zero_rows = max_abs(testing::residual(vel, f.a, f.b, z));
+    EXPECT_LT(zero_rows, 1e-6) << offset;  // the weak demand trades against the rows at 1e-8
+    EXPECT_NEAR(z[L.col_dof(m, rocker)], 0.0, 1e-6) << offset;
+    if (offset == 0.0) EXPECT_NEAR(z[L.col_dof(m, crank)], 0.7, 1e-6);  // undetermined: its z_d
+    else EXPECT_NEAR(z[L.col_dof(m, crank)], 0.0, 1e-4);                // determined by the rocker (2e-5)
+  }
+}
+
 }  // namespace
 }  // namespace dyadic::mechanics
