@@ -320,7 +320,9 @@ TEST(Tasks, AFourBarAtItsDeadPointLeavesTheUndeterminedRateAtItsDemand) {
     for (int k = 0; k < 4; ++k) s.link_spinor[m.hinges[k].links[1].spinor] = ga::from_axis_angle({0, 0, 1}, angles[k]);
     Kinematics kin(m);
     complete_state(m, tree, s, kin);
-    if (offset == 0.0) EXPECT_LT(std::abs(t2 - t1), 1e-9);  // crank and coupler in line
+    if (offset == 0.0) {
+      EXPECT_LT(std::abs(t2 - t1), 1e-9);  // crank and coupler in line
+    }
     const Filled f = fill(m, vel, s);
     lsq::ProblemData v{f.a, f.b, std::vector<double>(vel.m(), 1.0), std::vector<double>(vel.n(), 0.0),
                        std::vector<double>(vel.n(), 0.0)};
@@ -332,8 +334,11 @@ TEST(Tasks, AFourBarAtItsDeadPointLeavesTheUndeterminedRateAtItsDemand) {
     const double zero_rows = max_abs(testing::residual(vel, f.a, f.b, z));
     EXPECT_LT(zero_rows, 1e-6) << offset;  // the weak demand trades against the rows at 1e-8
     EXPECT_NEAR(z[L.col_dof(m, rocker)], 0.0, 1e-6) << offset;
-    if (offset == 0.0) EXPECT_NEAR(z[L.col_dof(m, crank)], 0.7, 1e-6);  // undetermined: its z_d
-    else EXPECT_NEAR(z[L.col_dof(m, crank)], 0.0, 1e-4);                // determined by the rocker (2e-5)
+    if (offset == 0.0) {
+      EXPECT_NEAR(z[L.col_dof(m, crank)], 0.7, 1e-6);  // undetermined: its z_d
+    } else {
+      EXPECT_NEAR(z[L.col_dof(m, crank)], 0.0, 1e-4);  // determined by the rocker (2e-5)
+    }
   }
 }
 

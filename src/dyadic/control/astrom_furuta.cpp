@@ -5,14 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 
 namespace dyadic::control {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 
 [[noreturn]] void bad(const std::string& what) { throw std::invalid_argument("AstromFurutaController: " + what); }
 

@@ -20,7 +20,6 @@ const std::vector<std::string>& CartpoleCoordination::weight_signals() {
 CartpoleCoordination::CartpoleCoordination(const model::Model& model, int cart_dof, int pole_dof, CartpoleLaws laws,
                                            std::string state, std::string name)
     : Node(std::move(name), Level::coordination),
-      m_(model),
       p_(std::move(laws)),
       state_name_(std::move(state)),
       sv_(model),

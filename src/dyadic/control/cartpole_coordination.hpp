@@ -63,7 +63,6 @@ class CartpoleCoordination final : public Node {
   double length() const { return l_; }
 
  private:
-  const model::Model& m_;
   CartpoleLaws p_;
   std::string state_name_;
   mechanics::StateVector sv_;
