@@ -22,15 +22,43 @@ using Vec = Eigen::VectorXd;
 using Mat = Eigen::MatrixXd;
 using Target = CartPoleMinTimeOptions::Target;
 
-double actuator_limit(const model::Model& m, int x_dof) {
-  for (const model::Actuator& a : m.actuators)
-    for (const auto& d : a.drives)
-      if (d.dof == x_dof) {
-        const double U = std::min(-a.lower, a.upper);
-        if (std::isfinite(U) && U > 0) return U * std::abs(d.coefficient);
-      }
-  throw std::invalid_argument("cartpole_min_time: the cart's actuator has no finite limit");
+// The actuator driving the cart and its drive coefficient: u = sign U / coefficient on it.
+struct CartDrive {
+  int actuator = -1;
+  double coefficient = 1.0;
+  double limit = 0.0;  ///< U [N]: the force it can exert on the cart, +inf if unlimited
+};
+CartDrive cart_drive(const model::Model& m, int x_dof) {
+  for (std::size_t a = 0; a < m.actuators.size(); ++a)
+    for (const auto& d : m.actuators[a].drives)
+      if (d.dof == x_dof)
+        return {static_cast<int>(a), d.coefficient, std::min(-m.actuators[a].lower, m.actuators[a].upper) * std::abs(d.coefficient)};
+  throw std::invalid_argument("cartpole_min_time: no actuator drives the cart");
 }
+
+// Runs bang-bang sequences from hanging at rest: the plant and the start built once, each run a
+// reset (the solve makes thousands of runs).
+class Runner {
+ public:
+  Runner(const model::Model& m, double x0, double rk4_step)
+      : m_(m), d_(sim::find_cartpole_dofs(m)), drive_(cart_drive(m, d_.x)), plant_(m, options(rk4_step)),
+        start_(sim::initial_state(hanging_at_rest(m, x0))), u_(m.actuators.size(), 0.0) {}
+  BangBangEnd run(const BangBang& seq, double band, double sample);
+
+ private:
+  static sim::NativePlantOptions options(double rk4_step) {
+    sim::NativePlantOptions po;
+    po.method = sim::NativePlantOptions::Method::rk4;
+    po.rk4_step = rk4_step;
+    return po;
+  }
+  const model::Model& m_;
+  sim::CartPoleDofs d_;
+  CartDrive drive_;
+  sim::NativePlant plant_;
+  model::State start_;
+  std::vector<double> u_;
+};
 
 BangBang from_arcs(const Vec& arcs, double U, int sign) {
   BangBang s{U, sign, {}, 0.0};
@@ -57,7 +85,7 @@ BangBang canonical(const Vec& arcs, double U, int sign, double empty) {
 }
 
 struct Problem {
-  const model::Model& m;
+  Runner& runner;
   const CartPoleMinTimeOptions& o;
   double U;
   int sign;
@@ -66,7 +94,7 @@ struct Problem {
   int rows() const { return o.target == Target::band ? 1 : 3; }
   Vec c(const Vec& arcs) {
     ++sims;
-    const BangBangEnd e = run_bang_bang(m, from_arcs(arcs.cwiseMax(0.0), U, sign), o.x0, o.band, o.rk4_step);
+    const BangBangEnd e = runner.run(from_arcs(arcs.cwiseMax(0.0), U, sign), o.band, 0.0);
     Vec r(rows());
     if (o.target == Target::band) r[0] = std::abs(e.theta) - o.band;
     else r << e.theta, e.phidot, e.xdot;
@@ -177,53 +205,45 @@ sim::Scenario hanging_at_rest(const model::Model& m, double x0) {
   return sc;
 }
 
-BangBangEnd run_bang_bang(const model::Model& m, const BangBang& seq, double x0, double band, double rk4_step, double sample) {
-  const sim::CartPoleDofs d = sim::find_cartpole_dofs(m);
-  const sim::Scenario sc = hanging_at_rest(m, x0);
-  sim::NativePlantOptions po;
-  po.method = sim::NativePlantOptions::Method::rk4;
-  po.rk4_step = rk4_step;
-  sim::NativePlant plant(m, po);
-  plant.reset(sim::initial_state(sc));
-  // The actuator driving x, by the drive's coefficient: u = sign U / coefficient on it.
-  std::vector<double> u(m.actuators.size(), 0.0);
-  int act = -1;
-  double coef = 1.0;
-  for (std::size_t a = 0; a < m.actuators.size(); ++a)
-    for (const auto& dr : m.actuators[a].drives)
-      if (dr.dof == d.x) act = static_cast<int>(a), coef = dr.coefficient;
-  if (act < 0) throw std::invalid_argument("run_bang_bang: no actuator drives the cart");
+BangBangEnd Runner::run(const BangBang& seq, double band, double sample) {
+  plant_.reset(start_);
   BangBangEnd e;
   const auto look = [&] {
-    const model::State& s = plant.state();
-    e.x = sim::dof_coordinate(m, s, d.x);
+    const model::State& s = plant_.state();
+    e.x = sim::dof_coordinate(m_, s, d_.x);
     e.max_abs_x = std::max(e.max_abs_x, std::abs(e.x));
-    if (!std::isfinite(e.first_entry) && std::abs(sim::angle_from_upright(sim::dof_coordinate(m, s, d.phi))) <= band)
-      e.first_entry = plant.time();
+    if (!std::isfinite(e.first_entry) && std::abs(sim::angle_from_upright(sim::dof_coordinate(m_, s, d_.phi))) <= band)
+      e.first_entry = plant_.time();
   };
   look();
   int sign = seq.first_sign;
   double t = 0.0;
   for (std::size_t k = 0; k <= seq.switch_times.size(); ++k, sign = -sign) {
     const double t_end = k < seq.switch_times.size() ? std::min(seq.switch_times[k], seq.final_time) : seq.final_time;
-    u[act] = sign * seq.u_max / coef;
-    plant.set_input(u);
-    while (sample > 0 && t + sample < t_end - 1e-12) plant.advance(t += sample), look();
-    if (t_end > t) plant.advance(t = t_end);
+    u_[drive_.actuator] = sign * seq.u_max / drive_.coefficient;
+    plant_.set_input(u_);
+    while (sample > 0 && t + sample < t_end - 1e-12) plant_.advance(t += sample), look();
+    if (t_end > t) plant_.advance(t = t_end);
     look();
-    for (const sim::PlantEvent& ev : plant.take_events())
-      if (ev.dof == d.x && ev.what.find("bound reached") != std::string::npos) e.hit_stop = true;
+    for (const sim::PlantEvent& ev : plant_.take_events())
+      if (ev.dof == d_.x && ev.what.find("bound reached") != std::string::npos) e.hit_stop = true;
   }
-  const model::State& s = plant.state();
-  e.theta = sim::angle_from_upright(sim::dof_coordinate(m, s, d.phi));
-  e.phidot = sim::dof_rate(m, s, d.phi);
-  e.xdot = sim::dof_rate(m, s, d.x);
+  const model::State& s = plant_.state();
+  e.theta = sim::angle_from_upright(sim::dof_coordinate(m_, s, d_.phi));
+  e.phidot = sim::dof_rate(m_, s, d_.phi);
+  e.xdot = sim::dof_rate(m_, s, d_.x);
   return e;
+}
+
+BangBangEnd run_bang_bang(const model::Model& m, const BangBang& seq, double x0, double band, double rk4_step, double sample) {
+  return Runner(m, x0, rk4_step).run(seq, band, sample);
 }
 
 CartPoleMinTime cartpole_min_time(const model::Model& model, const CartPoleMinTimeOptions& o) {
   const sim::CartPoleDofs d = sim::find_cartpole_dofs(model);
-  const double U = actuator_limit(model, d.x);
+  const double U = cart_drive(model, d.x).limit;
+  if (!(std::isfinite(U) && U > 0)) throw std::invalid_argument("cartpole_min_time: the cart's actuator has no finite limit");
+  Runner runner(model, o.x0, o.rk4_step);
   CartPoleMinTime r;
   r.x_limit = std::min(-model.dofs[d.x].lower, model.dofs[d.x].upper);
   r.time_by_switches.assign(std::max(0, o.max_switches - o.min_switches + 1), std::numeric_limits<double>::infinity());
@@ -232,7 +252,7 @@ CartPoleMinTime cartpole_min_time(const model::Model& model, const CartPoleMinTi
   constexpr double kEmpty = 1e-9;
   for (int k = o.min_switches; k <= o.max_switches; ++k)
     for (int sign : {1, -1}) {
-      Problem p{model, o, U, sign};
+      Problem p{runner, o, U, sign};
       for (int g = 0; g < o.guesses; ++g) {
         Vec x(k + 1);
         for (int i = 0; i <= k; ++i) x[i] = g == 0 ? 1.2 / (k + 1) : arc(rng);  // g = 0: equal arcs
@@ -243,7 +263,7 @@ CartPoleMinTime cartpole_min_time(const model::Model& model, const CartPoleMinTi
         if (seq.final_time > o.t_max) continue;
         // The band target counts the first entry only: an earlier one makes this a later crossing.
         if (o.target == Target::band) {
-          const BangBangEnd e = run_bang_bang(model, seq, o.x0, o.band, o.rk4_step, 1e-3);
+          const BangBangEnd e = runner.run(seq, o.band, 1e-3);
           ++r.simulations;
           if (e.first_entry < seq.final_time - 2e-3) continue;
         }
@@ -259,8 +279,8 @@ CartPoleMinTime cartpole_min_time(const model::Model& model, const CartPoleMinTi
     }
   if (!r.found) return r;
   // Residuals as solved; the track used on a 1 ms grid (a differently cut RK4 run, so not for residuals).
-  const BangBangEnd e = run_bang_bang(model, r.best, o.x0, o.band, o.rk4_step);
-  const BangBangEnd path = run_bang_bang(model, r.best, o.x0, o.band, o.rk4_step, 1e-3);
+  const BangBangEnd e = runner.run(r.best, o.band, 0.0);
+  const BangBangEnd path = runner.run(r.best, o.band, 1e-3);
   r.simulations += 2;
   r.residuals = o.target == Target::band ? std::vector<double>{std::abs(e.theta) - o.band}
                                          : std::vector<double>{e.theta, e.phidot, e.xdot};
