@@ -11,7 +11,6 @@ namespace dyadic::control {
 
 namespace {
 
-
 [[noreturn]] void bad(const std::string& what) { throw std::invalid_argument("AstromFurutaController: " + what); }
 
 std::size_t measurement_index(const std::vector<int>& measured, int dof, const std::string& name) {

@@ -1,7 +1,6 @@
 #include "dyadic/control/constraint_fits.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <stdexcept>
 
 #include "dyadic/control/model_signals.hpp"
@@ -77,7 +76,7 @@ void ConstraintFit::evaluate(Signals& sig) {
       bool on = c[w.contact] > 0.5;
       if (!on && w.normal >= 0 && o_.hold_off_contacts_at_surface) {
         const model::Dof& n = m_.dofs[w.normal];
-        on = s_.s[n.index_in_kind] <= (std::isfinite(n.lower) ? n.lower : 0.0);
+        on = s_.s[n.index_in_kind] <= n.surface();
       }
       v.d0[w.column] = on ? d0_[w.column] : w.off;
     }

@@ -57,7 +57,7 @@ void UpdateExtrapolation::bind(const Signals& s) {
 void UpdateExtrapolation::apply_contacts(std::span<const double> c) {
   for (size_t i = 0; i < contact_normal_.size(); ++i) {
     const model::Dof& n = m_.dofs[contact_normal_[i]];
-    const double surface = std::isfinite(n.lower) ? n.lower : 0.0;
+    const double surface = n.surface();
     double& s = s_.s[n.index_in_kind];
     const bool on = c[i] > 0.5;
     if (on) {

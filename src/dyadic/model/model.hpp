@@ -15,6 +15,8 @@
 //    is i_r or i_t of (3.30).
 #pragma once
 
+#include <cmath>
+
 #include <limits>
 #include <string>
 #include <string_view>
@@ -53,6 +55,8 @@ struct Dof {
   /// Unilateral contact normal: the bound `lower` is a contact (the constraint force may only
   /// push, f >= 0), released when the force would pull. Otherwise bounds are end stops.
   bool contact_normal = false;
+  /// The contact surface of a contact normal: its lower bound, 0 if it has none.
+  double surface() const { return std::isfinite(lower) ? lower : 0.0; }
   /// Tangential contact dof: Coulomb friction coefficient mu against the force of dof
   /// `friction_normal` (static while |f_t| <= mu f_n, sliding otherwise: Tables 6.6, 6.7).
   double friction = 0.0;

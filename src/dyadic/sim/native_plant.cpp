@@ -196,7 +196,7 @@ struct NativePlant::Impl final : OdeSystem {
       const int d = unilateral[k];
       const model::Dof& dof = m.dofs[d];
       const double q = mechanics::bound_coordinate(m, scratch, d);
-      const double lower = dof.contact_normal && !std::isfinite(dof.lower) ? 0.0 : dof.lower;
+      const double lower = dof.contact_normal ? dof.surface() : dof.lower;
       if (held[d]) {
         const double f = dyn.constraint_force(d);
         g[2 * k] = side[d] < 0 ? f + kReleaseForce : 1.0;
@@ -369,7 +369,7 @@ void NativePlant::reset(const model::State& state, double t) {
   std::fill(p.sliding.begin(), p.sliding.end(), 0.0);
   for (int d : p.unilateral) {  // dofs starting on (or beyond) a bound are held there
     const model::Dof& dof = p.m.dofs[d];
-    const double q = mechanics::bound_coordinate(p.m, p.st, d), lower = dof.contact_normal && !std::isfinite(dof.lower) ? 0.0 : dof.lower;
+    const double q = mechanics::bound_coordinate(p.m, p.st, d), lower = dof.contact_normal ? dof.surface() : dof.lower;
     if (q <= lower + 1e-12) p.held[d] = 1, p.side[d] = -1;
     else if (q >= dof.upper - 1e-12) p.held[d] = 1, p.side[d] = 1;
   }

@@ -21,9 +21,6 @@ bool is_contact_hinge(const model::Model& m, const model::Hinge& h) {
   return false;
 }
 
-/// Where a contact normal's surface is (its lower bound; 0 if it has none).
-double surface(const model::Dof& d) { return std::isfinite(d.lower) ? d.lower : 0.0; }
-
 }  // namespace
 
 bool WalkRecorder::applies(const model::Model& model) {
@@ -80,7 +77,7 @@ std::vector<int> WalkRecorder::feet() const {
 
 bool WalkRecorder::on_ground(const Sample& s, int d) const {
   if (static_cast<std::size_t>(d) < s.held.size() && s.held[d]) return true;
-  return dof_coordinate(model_, *s.state, d) - surface(model_.dofs[d]) <= opt_.contact_tolerance;
+  return dof_coordinate(model_, *s.state, d) - model_.dofs[d].surface() <= opt_.contact_tolerance;
 }
 
 std::string WalkRecorder::fall_cause(const model::State& st) {
@@ -123,7 +120,7 @@ void WalkRecorder::on_sample(const Sample& s) {
     f.down = down;
   }
   for (int d : normals_)
-    max_penetration_ = std::max(max_penetration_, surface(model_.dofs[d]) - dof_coordinate(model_, st, d));
+    max_penetration_ = std::max(max_penetration_, model_.dofs[d].surface() - dof_coordinate(model_, st, d));
 
   // Mechanical power of the actuators: |u_p sum_drives c qdot_d| each (what a motor spends, whether
   // it drives or brakes).
