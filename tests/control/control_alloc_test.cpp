@@ -89,4 +89,25 @@ TEST(Allocation, ABipedControlCycleAllocatesNothing) {
   for (double x : u) EXPECT_TRUE(std::isfinite(x));
 }
 
+TEST(Allocation, ASimbiconCycleAllocatesNothing) {
+  using namespace dyadic;
+  const sim::Scenario sc = control::load_scenario_file(std::string(DYADIC_EXAMPLES_DIR) + "/biped/cases/simbicon.yaml");
+  const model::State st = sim::initial_state(sc);
+  sim::Sensors sensors(sc.model, sc.measurement);
+  sensors.reset(st);
+  sim::Measurement y = sensors.measure(0.0, st, {});
+  auto c = sim::make_controller(sc);
+  std::vector<double> u(sc.model.actuators.size());
+  c->step(0.0, y, u);  // warm-up
+  const long before = g_news.load();
+  for (int k = 1; k <= 2000; ++k) {
+    // Joints moving and the swing foot's switches turning on and off: every state of the machine.
+    for (size_t i = 0; i < y.q.size(); ++i) y.qdot[i] = 0.2 * std::sin(0.1 * k + static_cast<double>(i));
+    y.contact[0] = y.contact[1] = y.contact[2] = y.contact[3] = (k / 150) % 2 == 0;
+    c->step(0.001 * k, y, u);
+  }
+  EXPECT_EQ(g_news.load() - before, 0);
+  for (double x : u) EXPECT_TRUE(std::isfinite(x));
+}
+
 }  // namespace

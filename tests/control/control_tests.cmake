@@ -41,3 +41,9 @@ add_executable(cartpole_min_time_tests ${CMAKE_CURRENT_SOURCE_DIR}/control/cartp
 target_link_libraries(cartpole_min_time_tests PRIVATE dyadic::control dyadic::sim dyadic::sim_native Eigen3::Eigen GTest::gtest_main)
 target_compile_definitions(cartpole_min_time_tests PRIVATE DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 add_test(NAME control.CartPoleMinTime COMMAND cartpole_min_time_tests)
+
+# The SIMBICON baseline for the biped (simbicon_test.cpp).
+add_executable(simbicon_tests ${CMAKE_CURRENT_SOURCE_DIR}/control/simbicon_test.cpp)
+target_link_libraries(simbicon_tests PRIVATE dyadic::control dyadic::sim GTest::gtest_main)
+target_compile_definitions(simbicon_tests PRIVATE DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+gtest_discover_tests(simbicon_tests TEST_PREFIX "control." DISCOVERY_TIMEOUT 60)

@@ -20,6 +20,7 @@ add_library(dyadic_control
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/biped_contact_forces.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/biped_demanded_accelerations.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/biped_controller.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/simbicon.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/scenario_controllers.cpp
 )
 add_library(dyadic::control ALIAS dyadic_control)

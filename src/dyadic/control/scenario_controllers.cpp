@@ -8,6 +8,7 @@
 #include "dyadic/control/biped_controller.hpp"
 #include "dyadic/control/cartpole_controller.hpp"
 #include "dyadic/control/graph_controller.hpp"
+#include "dyadic/control/simbicon.hpp"
 #include "dyadic/sim/run.hpp"
 
 namespace dyadic::control {
@@ -162,6 +163,63 @@ std::any read_biped(const Reader& r, const Field& f, const sim::Scenario& sc) {
   return o;
 }
 
+// ---- simbicon: the SIMBICON baseline for the biped (simbicon.hpp, docs/biped.md) ----------------
+
+std::any read_simbicon(const Reader& r, const Field& f, const sim::Scenario& sc) {
+  const Map m(r, f, "a simbicon controller",
+              {"type", "delay", "state_duration", "torso_lean", "lean_ramp", "states", "gains", "arms", "start_state"});
+  SimbiconOptions o = SimbiconOptions::walk();
+  if (auto v = m.optional("state_duration")) o.state_duration = r.positive(*v);
+  if (auto v = m.optional("torso_lean")) o.torso_lean = r.number(*v);
+  if (auto v = m.optional("lean_ramp")) o.lean_ramp = r.nonnegative(*v);
+  if (auto v = m.optional("start_state")) {
+    const double s = r.number(*v);
+    if (s != 0 && s != 2) r.fail(*v, "must be 0 (right stance first) or 2 (left stance first)");
+    o.start_state = static_cast<int>(s);
+  }
+  if (auto sf = m.optional("states")) {
+    // Two maps: the targets of states 0 and 2, and of states 1 and 3.
+    const auto items = r.list(*sf);
+    if (items.size() != 2) r.fail(*sf, fmt::format("expected 2 entries (states 0/2, states 1/3), got {}", items.size()));
+    for (std::size_t i = 0; i < 2; ++i) {
+      const Map pm(r, items[i], "the targets of a state",
+                   {"swing_hip", "swing_knee", "swing_ankle", "stance_knee", "stance_ankle", "c_d", "c_v"});
+      SimbiconPhase& p = o.phases[i];
+      const std::pair<const char*, double*> keys[] = {{"swing_hip", &p.swing_hip},     {"swing_knee", &p.swing_knee},
+                                                      {"swing_ankle", &p.swing_ankle}, {"stance_knee", &p.stance_knee},
+                                                      {"stance_ankle", &p.stance_ankle}, {"c_d", &p.c_d},
+                                                      {"c_v", &p.c_v}};
+      for (const auto& [k, dst] : keys)
+        if (auto v = pm.optional(k)) *dst = r.number(*v);
+    }
+  }
+  if (auto gf = m.optional("gains")) {
+    const Map gm(r, *gf, "the PD gains",
+                 {"torso", "swing_hip", "swing_knee", "swing_ankle", "stance_knee", "stance_ankle", "shoulder", "elbow"});
+    const std::pair<const char*, SimbiconGain*> keys[] = {
+        {"torso", &o.torso},           {"swing_hip", &o.swing_hip},     {"swing_knee", &o.swing_knee},
+        {"swing_ankle", &o.swing_ankle}, {"stance_knee", &o.stance_knee}, {"stance_ankle", &o.stance_ankle},
+        {"shoulder", &o.shoulder},     {"elbow", &o.elbow}};
+    for (const auto& [k, dst] : keys)
+      if (auto v = gm.optional(k)) {
+        const Map km(r, *v, "a PD gain", {"kp", "kd"});
+        if (auto x = km.optional("kp")) dst->kp = r.nonnegative(*x);
+        if (auto x = km.optional("kd")) dst->kd = r.nonnegative(*x);
+      }
+  }
+  if (auto af = m.optional("arms")) {
+    const Map am(r, *af, "the arms' posture", {"shoulder", "elbow"});
+    if (auto v = am.optional("shoulder")) o.shoulder_target = r.number(*v);
+    if (auto v = am.optional("elbow")) o.elbow_target = r.number(*v);
+  }
+  try {
+    SimbiconController check(sc.controller_model(), sc.measurement.dofs, o);
+  } catch (const std::invalid_argument& e) {
+    r.fail(f, e.what());
+  }
+  return o;
+}
+
 /// One controller type of this library: its reader, and its graph (graph types) or its controller.
 struct ControlType {
   std::string name;
@@ -191,6 +249,11 @@ const std::vector<ControlType>& control_types() {
        [](const sim::Scenario& sc) -> std::unique_ptr<sim::Controller> {
          return std::make_unique<AstromFurutaController>(sc.controller_model(), sc.measurement.dofs, sc.sampling_period,
                                                          std::any_cast<const AstromFurutaParams&>(sc.controller.external));
+       }},
+      {"simbicon", read_simbicon, nullptr,
+       [](const sim::Scenario& sc) -> std::unique_ptr<sim::Controller> {
+         return std::make_unique<SimbiconController>(sc.controller_model(), sc.measurement.dofs,
+                                                     std::any_cast<const SimbiconOptions&>(sc.controller.external));
        }},
   };
   return t;

@@ -2,6 +2,7 @@
 //   cartpole_hierarchical   the cart-pole controller of section 6.1.2 (cartpole_controller.hpp)
 //   biped_hierarchical      the biped controller of section 6.2.2 (biped_controller.hpp)
 //   astrom_furuta           the baseline: energy swing-up + LQR catch (astrom_furuta.hpp)
+//   simbicon                the biped's baseline: SIMBICON (simbicon.hpp)
 // each registered once (its options reader and its builder) with the scenario loader of sim, which
 // does not know them; sim::make_controller then builds any scenario's controller.
 #pragma once
