@@ -5,7 +5,9 @@
 
 #include <any>
 #include <cmath>
+#include <fstream>
 #include <numbers>
+#include <sstream>
 #include <string>
 
 #include "dyadic/control/biped_contact_forces.hpp"
@@ -651,6 +653,31 @@ TEST(BipedController, WalksTenStepsAtHalfAMeterPerSecondOnTheNativePlant) {
   ASSERT_TRUE(w.mean_velocity.has_value());
   EXPECT_GT(*w.mean_velocity, 0.3);
   EXPECT_LT(*w.mean_velocity, 0.9);
+}
+
+TEST(BipedController, WalksThroughABackwardPushOfTwentyNewtonSecondsButNotFourHundred) {
+  // walk_0.5 with an impulse on the torso at t = 3 s (scenario `disturbances`; the controller is
+  // told nothing). -20 N s: the torso's velocity drops from 0.53 to 0.16 m/s, the stance foot
+  // slips and its heel lifts for 3 ms; it walks on to 8 s (measured: -30 N s survives too, -40 N s
+  // and more fall within 1.5 s). -400 N s: torso low at 3.19 s.
+  std::ifstream in(kExamples + "/biped/cases/walk_0.5.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  const auto pushed = [&](const char* impulse, double seconds) {
+    const sim::Scenario sc = control::load_scenario_string(
+        text.str() + "disturbances:\n  - {t: 3, body: torso, impulse: [" + impulse + ", 0]}\n", "walk_0.5.yaml",
+        kExamples + "/biped/cases");
+    sim::WalkRecorder walk(sc.model);
+    const sim::RunSummary r = run_for(sc, seconds, &walk);
+    EXPECT_EQ(r.disturbances.size(), 1u);
+    return walk.metrics();
+  };
+  const sim::WalkMetrics light = pushed("-20", 8.0);
+  EXPECT_FALSE(light.fell) << light.fall_cause << " at " << light.t_fall.value_or(-1);
+  EXPECT_GE(light.steps, 6);
+  const sim::WalkMetrics hard = pushed("-400", 3.4);
+  EXPECT_TRUE(hard.fell);
+  EXPECT_LT(hard.t_fall.value_or(10.0), 3.4);
 }
 
 TEST(BipedScenario, VelocityScheduleAndItsErrors) {

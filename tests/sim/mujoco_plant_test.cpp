@@ -350,6 +350,92 @@ TEST(MujocoPlant, SlidingBoxStopsAtTheCoulombDistance) {
   EXPECT_LT(std::abs(plant.state().Xdot[1].x), 1e-6);
 }
 
+// ---- disturbances -----------------------------------------------------------------------------
+
+// One planar body, free: slides along x and y and a pin, all to the ground (gravity -9.81 e2).
+const std::string kFreeBody = "name: free_body\nspace: planar\nbodies:\n  - {name: box, mass: 2.0, inertia: 0.05}\nhinges:\n"
+                              "  - name: free\n    alpha: ground\n    beta: box\n    links:\n"
+                              "      - {rotation: pin, slides: [{axis: [1, 0]}, {axis: [0, 1]}]}\n";
+
+// An impulse is a force p / h over the next advance's first step: the momentum jumps by p, plus
+// gravity's m g over the advance (exact for a free body: the forces are constant in each step).
+TEST(MujocoPlant, AnImpulseOnAFreeBodyChangesItsMomentumByItself) {
+  const model::Model m = model::load_model_string(kFreeBody, "free_body.yaml");
+  MujocoPlant plant(m);
+  model::State s(m);
+  s.theta[0] = 0.7, s.sdot[0] = 0.3, s.sdot[1] = -0.2;
+  complete(m, s);
+  plant.reset(s);
+  plant.advance(0.137);
+  const Vec3 v0 = plant.state().Xdot[1];
+  const double w0 = plant.state().omega[1].z;
+  const Vec3 p{3.0, -1.5, 0.0};
+  plant.apply_impulse(1, p);
+  EXPECT_EQ(plant.state().Xdot[1], v0);  // pending until the next advance
+  plant.advance(0.15);
+  const Vec3 dP = 2.0 * (plant.state().Xdot[1] - v0);
+  const double ex = dP.x - p.x, ey = dP.y - p.y + 2.0 * kG * (0.15 - 0.137);
+  std::printf("MuJoCo free body, impulse (3, -1.5): momentum change - p - m g t = (%.2e, %.2e), omega change %.2e\n", ex, ey,
+              plant.state().omega[1].z - w0);
+  EXPECT_NEAR(ex, 0.0, 1e-9);
+  EXPECT_NEAR(ey, 0.0, 1e-9);
+  EXPECT_NEAR(plant.state().omega[1].z, w0, 1e-9);
+  plant.advance(0.3);  // applied once
+  EXPECT_NEAR(plant.state().Xdot[1].x, v0.x + p.x / 2.0, 1e-9);
+  EXPECT_THROW(plant.apply_impulse(2, p), std::invalid_argument);
+  EXPECT_THROW(plant.set_external_force(1, {0, std::nan(""), 0}), std::invalid_argument);
+}
+
+TEST(MujocoPlant, AForceOverADurationGivesTheSameMomentumAsItsImpulse) {
+  const model::Model m = model::load_model_string(kFreeBody, "free_body.yaml");
+  MujocoPlant plant(m);
+  model::State s(m);
+  s.theta[0] = 0.7, s.sdot[0] = 0.3, s.sdot[1] = -0.2;
+  complete(m, s);
+  plant.reset(s);
+  const Vec3 v0 = plant.state().Xdot[1], F{4.0, 2.5, 0.0};
+  plant.advance(0.2);
+  plant.set_external_force(1, F);
+  plant.advance(0.33);
+  plant.advance(0.45);
+  plant.set_external_force(1, {});
+  plant.advance(0.6);
+  const Vec3 v = plant.state().Xdot[1];
+  const double ex = 2.0 * (v.x - v0.x) - F.x * 0.25, ey = 2.0 * (v.y - v0.y) - F.y * 0.25 + 2.0 * kG * 0.6;
+  std::printf("MuJoCo free body, force (4, 2.5) over 0.25 s: momentum change - F d - m g t = (%.2e, %.2e)\n", ex, ey);
+  EXPECT_NEAR(ex, 0.0, 1e-9);
+  EXPECT_NEAR(ey, 0.0, 1e-9);
+  EXPECT_NEAR(plant.state().omega[1].z, 0.7, 1e-9);
+  plant.reset(s);  // a reset clears the force
+  plant.advance(0.1);
+  EXPECT_NEAR(plant.state().Xdot[1].x, v0.x, 1e-9);
+}
+
+// The angular momentum about the pin jumps by r x p, up to what the pendulum's rotation during the
+// one step h = 1e-4 s of the impulse and gravity's torque over it change (measured 1e-6 relative).
+TEST(MujocoPlant, AnImpulseOnAPendulumChangesItsAngularMomentumAboutThePinByRCrossP) {
+  const model::Model m = example("pendulum.yaml");  // rod 1 kg, I = 1/12, centre 0.5 m from the pin at the origin
+  MujocoPlant plant(m);
+  model::State s(m);
+  set_pin(m, s, "phi", 0.7, 0.3);
+  complete(m, s);
+  plant.reset(s);
+  plant.advance(0.1);
+  const auto L = [&] {
+    const model::State& x = plant.state();
+    return x.omega[1].z / 12.0 + ga::cross(x.X[1], x.Xdot[1]).z;
+  };
+  const double L0 = L();
+  const Vec3 r = plant.state().X[1], p{0.8, 0.5, 0.0};
+  plant.apply_impulse(1, p);
+  plant.advance(0.1 + 1e-4);  // the one step
+  const double gravity = ga::cross(r, Vec3{0, -kG, 0}).z * 1e-4;
+  const double dL = L() - L0 - gravity, want = ga::cross(r, p).z;
+  std::printf("MuJoCo pendulum, impulse (0.8, 0.5): angular momentum change %.9f (less gravity's), r x p %.9f "
+              "(difference %.2e)\n", dL, want, dL - want);
+  EXPECT_NEAR(dL, want, 1e-5 * std::abs(want));
+}
+
 TEST(MujocoPlant, BipedStandsOnItsFeet) {
   // The biped in its reference configuration, feet on the ground, at rest, no torques: at first
   // it stands, its weight on the four contacts.

@@ -200,6 +200,138 @@ TEST(NativePlant, DroppedFootLandsOnHeelAndBallWithoutPenetration) {
   EXPECT_NEAR(plant.constraint_forces()[n_ball] + plant.constraint_forces()[n_heel], 1.6 * 9.81, 1e-6);
 }
 
+// ---- disturbances (Plant::set_external_force, apply_impulse)
+
+using ga::Vec3;
+
+// One planar body, free: slides along x and y and a pin, all to the ground (gravity -9.81 e2).
+const std::string kFreeBody = "name: free_body\nspace: planar\nbodies:\n  - {name: box, mass: 2.0, inertia: 0.05}\nhinges:\n"
+                              "  - name: free\n    alpha: ground\n    beta: box\n    links:\n"
+                              "      - {rotation: pin, slides: [{axis: [1, 0]}, {axis: [0, 1]}]}\n";
+
+model::State moving_free_body(const model::Model& m) {
+  model::State s(m);
+  s.theta[0] = 0.7, s.sdot[0] = 0.3, s.sdot[1] = -0.2;
+  return s;
+}
+
+TEST(NativePlantDisturbances, AnImpulseOnAFreeBodyChangesItsMomentumByItself) {
+  const model::Model m = model::load_model_string(kFreeBody, "free_body.yaml");
+  NativePlant plant(m);
+  plant.reset(moving_free_body(m));
+  plant.set_input(std::vector<double>{});
+  plant.advance(0.137);
+  const Vec3 v0 = plant.state().Xdot[1];
+  const double w0 = plant.state().omega[1].z;
+  const Vec3 p{3.0, -1.5, 0.0};
+  plant.apply_impulse(1, p);
+  EXPECT_EQ(plant.time(), 0.137);
+  const Vec3 dP = 2.0 * (plant.state().Xdot[1] - v0);
+  std::printf("  free body, impulse (3, -1.5): momentum change - p = (%.2e, %.2e), omega change %.2e\n", dP.x - p.x, dP.y - p.y,
+              plant.state().omega[1].z - w0);
+  EXPECT_NEAR(dP.x, p.x, 1e-9);
+  EXPECT_NEAR(dP.y, p.y, 1e-9);
+  EXPECT_NEAR(plant.state().omega[1].z, w0, 1e-9);  // at the centre of mass: no spin
+  EXPECT_NEAR(plant.state().sdot[0], v0.x + p.x / 2.0, 1e-9);  // the hinge rates follow
+  plant.advance(0.3);  // and it flies on with them
+  EXPECT_NEAR(plant.state().Xdot[1].x, v0.x + p.x / 2.0, 1e-9);
+  EXPECT_NEAR(plant.state().Xdot[1].y, v0.y + p.y / 2.0 - 9.81 * (0.3 - 0.137), 1e-9);
+  EXPECT_THROW(plant.apply_impulse(2, p), std::invalid_argument);
+  EXPECT_THROW(plant.set_external_force(0, p), std::invalid_argument);
+  EXPECT_THROW(plant.apply_impulse(1, {std::nan(""), 0, 0}), std::invalid_argument);
+}
+
+TEST(NativePlantDisturbances, AForceOverADurationGivesTheSameMomentumAsItsImpulse) {
+  const model::Model m = model::load_model_string(kFreeBody, "free_body.yaml");
+  NativePlant plant(m);
+  plant.reset(moving_free_body(m));
+  plant.set_input(std::vector<double>{});
+  const Vec3 v0 = plant.state().Xdot[1];
+  const Vec3 F{4.0, 2.5, 0.0};
+  plant.advance(0.2);
+  plant.set_external_force(1, F);
+  plant.advance(0.33);  // a sampling instant inside the force changes nothing
+  plant.advance(0.45);
+  plant.set_external_force(1, {});
+  plant.advance(0.6);
+  const Vec3 v = plant.state().Xdot[1];
+  // m (v - v0) = F d + m g t over the whole run
+  const double ex = 2.0 * (v.x - v0.x) - F.x * 0.25, ey = 2.0 * (v.y - v0.y) - F.y * 0.25 + 2.0 * 9.81 * 0.6;
+  std::printf("  free body, force (4, 2.5) over 0.25 s: momentum change - F d - m g t = (%.2e, %.2e)\n", ex, ey);
+  EXPECT_NEAR(ex, 0.0, 1e-9);
+  EXPECT_NEAR(ey, 0.0, 1e-9);
+  EXPECT_NEAR(plant.state().omega[1].z, 0.7, 1e-9);
+  // Position: the force's effect is the exact double integral too.
+  EXPECT_NEAR(plant.state().X[1].x, v0.x * 0.6 + 0.5 * F.x / 2.0 * 0.25 * 0.25 + F.x / 2.0 * 0.25 * 0.15, 1e-9);
+}
+
+TEST(NativePlantDisturbances, AnImpulseOnAPendulumChangesItsAngularMomentumAboutThePinByRCrossP) {
+  const model::Model m = example("pendulum.yaml");  // rod 1 kg, I = 1/12, centre 0.5 m from the pin at the origin
+  NativePlant plant(m);
+  model::State s = pins_at(m, {0.7});
+  s.theta[0] = 0.3;
+  plant.reset(s);
+  plant.set_input(std::vector<double>{0.0});
+  plant.advance(0.1);
+  const auto L = [&] {  // about the pin: I w + r x m Xdot
+    const model::State& x = plant.state();
+    return x.omega[1].z / 12.0 + ga::cross(x.X[1], x.Xdot[1]).z;
+  };
+  const double L0 = L();
+  const Vec3 r = plant.state().X[1], p{0.8, 0.5, 0.0};
+  plant.apply_impulse(1, p);
+  const double dL = L() - L0, want = ga::cross(r, p).z;
+  std::printf("  pendulum, impulse (0.8, 0.5): angular momentum change %.12f, r x p %.12f (difference %.2e)\n", dL, want, dL - want);
+  EXPECT_NEAR(dL, want, 1e-9);
+  EXPECT_NEAR(plant.state().theta[0], plant.state().omega[1].z, 1e-12);
+  EXPECT_LT(plant.constraint_residual(), 1e-10);
+}
+
+// A foot resting on the ground (heel and ball held, sticking): an impulse up lifts it off (both
+// contacts' shares would pull: released); one along the ground slides it (no normal impulse, so no
+// friction impulse), and friction then brakes it at mu g.
+TEST(NativePlantDisturbances, AnImpulseReleasesTheContactsItWouldPullOrSlides) {
+  const model::Model m = test_model("foot.yaml");  // 1.6 kg, mu = 0.5
+  model::State s(m);
+  s.s[2] = -0.2;  // the heel hinge's slide of the pose at rest (heel 0.2 m behind the ball)
+  const int n_ball = m.num_rotation_dofs + 1, n_heel = m.num_rotation_dofs + 3;
+  {
+    NativePlant plant(m);
+    plant.reset(s);
+    plant.set_input(std::vector<double>{});
+    plant.advance(0.05);
+    ASSERT_TRUE(plant.dof_held()[n_ball] && plant.dof_held()[n_heel]);
+    plant.take_events();
+    plant.apply_impulse(1, {0.0, 4.0, 0.0});
+    EXPECT_FALSE(plant.dof_held()[n_ball]);
+    EXPECT_FALSE(plant.dof_held()[n_heel]);
+    EXPECT_NEAR(plant.state().Xdot[1].y, 4.0 / 1.6, 1e-9);
+    EXPECT_NEAR(plant.state().Xdot[1].x, 0.0, 1e-9);
+    int released = 0;
+    for (const PlantEvent& e : plant.take_events()) released += e.what == "bound released";
+    EXPECT_EQ(released, 2);
+    plant.advance(0.3);  // in flight
+    EXPECT_NEAR(plant.state().Xdot[1].y, 2.5 - 9.81 * 0.25, 1e-9);
+  }
+  {
+    NativePlant plant(m);
+    plant.reset(s);
+    plant.set_input(std::vector<double>{});
+    plant.advance(0.05);
+    const double x0 = plant.state().X[1].x;
+    plant.apply_impulse(1, {-0.8, 0.0, 0.0});
+    EXPECT_TRUE(plant.dof_held()[n_ball] && plant.dof_held()[n_heel]);  // still on the ground ...
+    EXPECT_FALSE(plant.dof_held()[n_ball - 1] || plant.dof_held()[n_heel - 1]);  // ... sliding
+    EXPECT_NEAR(plant.state().Xdot[1].x, -0.5, 1e-9);
+    plant.advance(0.1);  // braked at mu g
+    EXPECT_NEAR(plant.state().Xdot[1].x, -0.5 + 0.5 * 9.81 * 0.05, 1e-6);
+    plant.advance(0.3);  // stopped after 0.5 / (mu g) = 0.102 s, sticking again
+    EXPECT_NEAR(plant.state().Xdot[1].x, 0.0, 1e-9);
+    EXPECT_TRUE(plant.dof_held()[n_ball - 1] || plant.dof_held()[n_heel - 1]);
+    EXPECT_NEAR(plant.state().X[1].x - x0, -0.5 * 0.5 / (2 * 0.5 * 9.81), 1e-6);  // v^2 / (2 mu g) behind
+  }
+}
+
 }  // namespace
 }  // namespace dyadic::sim
 

@@ -53,6 +53,13 @@ class FakePlant final : public Plant {
   std::vector<double> advance_targets;    ///< t_end of every advance
   std::vector<char> force_held;           ///< per dof, or empty: reported held regardless
   double fail_at = std::numeric_limits<double>::infinity();  ///< advance throws once it would pass this time
+  struct Push {
+    double t;
+    int body;
+    bool impulse;  ///< else set_external_force
+    ga::Vec3 value;
+  };
+  std::vector<Push> pushes;               ///< every apply_impulse / set_external_force
 
   const model::Model& model() const override { return m_; }
   const char* name() const override { return "fake"; }
@@ -93,6 +100,8 @@ class FakePlant final : public Plant {
     }
     write_state();
   }
+  void set_external_force(int body, const ga::Vec3& f) override { pushes.push_back({t_, body, false, f}); }
+  void apply_impulse(int body, const ga::Vec3& p) override { pushes.push_back({t_, body, true, p}); }
   double time() const override { return t_; }
   const model::State& state() const override { return st_; }
   std::span<const double> dof_forces() const override { return f_; }
@@ -406,6 +415,67 @@ TEST(Run, ZeroOrderHold) {
   }
   // The input did change between periods (else the test could not fail).
   EXPECT_NE(ctrl.outputs[1], ctrl.outputs[2]);
+}
+
+// Disturbances split the advance at their times, which need not be sampling instants: forces are
+// switched at their start and end (overlapping ones on a body summed), impulses applied once, one
+// on a sampling instant after that instant's sample; summary.json lists those the run reached.
+TEST(Run, DisturbancesSplitTheAdvanceAtTheirTimes) {
+  const std::string text = "model: cartpole/cartpole.yaml\nduration: 1\nsampling_period: 0.25\n"
+                           "disturbances:\n"
+                           "  - {t: 0.375, body: pole, impulse: [1, 2]}\n"
+                           "  - {t: 0.125, body: cart, force: [3, 0], duration: 0.5}\n"
+                           "  - {t: 0.25, body: cart, force: [1, 1], duration: 0.25}\n"
+                           "  - {t: 0.75, body: pole, impulse: [-1, 0]}\n";
+  const Scenario sc = scenario(text);
+  FakePlant plant(sc.model, 1e-3);
+  Sensors sensors(sc.model, sc.measurement);
+  ZeroController ctrl;
+  const RunSummary r = run(plant, ctrl, sensors, initial_state(sc), run_setup(sc));
+  EXPECT_EQ(plant.advance_targets, (std::vector<double>{0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 1.0}));
+  struct Want {
+    double t;
+    int body;
+    bool impulse;
+    ga::Vec3 v;
+  };
+  const Want want[] = {{0.125, 1, false, {3, 0, 0}}, {0.25, 1, false, {4, 1, 0}}, {0.375, 2, true, {1, 2, 0}},
+                       {0.5, 1, false, {3, 0, 0}},   {0.625, 1, false, {0, 0, 0}}, {0.75, 2, true, {-1, 0, 0}}};
+  ASSERT_EQ(plant.pushes.size(), std::size(want));
+  for (std::size_t i = 0; i < std::size(want); ++i) {
+    SCOPED_TRACE(i);
+    EXPECT_EQ(plant.pushes[i].t, want[i].t);
+    EXPECT_EQ(plant.pushes[i].body, want[i].body);
+    EXPECT_EQ(plant.pushes[i].impulse, want[i].impulse);
+    EXPECT_EQ(plant.pushes[i].value, want[i].v);
+  }
+  // The inputs still change only at the sampling instants.
+  EXPECT_EQ(plant.set_input_times, (std::vector<double>{0, 0.25, 0.5, 0.75, 1.0}));
+  ASSERT_EQ(r.disturbances.size(), 4u);  // in time order
+  const auto j = nlohmann::json::parse(summary_json(sc, r));
+  ASSERT_EQ(j["disturbances"].size(), 4u);
+  EXPECT_EQ(j["disturbances"][0], nlohmann::json::parse(R"({"t": 0.125, "body": "cart", "force": [3, 0], "duration": 0.5})"));
+  EXPECT_EQ(j["disturbances"][2], nlohmann::json::parse(R"({"t": 0.375, "body": "pole", "impulse": [1, 2]})"));
+
+  // A run the plant ends early lists only the disturbances it reached.
+  FakePlant failing(sc.model, 1e-3);
+  failing.fail_at = 0.3;
+  const RunSummary f = run(failing, ctrl, sensors, initial_state(sc), run_setup(sc));
+  EXPECT_FALSE(f.completed);
+  EXPECT_EQ(f.disturbances.size(), 2u);
+  EXPECT_EQ(nlohmann::json::parse(summary_json(sc, f))["disturbances"].size(), 2u);
+  // Without disturbances: an empty list.
+  const Scenario quiet = scenario(text.substr(0, text.find("disturbances")));
+  FakePlant calm(quiet.model, 1e-3);
+  const RunSummary q = run(calm, ctrl, sensors, initial_state(quiet), run_setup(quiet));
+  EXPECT_TRUE(calm.pushes.empty());
+  EXPECT_EQ(nlohmann::json::parse(summary_json(quiet, q))["disturbances"], nlohmann::json::array());
+
+  // A disturbance the plant's model does not have is refused before the run starts.
+  RunSetup bad = run_setup(sc);
+  bad.disturbances[0].body = 3;
+  FakePlant unused(sc.model, 1e-3);
+  EXPECT_THROW(run(unused, ctrl, sensors, initial_state(sc), bad), std::invalid_argument);
 }
 
 // Clipping to the actuator limits: demanded and applied both recorded; a scenario override lifts

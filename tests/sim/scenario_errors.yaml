@@ -167,3 +167,55 @@ cases:
      line: 14, field: "actuator_limits.u1", message: "lower limit 3 is above the upper limit 1"}
   - {append: "version: 2\n",
      line: 14, field: "version", message: "unsupported format version 2"}
+
+  # Disturbances (the base has bodies cart and pole, duration 2)
+  - {append: "disturbances: {t: 1, body: pole, impulse: [1, 0]}\n",
+     line: 14, field: "disturbances", message: "expected a list, got a map"}
+  - {append: "disturbances:\n  - [1, pole]\n",
+     line: 15, field: "disturbances[0]", message: "expected a disturbance (keys: t, body, impulse, force, duration)"}
+  - {append: "disturbances:\n  - {t: 1, body: pole, impuls: [1, 0]}\n",
+     line: 15, field: "disturbances[0].impuls", message: "unknown key (did you mean 'impulse'?)"}
+  - {append: "disturbances:\n  - {t: 1, body: pol, impulse: [1, 0]}\n",
+     line: 15, field: "disturbances[0].body", message: "unknown body 'pol' (did you mean 'pole'?); model 'cartpole' has: cart, pole"}
+  - {append: "disturbances:\n  - {t: 1, body: ground, impulse: [1, 0]}\n",
+     line: 15, field: "disturbances[0].body", message: "'ground' is the ground, which cannot be pushed; model 'cartpole' has: cart, pole"}
+  - {append: "disturbances:\n  - {t: 1, impulse: [1, 0]}\n",
+     line: 15, field: "disturbances[0].body", message: "required key is missing"}
+  - {append: "disturbances:\n  - {body: pole, impulse: [1, 0]}\n",
+     line: 15, field: "disturbances[0].t", message: "required key is missing"}
+  - {append: "disturbances:\n  - {t: 1, body: pole, impulse: [1, 0]}\n  - {body: cart, force: [1, 0], duration: 1}\n",
+     line: 16, field: "disturbances[1].t", message: "required key is missing"}
+  - {append: "disturbances:\n  - {t: -0.5, body: pole, impulse: [1, 0]}\n",
+     line: 15, field: "disturbances[0].t", message: "must be >= 0, got -0.5"}
+  - {append: "disturbances:\n  - {t: 2, body: pole, impulse: [1, 0]}\n",
+     line: 15, field: "disturbances[0].t", message: "t = 2 s is not before the end of the run (duration 2 s)"}
+  - {append: "disturbances:\n  - {t: 7.5, body: pole, force: [1, 0], duration: 1}\n",
+     line: 15, field: "disturbances[0].t", message: "t = 7.5 s is not before the end of the run (duration 2 s)"}
+  - {append: "disturbances:\n  - {t: .nan, body: pole, impulse: [1, 0]}\n",
+     line: 15, field: "disturbances[0].t", message: "'.nan' is not a finite number"}
+  - {append: "disturbances:\n  - {t: 1, body: pole, impulse: [1, 0], force: [1, 0], duration: 0.1}\n",
+     line: 15, field: "disturbances[0].force", message: "a disturbance is an impulse or a force, not both (impulse at line 15)"}
+  - {append: "disturbances:\n  - {t: 1, body: pole}\n",
+     line: 15, field: "disturbances[0]", message: "a disturbance needs an impulse [N s] or a force [N] (with a duration [s])"}
+  - {append: "disturbances:\n  - {t: 1, body: pole, duration: 0.1}\n",
+     line: 15, field: "disturbances[0]", message: "a disturbance needs an impulse [N s] or a force [N]"}
+  - {append: "disturbances:\n  - {t: 1, body: pole, force: [1, 0]}\n",
+     line: 15, field: "disturbances[0].duration", message: "required key is missing"}
+  - {append: "disturbances:\n  - {t: 1, body: pole, force: [1, 0], duration: 0}\n",
+     line: 15, field: "disturbances[0].duration", message: "must be > 0, got 0"}
+  - {append: "disturbances:\n  - {t: 1, body: pole, force: [1, 0], duration: -0.1}\n",
+     line: 15, field: "disturbances[0].duration", message: "must be > 0, got -0.1"}
+  - {append: "disturbances:\n  - {t: 1, body: pole, force: [1, 0], duration: .inf}\n",
+     line: 15, field: "disturbances[0].duration", message: "'.inf' is not a finite number"}
+  - {append: "disturbances:\n  - {t: 1, body: pole, impulse: [1, 0], duration: 0.1}\n",
+     line: 15, field: "disturbances[0].duration", message: "an impulse is instantaneous: it takes no duration (a force does)"}
+  - {append: "disturbances:\n  - {t: 1, body: pole, impulse: [1, 0, 0]}\n",
+     line: 15, field: "disturbances[0].impulse", message: "expected 2 components ([x, y]: the planar model 'cartpole'), got 3"}
+  - {append: "disturbances:\n  - {t: 1, body: pole, force: [1], duration: 0.1}\n",
+     line: 15, field: "disturbances[0].force", message: "expected 2 components ([x, y]: the planar model 'cartpole'), got 1"}
+  - {append: "disturbances:\n  - {t: 1, body: pole, impulse: 3}\n",
+     line: 15, field: "disturbances[0].impulse", message: "expected a list of 2 numbers, got a scalar"}
+  - {append: "disturbances:\n  - {t: 1, body: pole, impulse: [1, .nan]}\n",
+     line: 15, field: "disturbances[0].impulse[1]", message: "'.nan' is not a finite number"}
+  - {append: "disturbances:\n  - {t: 1, body: pole, force: [1e400, 0], duration: 0.1}\n",
+     line: 15, field: "disturbances[0].force[0]", message: "'1e400' is out of the range of double"}

@@ -15,6 +15,7 @@
 
 #include "dyadic/mechanics/kinematics.hpp"
 #include "dyadic/model/load_model.hpp"
+#include "dyadic/sim/run.hpp"
 
 namespace dyadic::sim {
 namespace {
@@ -92,6 +93,32 @@ TEST(Scenario, DefaultsAreAsDocumented) {
   EXPECT_EQ(s.initial_q, (std::vector<double>{0.0}));
   EXPECT_TRUE(std::isinf(s.u_lower[0]) && s.u_lower[0] < 0);
   EXPECT_EQ(s.model_file, kExamples + "/pendulum.yaml");
+}
+
+TEST(Scenario, DisturbancesAsWritten) {
+  const Scenario s = load(base_scenario() +
+                          "disturbances:\n"
+                          "  - {t: 1.5, body: pole, impulse: [-2, 0.5]}\n"
+                          "  - {t: 0.25, body: cart, force: [3, -pi], duration: 0.1}\n");
+  ASSERT_EQ(s.disturbances.size(), 2u);  // in file order
+  const Disturbance& a = s.disturbances[0];
+  EXPECT_EQ(a.kind, Disturbance::Kind::impulse);
+  EXPECT_EQ(a.t, 1.5);
+  EXPECT_EQ(a.body, 2);  // Model::bodies: ground, cart, pole
+  EXPECT_EQ(a.value, (ga::Vec3{-2, 0.5, 0}));
+  EXPECT_EQ(a.duration, 0.0);
+  const Disturbance& b = s.disturbances[1];
+  EXPECT_EQ(b.kind, Disturbance::Kind::force);
+  EXPECT_EQ(b.body, 1);
+  EXPECT_EQ(b.value, (ga::Vec3{3, -kPi, 0}));
+  EXPECT_EQ(b.duration, 0.1);
+  EXPECT_TRUE(load(base_scenario()).disturbances.empty());
+  EXPECT_EQ(run_setup(s).disturbances.size(), 2u);
+  // Spatial models take three components.
+  const Scenario sp = load("model: floating_body.yaml\nduration: 1\nsampling_period: 0.1\n"
+                           "disturbances: [{t: 0, body: box, impulse: [1, 2, 3]}]\n");
+  ASSERT_EQ(sp.disturbances.size(), 1u);
+  EXPECT_EQ(sp.disturbances[0].value, (ga::Vec3{1, 2, 3}));
 }
 
 TEST(Scenario, DurationNotAWholeNumberOfPeriodsEndsAtTheNextInstant) {

@@ -20,7 +20,7 @@ double world_inertia(const std::array<std::array<double, 3>, 3>& M, const Vec3& 
 }  // namespace
 
 void body_dynamics_rows(const model::Model& m, const Layout& L, const model::State& st, const Kinematics& kin,
-                        RowSink& sink, int& row) {
+                        bool body_forces, std::span<const ga::Vec3> body_force, RowSink& sink, int& row) {
   const int N = m.num_bodies();
   const bool spatial = m.space == model::Space::spatial;
   for (int b = 1; b <= N; ++b) {  // (3.92): J omegadot + omega x J omega + sum(c tau + c+ (s_a - X) x f) = 0
@@ -55,7 +55,7 @@ void body_dynamics_rows(const model::Model& m, const Layout& L, const model::Sta
       if (spatial && !iso) sink.rhs(row, gyro[w]);  // b1dyn (F7.4)
     }
   }
-  for (int b = 1; b <= N; ++b) {  // (3.93): m Xddot + sum c f - F_g = 0
+  for (int b = 1; b <= N; ++b) {  // (3.93): m Xddot + sum c f - F_g - F_ext = 0
     const model::Body& body = m.bodies[b];
     for (int c = 0; c < L.nt; ++c, ++row) {
       const int t = L.trans_comp[c];
@@ -65,7 +65,11 @@ void body_dynamics_rows(const model::Model& m, const Layout& L, const model::Sta
         if (a >= 0) sink.add(row, L.col_force(a, c), 1.0);  // C3
         else sink.add(row, L.col_force(-1 - a, c), -1.0);
       }
-      if (m.gravity[t] != 0.0) sink.rhs(row, -body.mass * m.gravity[t]);  // b2dyn = -F_g
+      if (body_forces) {  // b2dyn = -F_g - F_ext, structurally nonzero in every component
+        sink.rhs(row, -body.mass * m.gravity[t] - (body_force.empty() ? 0.0 : body_force[b][t]));
+      } else if (m.gravity[t] != 0.0) {
+        sink.rhs(row, -body.mass * m.gravity[t]);  // b2dyn = -F_g
+      }
     }
   }
 }

@@ -1,12 +1,13 @@
 #include "dyadic/mechanics/dynamics.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace dyadic::mechanics {
 
-Dynamics::Dynamics(const model::Model& model, lsq::Strategy strategy)
+Dynamics::Dynamics(const model::Model& model, lsq::Strategy strategy, bool body_forces)
     : model_(&model),
-      task_(model, TaskKind::dynamics),
+      task_(model, TaskKind::dynamics, body_forces),
       plan_(lsq::analyze(task_.pattern(), {strategy})),
       ws_(plan_),
       kin_(model),
@@ -20,9 +21,9 @@ Dynamics::Dynamics(const model::Model& model, lsq::Strategy strategy)
   values_.d0.assign(n, 0.0);
 }
 
-void Dynamics::fill(const model::State& state, std::span<const double> sliding) {
+void Dynamics::fill(const model::State& state, std::span<const double> sliding, std::span<const ga::Vec3> body_force) {
   kin_.update(*model_, state);
-  task_.fill(state, kin_, values_.a, values_.b, sliding);
+  task_.fill(state, kin_, values_.a, values_.b, sliding, body_force);
 }
 
 void Dynamics::solve() {
@@ -61,8 +62,8 @@ void Dynamics::hold(std::span<const char> held, const model::State& state, bool 
 }
 
 const DynamicsResult& Dynamics::forward(const model::State& state, std::span<const double> u, std::span<const char> held,
-                                        std::span<const double> sliding) {
-  fill(state, sliding);
+                                        std::span<const double> sliding, std::span<const ga::Vec3> body_force) {
+  fill(state, sliding, body_force);
   const Layout& L = task_.layout();
   reset_weights();
   for (size_t p = 0; p < u.size(); ++p) values_.d0[L.col_u(static_cast<int>(p))] = 1.0, values_.zd[L.col_u(static_cast<int>(p))] = u[p];
@@ -71,10 +72,16 @@ const DynamicsResult& Dynamics::forward(const model::State& state, std::span<con
   return result_;
 }
 
-const DynamicsResult& Dynamics::impulse(const model::State& state, std::span<const char> held) {
-  fill(state);
+const DynamicsResult& Dynamics::impulse(const model::State& state, std::span<const char> held,
+                                        std::span<const ga::Vec3> body_impulse, std::span<const double> sliding) {
+  fill(state, sliding);
   std::fill(values_.b.begin(), values_.b.end(), 0.0);
   const Layout& L = task_.layout();
+  if (!body_impulse.empty()) {
+    if (!task_.body_forces()) throw std::logic_error("Dynamics::impulse: body impulses need body_forces");
+    for (int b = 1; b <= model_->num_bodies(); ++b)  // b2dyn = -p, as an external force enters forward()
+      for (int k = 0; k < L.nt; ++k) values_.b[task_.newton_row(b, k)] = -body_impulse[b][L.trans_comp[k]];
+  }
   reset_weights();
   for (size_t p = 0; p < model_->actuators.size(); ++p) values_.d0[L.col_u(static_cast<int>(p))] = 1.0;  // u = 0
   hold(held, state, true);

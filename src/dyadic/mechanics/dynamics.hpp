@@ -42,19 +42,28 @@ struct DynamicsResult {
 
 class Dynamics {
  public:
-  explicit Dynamics(const model::Model& model, lsq::Strategy strategy = lsq::Strategy::best);
+  /// `body_forces`: the task takes external forces and impulses on the bodies (Task's
+  /// body_forces; forward's body_force, impulse's body_impulse).
+  explicit Dynamics(const model::Model& model, lsq::Strategy strategy = lsq::Strategy::best, bool body_forces = false);
 
   /// u and state -> accelerations and hinge forces. `held` (optional, one flag per dof): dofs held
   /// at a bound or contact get the explicit row "acceleration = 0" and their joint-force row is
   /// released, so the joint transmits whatever constraint force holding them takes (Example 5.6).
   /// `sliding` (optional, per dof): sgn(v) of sliding tangential contact dofs (Task::fill).
+  /// `body_force` (optional, per body, [0] unused; needs body_forces): external forces at the
+  /// centres of mass, world frame.
   const DynamicsResult& forward(const model::State& state, std::span<const double> u, std::span<const char> held = {},
-                                std::span<const double> sliding = {});
+                                std::span<const double> sliding = {}, std::span<const ga::Vec3> body_force = {});
   /// Plastic impact: the velocity jumps (in result().acc: jumps of omega, Xdot, theta', sdot') and
   /// the impulses (result().tau, f) that bring the rates of the `held` dofs to zero while keeping
   /// every other constraint and the momentum balance: the dynamical task with b = 0 (no finite
   /// forces act during the impact), the held dofs' jumps demanded as -rate, u = 0.
-  const DynamicsResult& impulse(const model::State& state, std::span<const char> held);
+  /// `body_impulse` (optional, per body, [0] unused; needs body_forces): external impulses at the
+  /// centres of mass, world frame, in b of the Newton rows: the momentum jumps by them (less what
+  /// the held constraints take). `sliding` (optional, per dof): tangential contact dofs sliding
+  /// during the jump, their impulse mu times the normal one against sgn(v) (Task::fill).
+  const DynamicsResult& impulse(const model::State& state, std::span<const char> held,
+                                std::span<const ga::Vec3> body_impulse = {}, std::span<const double> sliding = {});
   /// Force (translational dof) or torque (rotational dof) the joint of `dof` transmits, from the
   /// last result: f_a . s_ajk or tau_a . b_ajk + f_a . (b_ajk x (s_a - ^js_a)) ((3.73), (3.74)).
   double dof_force(int dof) const;
@@ -66,11 +75,12 @@ class Dynamics {
   const DynamicsResult& inverse(const model::State& state, const Accelerations& demanded);
 
   const Task& task() const { return task_; }
+  bool body_forces() const { return task_.body_forces(); }
   const lsq::Plan& plan() const { return plan_; }
   const DynamicsResult& result() const { return result_; }
 
  private:
-  void fill(const model::State& state, std::span<const double> sliding = {});
+  void fill(const model::State& state, std::span<const double> sliding = {}, std::span<const ga::Vec3> body_force = {});
   void reset_weights();
   void hold(std::span<const char> held, const model::State& state, bool jump);
   void solve();

@@ -67,7 +67,8 @@ int row_count(const model::Model& m, const Layout& L, TaskKind kind) {
 
 // The rows of a task in the order of the header, into any sink.
 void emit(const model::Model& m, const Layout& L, TaskKind kind, const model::State& st, const Kinematics& kin,
-          std::span<const double> rest_a, std::span<const double> rest_b, std::span<const double> sliding, detail::RowSink& sink) {
+          std::span<const double> rest_a, std::span<const double> rest_b, std::span<const double> sliding,
+          bool body_forces, std::span<const ga::Vec3> body_force, detail::RowSink& sink) {
   int row = 0;
   switch (kind) {
     case TaskKind::position:
@@ -79,7 +80,7 @@ void emit(const model::Model& m, const Layout& L, TaskKind kind, const model::St
       detail::translation_rows(m, L, st, kin, detail::Level::velocity, sink, row);
       break;
     case TaskKind::dynamics:
-      detail::body_dynamics_rows(m, L, st, kin, sink, row);
+      detail::body_dynamics_rows(m, L, st, kin, body_forces, body_force, sink, row);
       detail::rotation_rows(m, L, kin, detail::Level::acceleration, sink, row);
       detail::translation_rows(m, L, st, kin, detail::Level::acceleration, sink, row);
       detail::joint_force_rows(m, L, st, kin, rest_a, rest_b, sliding, sink, row);
@@ -91,7 +92,8 @@ const char* axis_name(int k) { return k == 0 ? "x" : (k == 1 ? "y" : "z"); }
 
 }  // namespace
 
-Task::Task(const model::Model& model, TaskKind kind) : model_(&model), kind_(kind), layout_(make_layout(model, kind)) {
+Task::Task(const model::Model& model, TaskKind kind, bool body_forces)
+    : model_(&model), kind_(kind), body_forces_(body_forces && kind == TaskKind::dynamics), layout_(make_layout(model, kind)) {
   const model::Model& m = model;
   const Layout& L = layout_;
   for (const model::Dof& d : m.dofs)
@@ -111,7 +113,7 @@ Task::Task(const model::Model& model, TaskKind kind) : model_(&model), kind_(kin
   kin.update(m, ref);
   const int rows = row_count(m, L, kind);
   detail::RowSink rec(rows);
-  emit(m, L, kind, ref, kin, rest_a_, rest_b_, {}, rec);
+  emit(m, L, kind, ref, kin, rest_a_, rest_b_, {}, body_forces_, {}, rec);
   std::vector<char> zd(L.n, 0);
   if (kind == TaskKind::velocity) zd.assign(L.n, 1);  // estimates of every unknown (5.18)
   if (kind == TaskKind::dynamics)                      // demanded u and accelerations (5.29)
@@ -179,9 +181,10 @@ void z_to_rates(const model::Model& m, const Layout& L, std::span<const double> 
 }
 
 void Task::fill(const model::State& state, const Kinematics& kin, std::span<double> a, std::span<double> b,
-                std::span<const double> sliding) const {
+                std::span<const double> sliding, std::span<const ga::Vec3> body_force) const {
+  if (!body_force.empty() && !body_forces_) throw std::logic_error("task: body forces need a task built with body_forces");
   detail::RowSink sink(slot_, a, b);
-  emit(*model_, layout_, kind_, state, kin, rest_a_, rest_b_, sliding, sink);
+  emit(*model_, layout_, kind_, state, kin, rest_a_, rest_b_, sliding, body_forces_, body_force, sink);
 }
 
 }  // namespace dyadic::mechanics

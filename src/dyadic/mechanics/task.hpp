@@ -66,7 +66,10 @@ void z_to_rates(const model::Model& model, const Layout& layout, std::span<const
 
 class Task {
  public:
-  Task(const model::Model& model, TaskKind kind);
+  /// `body_forces` (dynamics): every Newton row (3.93) gets a b entry, not only the components
+  /// gravity acts in, so that fill's `body_force` (external forces at the centres of mass) can
+  /// enter; off by default, since it adds work to every solve.
+  Task(const model::Model& model, TaskKind kind, bool body_forces = false);
 
   TaskKind kind() const { return kind_; }
   const lsq::Pattern& pattern() const { return pattern_; }
@@ -75,14 +78,20 @@ class Task {
   int m() const { return pattern_.rows(); }
   /// Dynamics: the joint-force row (3.73)/(3.74) of dof d (Model::dofs); these rows come last.
   int joint_row(int dof) const { return m() - static_cast<int>(model_->dofs.size()) + dof; }
+  /// Dynamics: the Newton row (3.93) of body b (Model::bodies, >= 1), component k of Layout::trans_comp.
+  int newton_row(int body, int k) const { return model_->num_bodies() * layout_.nr + (body - 1) * layout_.nt + k; }
+  bool body_forces() const { return body_forces_; }
 
   /// Values of A (pattern order, nnz) and b (m) for a state whose kinematics `kin` has been
   /// updated. b entries outside the pattern are left untouched. Allocates nothing.
   /// `sliding` (dynamics, optional, one value per dof): for a tangential contact dof that slides,
   /// sgn of its velocity; its joint row (3.74) then reads f_t + mu sgn(v) f_n = 0 (Coulomb, Table
   /// 6.7), f_n the force along its normal dof. 0 (or empty): the row of (3.74) as it is.
+  /// `body_force` (dynamics of a Task built with body_forces; optional, Model::bodies order, [0]
+  /// unused): an external force on each body at its centre of mass, world frame, in b of its
+  /// Newton rows next to gravity.
   void fill(const model::State& state, const Kinematics& kin, std::span<double> a, std::span<double> b,
-            std::span<const double> sliding = {}) const;
+            std::span<const double> sliding = {}, std::span<const ga::Vec3> body_force = {}) const;
 
   const std::string& column_name(int col) const { return col_names_[col]; }
   const std::string& row_name(int row) const { return row_names_[row]; }
@@ -90,6 +99,7 @@ class Task {
  private:
   const model::Model* model_;
   TaskKind kind_;
+  bool body_forces_ = false;
   Layout layout_;
   lsq::Pattern pattern_;
   std::vector<int> slot_;  ///< CSR position of every emitted entry, in emission order

@@ -53,9 +53,10 @@ void rotation_rows(const model::Model& m, const Layout& L, const Kinematics& kin
 /// Translation rows (3.44) / (3.56) / (3.64) of every hinge.
 void translation_rows(const model::Model& m, const Layout& L, const model::State& st, const Kinematics& kin, Level level,
                       RowSink& sink, int& row);
-/// Newton-Euler rows (3.92), (3.93) of every body.
+/// Newton-Euler rows (3.92), (3.93) of every body. `body_forces`: b in every Newton row (the
+/// pattern), with `body_force` (per body, may be empty: none) next to gravity.
 void body_dynamics_rows(const model::Model& m, const Layout& L, const model::State& st, const Kinematics& kin,
-                        RowSink& sink, int& row);
+                        bool body_forces, std::span<const ga::Vec3> body_force, RowSink& sink, int& row);
 /// Force and torque rows (3.73), (3.74) of every dof; rest_a/rest_b: spinor of each pin's spring rest.
 /// `sliding`: per dof, sgn(v) of a sliding tangential contact dof (else 0; may be empty).
 void joint_force_rows(const model::Model& m, const Layout& L, const model::State& st, const Kinematics& kin,

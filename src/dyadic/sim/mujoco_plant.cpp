@@ -117,6 +117,8 @@ MujocoPlant::MujocoPlant(const model::Model& model, const MujocoPlantOptions& op
   contact_of_geom_.assign(m->ngeom, -1);
   for (int c = 0; c < static_cast<int>(mj_.layout().contacts.size()); ++c) contact_of_geom_[mj_.contact_geom(c)] = c;
   u_.assign(our.actuators.size(), 0.0);
+  external_force_.assign(our.bodies.size(), Vec3{});
+  pending_impulse_.assign(our.bodies.size(), Vec3{});
   forces_.assign(our.dofs.size(), 0.0);
   held_.assign(our.dofs.size(), 0);
   row_velocity_.assign(our.dofs.size(), 0.0);
@@ -212,7 +214,10 @@ void MujocoPlant::reset(const model::State& state, double t) {
   const mjModel* m = mj_.mj_model();
   model::State st = state;
   if (tree_) mechanics::complete_state(mj_.model(), tree_->hinges, st, tree_->kin);
-  mj_resetData(m, d_);
+  mj_resetData(m, d_);  // also zeroes xfrc_applied
+  std::fill(external_force_.begin(), external_force_.end(), Vec3{});
+  std::fill(pending_impulse_.begin(), pending_impulse_.end(), Vec3{});
+  impulse_pending_ = false;
   mj_.set_state(d_, st);
   mj_.set_controls(d_, u_);
   d_->time = t_ = t;
@@ -228,6 +233,38 @@ void MujocoPlant::set_input(std::span<const double> u) {
   mj_.set_controls(d_, u);
 }
 
+namespace {
+
+void check_disturbance(const model::Model& m, int body, const Vec3& v, const char* what) {
+  if (body < 1 || body > m.num_bodies()) throw std::invalid_argument(fmt::format("MujocoPlant::{}: no body {}", what, body));
+  if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+    throw std::invalid_argument(fmt::format("MujocoPlant::{}: not finite", what));
+}
+
+}  // namespace
+
+void MujocoPlant::set_external_force(int body, const Vec3& force) {
+  check_disturbance(mj_.model(), body, force, "set_external_force");
+  external_force_[body] = force;
+  set_xfrc(false, 0.0);
+}
+
+void MujocoPlant::apply_impulse(int body, const Vec3& impulse) {
+  check_disturbance(mj_.model(), body, impulse, "apply_impulse");
+  pending_impulse_[body] += impulse;
+  impulse_pending_ = true;
+}
+
+// xfrc_applied of every body: its external force, plus its pending impulse / h for a step of h.
+void MujocoPlant::set_xfrc(bool with_impulses, double h) {
+  const model::Model& our = mj_.model();
+  for (int b = 1; b <= our.num_bodies(); ++b) {
+    const Vec3 f = model::to_mujoco(our.space, with_impulses ? external_force_[b] + (1.0 / h) * pending_impulse_[b] : external_force_[b]);
+    mjtNum* x = d_->xfrc_applied + 6 * mj_.body_id(b);
+    x[0] = f.x, x[1] = f.y, x[2] = f.z, x[3] = x[4] = x[5] = 0.0;
+  }
+}
+
 void MujocoPlant::advance(double t_end) {
   if (!(t_end >= t_)) throw std::invalid_argument("MujocoPlant::advance: t_end is before time()");
   if (t_end == t_) return;
@@ -238,7 +275,13 @@ void MujocoPlant::advance(double t_end) {
   m->opt.timestep = span / static_cast<double>(n);
   std::vector<char> now(held_.size());
   for (long k = 1; k <= n; ++k) {
+    if (k == 1 && impulse_pending_) set_xfrc(true, m->opt.timestep);
     mj_step(m, d_);
+    if (k == 1 && impulse_pending_) {
+      std::fill(pending_impulse_.begin(), pending_impulse_.end(), Vec3{});
+      impulse_pending_ = false;
+      set_xfrc(false, 0.0);
+    }
     ++steps_;
     // MuJoCo tests qpos, qvel at the step's start and qacc at its first evaluation (d->time: the
     // step's start, or 0 if MuJoCo reset the data).

@@ -20,6 +20,11 @@
 //    inside the friction cone (MuJoCo's elliptic-cone state "quadratic", i.e. not sliding).
 //  * events: changes of dof_held, checked after every mj_step (one-step resolution): "bound
 //    reached" / "bound released" (limits and contact normals), "stick" / "slip" (tangents).
+//  * disturbances: an external force is the body's xfrc_applied (at its centre of mass, our world
+//    frame mapped by to_mujoco); an impulse p is a force p / h added over exactly the first
+//    mj_step (of length h) of the next advance, so the momentum MuJoCo integrates jumps by p
+//    (plus one step's worth of the other forces) and MuJoCo's own constraint solver decides what
+//    the contacts and loops take of it.
 //  * energy: from our State, as the native plant: sum of 1/2 m |Xdot|^2 + 1/2 w'.I w' (w' in the
 //    body frame) - m g.X, plus the linear springs MuJoCo simulates, 1/2 k (q - rest)^2.
 //  * warnings: MuJoCo meets an instability (NaN, Inf or |x| > 1e10 in qpos, qvel or qacc) by a
@@ -75,6 +80,9 @@ class MujocoPlant final : public Plant {
   void set_input(std::span<const double> u) override;
   /// mj_step to t_end (>= time(), else std::invalid_argument), landing on it exactly.
   void advance(double t_end) override;
+  void set_external_force(int body, const ga::Vec3& force) override;
+  /// Pending until the next advance, whose first step applies it as a force p / h (header).
+  void apply_impulse(int body, const ga::Vec3& impulse) override;
   std::vector<PlantEvent> take_events() override { return std::exchange(events_, {}); }
 
   // ---- what it reports, in our coordinates ----
@@ -112,6 +120,7 @@ class MujocoPlant final : public Plant {
   void refresh();
   void check_warnings(double at);
   std::string where(int kind, int info) const;
+  void set_xfrc(bool with_impulses, double h);
 
   MujocoModel mj_;
   mjData* d_ = nullptr;
@@ -125,6 +134,8 @@ class MujocoPlant final : public Plant {
   double t_ = 0.0;
   long steps_ = 0;
   std::vector<double> u_;
+  std::vector<ga::Vec3> external_force_, pending_impulse_;  // per our body ([0] ground, unused)
+  bool impulse_pending_ = false;
   model::State state_;
   std::vector<double> forces_;
   std::vector<char> held_;

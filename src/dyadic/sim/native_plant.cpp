@@ -47,7 +47,12 @@ bool pin_bounded(const model::Dof& d) { return d.lower > -1.0 || d.upper < 1.0; 
 struct NativePlant::Impl final : OdeSystem {
   const model::Model& m;
   NativePlantOptions opt;
-  mechanics::Dynamics dyn;
+  mechanics::Dynamics plain_dyn;
+  // The dynamics in use: plain_dyn until the first external force or impulse, then one whose
+  // Newton rows take them (built then, once: the extra b entries cost every solve something).
+  std::unique_ptr<mechanics::Dynamics> forced_dyn;
+  mechanics::Dynamics* dyn = &plain_dyn;
+  std::vector<Vec3> external_force, external_impulse;  // per body ([0] ground, unused)
   mechanics::Task pos, vel;
   lsq::Plan pos_plan, vel_plan;
   lsq::Workspace pos_ws, vel_ws;
@@ -79,8 +84,8 @@ struct NativePlant::Impl final : OdeSystem {
     cache_u = u, cache_held = held, cache_sliding = sliding, cache_valid = true;
   }
   const mechanics::DynamicsResult& forward_y(std::span<const double> v) {  // scratch = unpack(v) already
-    if (!cache_hit(v)) dyn.forward(scratch, u, held, sliding), cache_store(v);
-    return dyn.result();
+    if (!cache_hit(v)) dyn->forward(scratch, u, held, sliding, body_forces()), cache_store(v);
+    return dyn->result();
   }
   // y in mechanics::StateVector's layout; the offsets of its blocks for the right-hand side.
   mechanics::StateVector sv;
@@ -89,7 +94,7 @@ struct NativePlant::Impl final : OdeSystem {
   Impl(const model::Model& model, const NativePlantOptions& o)
       : m(model),
         opt(o),
-        dyn(model),
+        plain_dyn(model),
         pos(model, mechanics::TaskKind::position),
         vel(model, mechanics::TaskKind::velocity),
         pos_plan(lsq::analyze(pos.pattern())),
@@ -107,6 +112,8 @@ struct NativePlant::Impl final : OdeSystem {
         held(model.dofs.size(), 0),
         side(model.dofs.size(), 0),
         sliding(model.dofs.size(), 0.0),
+        external_force(model.bodies.size()),
+        external_impulse(model.bodies.size()),
         sv(model) {
     const size_t N = m.bodies.size() - 1, L = m.num_link_spinors, nr = m.num_rotation_dofs, nt = m.num_translation_dofs();
     oR = 0, oX = oR + 4 * N, oS = oX + 3 * N, os = oS + 4 * L, ow = os + nt, oV = ow + 3 * N, oth = oV + 3 * N, osd = oth + nr;
@@ -198,7 +205,7 @@ struct NativePlant::Impl final : OdeSystem {
       const double q = mechanics::bound_coordinate(m, scratch, d);
       const double lower = dof.contact_normal ? dof.surface() : dof.lower;
       if (held[d]) {
-        const double f = dyn.constraint_force(d);
+        const double f = dyn->constraint_force(d);
         g[2 * k] = side[d] < 0 ? f + kReleaseForce : 1.0;
         g[2 * k + 1] = side[d] > 0 ? -f + kReleaseForce : 1.0;
       } else {
@@ -212,7 +219,7 @@ struct NativePlant::Impl final : OdeSystem {
     const size_t base = 2 * unilateral.size();
     for (size_t k = 0; k < tangential.size(); ++k) {
       const int d = tangential[k];
-      if (held[d]) g[base + k] = m.dofs[d].friction * dyn.constraint_force(m.dofs[d].friction_normal) - std::abs(dyn.constraint_force(d));
+      if (held[d]) g[base + k] = m.dofs[d].friction * dyn->constraint_force(m.dofs[d].friction_normal) - std::abs(dyn->constraint_force(d));
       else if (sliding[d] != 0.0) g[base + k] = sliding[d] * dof_rate(scratch, d);
       else g[base + k] = 1.0;
     }
@@ -289,11 +296,11 @@ struct NativePlant::Impl final : OdeSystem {
     for (int pass = 0; pass < 10; ++pass) {
       bool changed = false;
       cache_valid = false;
-      dyn.forward(s, u, held, sliding);
+      dyn->forward(s, u, held, sliding, body_forces());
       // Friction first: a negative normal force under sticking may only be the sticking's doing.
       for (int d : tangential) {
         if (!held[d]) continue;
-        const double ft = dyn.constraint_force(d), fn = dyn.constraint_force(m.dofs[d].friction_normal);
+        const double ft = dyn->constraint_force(d), fn = dyn->constraint_force(m.dofs[d].friction_normal);
         if (std::abs(ft) > m.dofs[d].friction * std::max(fn, 0.0) * (1 + 1e-12) + 1e-12) {
           held[d] = 0, sliding[d] = ft > 0 ? -1.0 : 1.0, changed = true;
           events_out.push_back({t, d, "slip", ft});
@@ -302,7 +309,7 @@ struct NativePlant::Impl final : OdeSystem {
       if (!changed)
         for (int d : unilateral) {
           if (!held[d]) continue;
-          const double f = dyn.constraint_force(d);
+          const double f = dyn->constraint_force(d);
           // Released only when it really pulls: a force at round-off level (a dof resting on its
           // bound with nothing pressing) stays held, else it would chatter between held and free.
           if ((side[d] < 0 && f < -kReleaseForce) || (side[d] > 0 && f > kReleaseForce)) {
@@ -327,14 +334,75 @@ struct NativePlant::Impl final : OdeSystem {
     for (int t : tangential)  // a contact made sticks first (the impact removes its sliding too)
       if (m.dofs[t].friction_normal == d) held[t] = 1, sliding[t] = 0.0;
     cache_valid = false;
-    const mechanics::DynamicsResult& r = dyn.impulse(s, held);  // plastic impact
+    add_jump(s, dyn->impulse(s, held));  // plastic impact
+    events_out.push_back({t, d, which < 0 ? "lower bound reached" : "upper bound reached", approach});
+    ++stats.events;
+  }
+
+  // The velocity jumps of an impulse solve (Dynamics::impulse) added to the rates of s.
+  void add_jump(model::State& s, const mechanics::DynamicsResult& r) const {
     for (int b = 1; b <= m.num_bodies(); ++b) s.omega[b] += r.acc.omegadot[b], s.Xdot[b] += r.acc.Xddot[b];
     for (size_t k = 0; k < m.dofs.size(); ++k) {
       const model::Dof& dof = m.dofs[k];
       (dof.kind == DofKind::rotation ? s.theta : s.sdot)[dof.index_in_kind] += r.acc.qddot[k];
     }
-    events_out.push_back({t, d, which < 0 ? "lower bound reached" : "upper bound reached", approach});
+  }
+
+  // ---- external forces and impulses (Plant::set_external_force, apply_impulse)
+  std::span<const Vec3> body_forces() const { return forced_dyn ? std::span<const Vec3>(external_force) : std::span<const Vec3>(); }
+  void use_forced_dynamics() {
+    if (!forced_dyn) forced_dyn = std::make_unique<mechanics::Dynamics>(m, lsq::Strategy::best, true), dyn = forced_dyn.get();
+    cache_valid = false, forces_valid = false;
+  }
+  void check_body(int body, const Vec3& v, const char* what) const {
+    if (body < 1 || body > m.num_bodies()) throw std::invalid_argument(std::string(what) + ": no body " + std::to_string(body));
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) throw std::invalid_argument(std::string(what) + ": not finite");
+  }
+
+  // An impulse p on `body` at its centre of mass: the momentum-level solve of a plastic impact
+  // with p in the Newton rows, holding what is held. A held bound or contact whose share of the
+  // impulse would pull is released (it separates), a sticking contact whose tangential share
+  // exceeds mu times its normal one slides, and the solve is repeated until nothing changes (the
+  // boundary test of settle() on impulses instead of forces). Then as after an impact: the
+  // projection and the boundary test on forces.
+  void kick(int body, const Vec3& p) {
+    use_forced_dynamics();
+    std::fill(external_impulse.begin(), external_impulse.end(), Vec3{});
+    external_impulse[body] = p;
+    for (int pass = 0; pass < 10; ++pass) {
+      dyn->impulse(st, held, external_impulse, sliding);
+      bool changed = false;
+      for (int d : tangential) {
+        if (!held[d]) continue;
+        const double pt = dyn->constraint_force(d), pn = dyn->constraint_force(m.dofs[d].friction_normal);
+        if (std::abs(pt) > m.dofs[d].friction * std::max(pn, 0.0) * (1 + 1e-12) + 1e-12) {
+          held[d] = 0, sliding[d] = pt > 0 ? -1.0 : 1.0, changed = true;
+          events_out.push_back({t, d, "slip", pt});
+        }
+      }
+      if (!changed)
+        for (int d : unilateral) {
+          if (!held[d]) continue;
+          const double f = dyn->constraint_force(d);
+          if ((side[d] < 0 && f < -kReleaseForce) || (side[d] > 0 && f > kReleaseForce)) {
+            held[d] = 0, side[d] = 0, changed = true;
+            free_tangentials_of(d);
+            events_out.push_back({t, d, "bound released", f});
+          }
+        }
+      if (!changed) break;
+    }
+    add_jump(st, dyn->result());
+    for (int d : tangential)  // a contact sliding on keeps its friction against its new velocity
+      if (sliding[d] != 0.0) {
+        const double v = dof_rate(st, d);
+        if (v != 0.0) sliding[d] = v > 0.0 ? 1.0 : -1.0;
+      }
     ++stats.events;
+    project_state(st);
+    if (settle(st)) project_state(st);
+    pack(st);
+    cache_valid = false, forces_valid = false;
   }
 
   void friction_event(int d) {
@@ -349,9 +417,9 @@ struct NativePlant::Impl final : OdeSystem {
   void update_forces() {
     forces_valid = true;
     cache_valid = false;
-    dyn.forward(st, u, held, sliding);
-    for (size_t d = 0; d < m.dofs.size(); ++d) forces[d] = dyn.dof_force(static_cast<int>(d));
-    for (size_t d = 0; d < m.dofs.size(); ++d) constraint[d] = held[d] ? dyn.constraint_force(static_cast<int>(d)) : 0.0;
+    dyn->forward(st, u, held, sliding, body_forces());
+    for (size_t d = 0; d < m.dofs.size(); ++d) forces[d] = dyn->dof_force(static_cast<int>(d));
+    for (size_t d = 0; d < m.dofs.size(); ++d) constraint[d] = held[d] ? dyn->constraint_force(static_cast<int>(d)) : 0.0;
   }
 };
 
@@ -367,6 +435,8 @@ void NativePlant::reset(const model::State& state, double t) {
   mechanics::complete_state(p.m, mechanics::spanning_tree(p.m), p.st, p.kin);
   std::fill(p.held.begin(), p.held.end(), 0), std::fill(p.side.begin(), p.side.end(), 0);
   std::fill(p.sliding.begin(), p.sliding.end(), 0.0);
+  std::fill(p.external_force.begin(), p.external_force.end(), Vec3{});
+  p.cache_valid = false;
   for (int d : p.unilateral) {  // dofs starting on (or beyond) a bound are held there
     const model::Dof& dof = p.m.dofs[d];
     const double q = mechanics::bound_coordinate(p.m, p.st, d), lower = dof.contact_normal ? dof.surface() : dof.lower;
@@ -429,6 +499,17 @@ void NativePlant::advance(double t_end) {
   const sim::Statistics& s = p.integrator->statistics();
   p.stats.steps = static_cast<long>(s.accepted), p.stats.rejected = static_cast<long>(s.rejected);
   p.forces_valid = false;  // computed when asked for (dof_forces, constraint_forces)
+}
+
+void NativePlant::set_external_force(int body, const ga::Vec3& force) {
+  impl_->check_body(body, force, "set_external_force");
+  impl_->use_forced_dynamics();
+  impl_->external_force[body] = force;
+}
+
+void NativePlant::apply_impulse(int body, const ga::Vec3& impulse) {
+  impl_->check_body(body, impulse, "apply_impulse");
+  impl_->kick(body, impulse);
 }
 
 double NativePlant::time() const { return impl_->t; }

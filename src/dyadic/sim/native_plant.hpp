@@ -7,6 +7,8 @@
 //    onto all constraints (Gauss-Newton on (5.13), least-squares projection on (5.18));
 //  * unilateral dofs: rigid, active-set logic of the boundary test with events located by the
 //    integrator; plastic impacts as a momentum-conserving velocity jump;
+//  * disturbances: external forces in the bodies' Newton rows, external impulses as the impact's
+//    velocity jump with the impulse in those rows;
 //  * integrator: Kutta-Merson (default) or RK4 (sim/integrator.hpp).
 #pragma once
 
@@ -37,6 +39,13 @@ class NativePlant final : public Plant {
   void reset(const model::State& state, double t = 0.0) override;
   void set_input(std::span<const double> u) override;
   void advance(double t_end) override;
+  /// Enters the body's Newton rows next to gravity (the first call switches to a dynamical task
+  /// with b in every Newton row).
+  void set_external_force(int body, const ga::Vec3& force) override;
+  /// The momentum-level solve of a plastic impact with the impulse in the Newton rows (see
+  /// native_plant.cpp, kick): held constraints keep their rates at zero unless their share of
+  /// the impulse would pull, then they are released.
+  void apply_impulse(int body, const ga::Vec3& impulse) override;
   double time() const override;
   const model::State& state() const override;
   std::span<const double> dof_forces() const override;

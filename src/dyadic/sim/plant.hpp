@@ -16,6 +16,17 @@
 
 namespace dyadic::sim {
 
+/// An external push on a body (scenario `disturbances`): an impulse at t, or a constant force over
+/// [t, t + duration).
+struct Disturbance {
+  enum class Kind { impulse, force };
+  double t = 0.0;           ///< [s]
+  int body = 1;             ///< Model::bodies index (>= 1)
+  Kind kind = Kind::impulse;
+  ga::Vec3 value;           ///< impulse [N s] or force [N], world frame, at the centre of mass
+  double duration = 0.0;    ///< force: [s] > 0; impulse: 0
+};
+
 /// Something discrete that happened inside an advance: a dof reached or left a bound or contact,
 /// a contact started or stopped sliding, an impact.
 struct PlantEvent {
@@ -38,6 +49,14 @@ class Plant {
   virtual void set_input(std::span<const double> u) = 0;
   /// Integrates to t_end exactly (events inside are located, handled and recorded).
   virtual void advance(double t_end) = 0;
+  /// Disturbances (docs/scenario-format.md, "disturbances"; the run loop schedules them, splitting
+  /// advance() at their times). `body`: Model::bodies index >= 1; vectors in the world frame
+  /// (planar: x, y); both act at the body's centre of mass. Throw std::invalid_argument for a bad
+  /// body or a non-finite vector.
+  /// A force held, like the inputs, until the next call for the body; zero after reset().
+  virtual void set_external_force(int body, const ga::Vec3& force) = 0;
+  /// An impulse [N s] at time(): the body's momentum jumps by it, less what the constraints take.
+  virtual void apply_impulse(int body, const ga::Vec3& impulse) = 0;
 
   virtual double time() const = 0;
   virtual const model::State& state() const = 0;

@@ -34,9 +34,49 @@ RunSummary run(Plant& plant, Controller& controller, Sensors& sensors, const mod
   limit(setup.u_lower, "u_lower");
   limit(setup.u_upper, "u_upper");
 
+  // The disturbances as actions in time order: impulses, and the start and end of each force.
+  struct Action {
+    double t;
+    std::size_t index;
+    enum { impulse, force_on, force_off } what;
+  };
+  std::vector<Action> actions;
+  const std::vector<Disturbance>& dist = setup.disturbances;
+  for (std::size_t i = 0; i < dist.size(); ++i) {
+    const Disturbance& d = dist[i];
+    const bool finite = std::isfinite(d.value.x) && std::isfinite(d.value.y) && std::isfinite(d.value.z);
+    if (d.body < 1 || d.body > m.num_bodies() || !(d.t >= 0.0) || !std::isfinite(d.t) || !finite ||
+        (d.kind == Disturbance::Kind::force && !(d.duration > 0.0 && std::isfinite(d.duration))))
+      throw std::invalid_argument(fmt::format("run: disturbance {} is not valid (body, t >= 0, finite values, a force's duration > 0)", i));
+    if (d.kind == Disturbance::Kind::impulse) {
+      actions.push_back({d.t, i, Action::impulse});
+    } else {
+      actions.push_back({d.t, i, Action::force_on});
+      actions.push_back({d.t + d.duration, i, Action::force_off});
+    }
+  }
+  std::stable_sort(actions.begin(), actions.end(), [](const Action& a, const Action& b) { return a.t < b.t; });
+  std::vector<char> force_active(dist.size(), 0);
+  std::size_t next_action = 0;
+
   const auto start = std::chrono::steady_clock::now();
   RunSummary sum;
   sum.plant = plant.name();
+  sum.disturbances.reserve(dist.size());
+  // One action on the plant; a body's force is the sum of the forces active on it.
+  const auto act = [&](const Action& a) {
+    const Disturbance& d = dist[a.index];
+    if (a.what != Action::force_off) sum.disturbances.push_back(d);
+    if (a.what == Action::impulse) {
+      plant.apply_impulse(d.body, d.value);
+      return;
+    }
+    force_active[a.index] = a.what == Action::force_on;
+    ga::Vec3 f;
+    for (std::size_t j = 0; j < dist.size(); ++j)
+      if (force_active[j] && dist[j].body == d.body) f += dist[j].value;
+    plant.set_external_force(d.body, f);
+  };
   std::vector<double> u_demanded(n_act), u_applied(n_act);
   if (setup.delay < 0) throw std::invalid_argument("run: delay must be >= 0");
   // Inputs computed but not yet in effect: a ring of `delay` vectors, zero at the start.
@@ -112,6 +152,10 @@ RunSummary run(Plant& plant, Controller& controller, Sensors& sensors, const mod
     const double t_next = static_cast<double>(k + 1) * setup.period;
     at_sample = plant.state();
     try {
+      for (; next_action < actions.size() && actions[next_action].t < t_next; ++next_action) {
+        if (actions[next_action].t > plant.time()) plant.advance(actions[next_action].t);
+        act(actions[next_action]);
+      }
       plant.advance(t_next);
       if (plant.time() != t_next)
         throw std::runtime_error(fmt::format("the {} plant stopped at t = {} s instead of the sampling instant {} s",
@@ -299,6 +343,7 @@ RunSetup run_setup(const Scenario& sc) {
   s.u_upper = sc.u_upper;
   s.q_hint = sc.initial_q;
   s.delay = sc.controller.delay;
+  s.disturbances = sc.disturbances;
   return s;
 }
 
@@ -354,6 +399,14 @@ std::string summary_json(const Scenario& sc, const RunSummary& r, const nlohmann
                              {"upper", std::isinf(sc.u_upper[p]) ? json() : json(sc.u_upper[p])}});
   j["dofs"] = dof_list;
   j["actuators"] = actuator_list;
+  json disturbances = json::array();  // those the run reached, as the scenario gives them
+  for (const Disturbance& d : r.disturbances) {
+    json e = {{"t", d.t}, {"body", m.bodies[d.body].name}};
+    if (d.kind == Disturbance::Kind::impulse) e["impulse"] = vec(d.value);
+    else e["force"] = vec(d.value), e["duration"] = d.duration;
+    disturbances.push_back(std::move(e));
+  }
+  j["disturbances"] = disturbances;
   if (extra) {
     if (!extra->is_object()) throw std::invalid_argument("summary_json: the extra members must be a JSON object");
     for (const auto& [key, value] : extra->items()) j[key] = value;

@@ -8,7 +8,10 @@
 //      before the first input computed with the delay has arrived)
 //   4. plant.set_input(u_applied)                 (held over [t_k, t_k+1): zero-order hold)
 //   5. the sample is handed to the observer: true state, y_k, both u, dof forces, held flags, energy
-//   6. k < K: plant.advance(t_k+1), its events handed to the observer
+//   6. k < K: plant.advance(t_k+1), its events handed to the observer; disturbances (RunSetup)
+//      with times in [t_k, t_k+1) split it: advance to the time, then plant.apply_impulse or
+//      plant.set_external_force (a force's start and end are such times), so they need not fall
+//      on sampling instants; one at t_k acts after the measurement of t_k
 // The run starts with plant.reset(initial, 0) and ends at t_K after step 5 (completed), or, if the
 // plant fails in step 6 (throws std::runtime_error, e.g. the native plant's "integration failed"
 // after the robot fell, or stops short of t_k+1), at t_k: the samples up to t_k stand, and the
@@ -62,6 +65,8 @@ struct RunSetup {
   int delay = 0;                         ///< samples from a measurement to its input taking effect (>= 0)
   /// Called after every sample with (k, K); may be empty.
   std::function<void(long long k, long long periods)> progress;
+  /// Applied to the plant at their times (step 6); the controller is told nothing of them.
+  std::vector<Disturbance> disturbances;
   /// A plant that fails between two samples ends the run at the last sample (RunSummary::completed
   /// false, ended_t, ended_reason); false: run() rethrows the plant's error.
   bool stop_at_plant_failure = true;
@@ -81,6 +86,7 @@ struct RunSummary {
   long long events = 0;
   double max_abs_u_demanded = 0.0, max_abs_u_applied = 0.0;
   long long clipped_samples = 0;  ///< samples at which at least one input was clipped
+  std::vector<Disturbance> disturbances;  ///< those the run reached (started), in time order
   model::State final_state;
   std::vector<double> final_q, final_qdot;  ///< true, per dof
 };

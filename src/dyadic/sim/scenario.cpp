@@ -44,7 +44,7 @@ constexpr long long kMaxPeriods = 100'000'000;
 
 const std::vector<std::string> kTopKeys = {"name",    "version",         "model",   "controller_model",
                                            "duration", "sampling_period", "initial", "plant",
-                                           "actuator_limits", "measurement", "controller", "output"};
+                                           "actuator_limits", "measurement", "controller", "disturbances", "output"};
 const std::vector<std::string> kInitialKeys = {"position", "rate"};
 const std::vector<std::string> kPlantKeys = {"method",   "rtol",           "atol",  "max_step",
                                              "rk4_step", "projection_tol", "mujoco"};
@@ -54,6 +54,7 @@ const std::vector<std::string> kNoiseKeys = {"q", "qdot"};
 const std::vector<std::string> kControllerKeys = {"type", "delay", "u", "gains"};
 const std::vector<std::string> kGainKeys = {"actuator", "dof", "kp", "kd", "q_ref"};
 const std::vector<std::string> kOutputKeys = {"csv_every"};
+const std::vector<std::string> kDisturbanceKeys = {"t", "body", "impulse", "force", "duration"};
 
 std::vector<std::string> dof_names(const Model& m) {
   std::vector<std::string> out;
@@ -96,6 +97,8 @@ class ScenarioLoader : public model::yaml::Reader {
   void read_limits(const Field& f);
   void read_measurement(const Field& f);
   void read_controller(const Field& f);
+  void read_disturbances(const Field& f);
+  ga::Vec3 world_vector(const Field& f) const;
   void read_output(const Field& f);
 
   std::filesystem::path base_;
@@ -178,6 +181,7 @@ Scenario ScenarioLoader::load(const YAML::Node& root) {
   sc_.measurement.sigma_qdot.resize(sc_.measurement.dofs.size(), 0.0);
   sc_.controller.u.assign(n_act, 0.0);
   if (auto f = top.optional("controller")) read_controller(*f);
+  if (auto f = top.optional("disturbances")) read_disturbances(*f);
   if (auto f = top.optional("output")) read_output(*f);
   return std::move(sc_);
 }
@@ -418,6 +422,52 @@ void ScenarioLoader::read_controller(const Field& f) {
     std::vector<std::string> types{"zero", "constant", "pd"};
     for (const ExternalControllerType& x : extra_) types.push_back(x.name);
     fail(tf, fmt::format("unknown controller type {}{}; the types are: {}", quote(type), model::yaml::suggestion(type, types), join(types)));
+  }
+}
+
+// A world-frame vector: [x, y] for a planar model, [x, y, z] for a spatial one.
+ga::Vec3 ScenarioLoader::world_vector(const Field& f) const {
+  const bool planar = sc_.model.space == model::Space::planar;
+  const std::size_t n = planar ? 2 : 3;
+  if (!f.node.IsSequence()) fail(f, fmt::format("expected a list of {} numbers, got {}", n, model::yaml::type_name(f.node)));
+  const auto items = list(f);
+  if (items.size() != n)
+    fail(f, fmt::format("expected {} components ({} model {}), got {}", n, planar ? "[x, y]: the planar" : "[x, y, z]: the spatial",
+                        quote(sc_.model.name), items.size()));
+  ga::Vec3 v;
+  for (std::size_t k = 0; k < n; ++k) v[static_cast<int>(k)] = number(items[k]);
+  return v;
+}
+
+void ScenarioLoader::read_disturbances(const Field& f) {
+  std::vector<std::string> bodies;  // without the ground
+  for (std::size_t b = 1; b < sc_.model.bodies.size(); ++b) bodies.push_back(sc_.model.bodies[b].name);
+  for (const Field& item : list(f)) {
+    const Map m(*this, item, "a disturbance", kDisturbanceKeys);
+    Disturbance d;
+    const Field tf = m.required("t");
+    d.t = nonnegative(tf);
+    if (!(d.t < sc_.duration)) fail(tf, fmt::format("t = {} s is not before the end of the run (duration {} s)", d.t, sc_.duration));
+    const Field bf = m.required("body");
+    const std::string n = name(bf);
+    const int b = index_of(bodies, n);
+    if (b < 0)
+      fail(bf, n == sc_.model.bodies[0].name
+                   ? fmt::format("{} is the ground, which cannot be pushed; model {} has: {}", quote(n), quote(sc_.model.name), join(bodies))
+                   : fmt::format("unknown body {}{}; model {} has: {}", quote(n), model::yaml::suggestion(n, bodies),
+                                 quote(sc_.model.name), join(bodies)));
+    d.body = b + 1;
+    const auto imp = m.optional("impulse"), force = m.optional("force"), dur = m.optional("duration");
+    if (imp && force) fail(*force, fmt::format("a disturbance is an impulse or a force, not both (impulse at line {})", imp->line));
+    if (!imp && !force) fail(item, "a disturbance needs an impulse [N s] or a force [N] (with a duration [s])");
+    if (imp) {
+      if (dur) fail(*dur, "an impulse is instantaneous: it takes no duration (a force does)");
+      d.kind = Disturbance::Kind::impulse, d.value = world_vector(*imp);
+    } else {
+      d.kind = Disturbance::Kind::force, d.value = world_vector(*force);
+      d.duration = positive(m.required("duration"));
+    }
+    sc_.disturbances.push_back(d);
   }
 }
 

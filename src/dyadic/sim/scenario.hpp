@@ -1,7 +1,7 @@
 // The scenario file (docs/scenario-format.md): one simulation run of the sampled-data loop — the
 // plant's model, optionally a different model for the controller (parameter-error studies), the
 // initial state, duration and sampling period, the plant's integrator options, actuator limits,
-// the measurement (dofs, noise, seed), the controller and the output options.
+// the measurement (dofs, noise, seed), the controller, disturbances and the output options.
 //
 // The loader checks the file as the model loader does (yaml_fields.hpp): every problem is a
 // model::ModelError whose what() is one line "FILE:LINE: FIELD: what is wrong"; problems inside a
@@ -95,6 +95,8 @@ struct Scenario {
   std::vector<double> u_lower, u_upper;   ///< per actuator: the model's limits, `actuator_limits` applied
   SensorOptions measurement;              ///< `measurement:` (default: every dof, no noise, seed 1)
   ControllerSpec controller;              ///< `controller:` (default zero)
+  /// `disturbances:` in file order (0 <= t < duration; the controller is told nothing of them).
+  std::vector<Disturbance> disturbances;
   int csv_every = 1;                      ///< `output.csv_every`: a time-series row every N samples
 };
 
