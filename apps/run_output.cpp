@@ -78,6 +78,14 @@ ScenarioRun run_scenario(const sim::Scenario& sc, const std::string& backend, co
   // Every legged run is scored as a walk (summary.json "walk"), whatever its controller.
   std::optional<sim::WalkRecorder> walk;
   if (sim::WalkRecorder::applies(sc.model)) observers.to.push_back(&walk.emplace(sc.model));
+  // The trace's names are checked before any output file is opened.
+  std::unique_ptr<control::SignalTrace> tracer;
+  if (!trace.empty()) {
+    const auto* graph = dynamic_cast<const control::GraphController*>(controller.get());
+    if (!graph) throw std::invalid_argument("--trace: the scenario's controller is not a controller graph");
+    if (!dir) throw std::invalid_argument("--trace needs an output directory");
+    tracer = std::make_unique<control::SignalTrace>(graph->graph(), trace);
+  }
   std::ofstream ts, ev;
   std::unique_ptr<sim::CsvRecorder> csv;
   if (dir) {
@@ -89,13 +97,9 @@ ScenarioRun run_scenario(const sim::Scenario& sc, const std::string& backend, co
     observers.to.push_back(csv.get());
   }
   std::ofstream tr;
-  std::unique_ptr<control::SignalTrace> tracer;
-  if (!trace.empty()) {
-    const auto* graph = dynamic_cast<const control::GraphController*>(controller.get());
-    if (!graph) throw std::invalid_argument("--trace: the scenario's controller is not a controller graph");
-    if (!dir) throw std::invalid_argument("--trace needs an output directory");
+  if (tracer) {
     tr = open_for_writing(*dir / "controller.csv");
-    tracer = std::make_unique<control::SignalTrace>(graph->graph(), trace, tr);
+    tracer->start(tr);
     observers.to.push_back(tracer.get());
   }
   sim::RunSetup setup = sim::run_setup(sc);

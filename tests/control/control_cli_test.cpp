@@ -68,6 +68,7 @@ TEST_F(ControlCli, SimulateTracesTheControllersSignalsPerCycle) {
   const auto bad = run("simulate " + scenario + " --out run2 --quiet --trace 'u,no such signal'");
   EXPECT_EQ(bad.exit_code, 1);
   EXPECT_NE(bad.err.find("no signal 'no such signal'"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "run2"));  // checked before any output is written
   const auto not_graph = run("simulate '" + kExamples + "/scenarios/cartpole_end_stop.yaml' --out run3 --quiet --trace u");
   EXPECT_EQ(not_graph.exit_code, 1);
   EXPECT_NE(not_graph.err.find("not a controller graph"), std::string::npos) << not_graph.err;

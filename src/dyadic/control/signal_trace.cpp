@@ -6,8 +6,7 @@
 
 namespace dyadic::control {
 
-SignalTrace::SignalTrace(const Graph& graph, const std::vector<std::string>& names, std::ostream& out)
-    : graph_(graph), out_(out) {
+SignalTrace::SignalTrace(const Graph& graph, const std::vector<std::string>& names) : graph_(graph) {
   const Signals& s = graph.signals();
   std::vector<std::string> chosen;
   if (names.size() == 1 && names[0] == "all")
@@ -15,26 +14,33 @@ SignalTrace::SignalTrace(const Graph& graph, const std::vector<std::string>& nam
   else
     chosen = names;
   if (chosen.empty()) throw std::invalid_argument("trace: no signal named");
-  out_ << "t";
   for (const std::string& name : chosen) {
     if (!s.has(name)) {
       std::string known;
       for (const SignalInfo& i : s.all()) known += (known.empty() ? "" : ", ") + i.name;
       throw std::invalid_argument(fmt::format("trace: the controller has no signal '{}' (it has: {})", name, known));
     }
-    const SignalId id = s.id(name);
-    ids_.push_back(id);
-    for (int i = 0; i < id.width; ++i) out_ << ',' << (id.width == 1 ? name : fmt::format("{}[{}]", name, i));
+    ids_.push_back(s.id(name));
   }
-  out_ << '\n';
+  names_ = std::move(chosen);
+}
+
+void SignalTrace::start(std::ostream& out) {
+  out_ = &out;
+  out << "t";
+  for (size_t j = 0; j < ids_.size(); ++j)
+    for (int i = 0; i < ids_[j].width; ++i)
+      out << ',' << (ids_[j].width == 1 ? names_[j] : fmt::format("{}[{}]", names_[j], i));
+  out << '\n';
 }
 
 void SignalTrace::on_sample(const sim::Sample& sample) {
+  if (!out_) return;
   const Signals& s = graph_.signals();
-  out_ << fmt::format("{:.17g}", sample.t);
+  *out_ << fmt::format("{:.17g}", sample.t);
   for (const SignalId& id : ids_)
-    for (double v : s[id]) out_ << fmt::format(",{:.17g}", v);
-  out_ << '\n';
+    for (double v : s[id]) *out_ << fmt::format(",{:.17g}", v);
+  *out_ << '\n';
 }
 
 std::vector<std::string> split_signal_list(const std::string& list) {

@@ -16,15 +16,19 @@ namespace dyadic::control {
 class SignalTrace final : public sim::RunObserver {
  public:
   /// `names`: signals of the finalized `graph`, or {"all"} for every one. Throws
-  /// std::invalid_argument naming an unknown signal (and listing the known ones). Writes the
-  /// header: t, then per signal one column per element, "<name>" or "<name>[i]".
-  SignalTrace(const Graph& graph, const std::vector<std::string>& names, std::ostream& out);
+  /// std::invalid_argument naming an unknown signal (and listing the known ones) before anything
+  /// is written, so a bad name leaves no file behind.
+  SignalTrace(const Graph& graph, const std::vector<std::string>& names);
+  /// Writes the header to `out` (t, then per signal one column per element, "<name>" or
+  /// "<name>[i]"); the rows follow there. Before the first sample.
+  void start(std::ostream& out);
   void on_sample(const sim::Sample& s) override;
 
  private:
   const Graph& graph_;
+  std::vector<std::string> names_;
   std::vector<SignalId> ids_;
-  std::ostream& out_;
+  std::ostream* out_ = nullptr;
 };
 
 /// "a,b,c" -> {"a", "b", "c"} (spaces around a name dropped; a signal name may contain spaces).
