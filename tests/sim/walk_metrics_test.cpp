@@ -217,6 +217,35 @@ TEST(WalkRecorder, ABounceIsNotAStrike) {
   EXPECT_EQ(rec.metrics().steps, 2);
 }
 
+// The metrics stop at the fall: a fallen robot's tumbling adds no distance, strikes, work or
+// penetration (a walk_1.0 run reported 113 m and a cost of transport of 6e4 from its last samples).
+TEST(WalkRecorder, TheWalkEndsAtTheFall) {
+  const Scenario sc = standing();
+  const model::Model& m = sc.model;
+  HandSample h(sc);
+  const int torso = body(m, "torso");
+  WalkRecorder rec(m);
+  const double x0 = h.st.X[torso].x, y0 = h.st.X[torso].y;
+  h.u[0] = 10.0, h.qdot[m.dof_index("hip_r")] = 2.0;  // 20 W
+  rec.on_sample(h.at(0, 0.0));
+  h.st.X[torso].x = x0 + 0.1;
+  rec.on_sample(h.at(1, 0.1));
+  h.st.X[torso].y = 0.5 * y0;  // fallen at t = 0.2
+  h.st.X[torso].x = x0 + 0.2;
+  rec.on_sample(h.at(2, 0.2));
+  h.st.X[torso].x = x0 + 50.0, h.foot("l", -0.1), h.u[0] = 1e4;  // the plant blowing up afterwards
+  rec.on_sample(h.at(3, 0.3));
+  h.foot("l", 0.0);
+  rec.on_sample(h.at(4, 0.4));
+  const WalkMetrics w = rec.metrics();
+  EXPECT_TRUE(w.fell);
+  EXPECT_EQ(w.t_fall, std::optional<double>(0.2));
+  EXPECT_NEAR(w.distance, 0.2, 1e-12);
+  EXPECT_NEAR(w.work, 20.0 * 0.2, 1e-9);
+  EXPECT_EQ(w.steps, 0);
+  EXPECT_NEAR(w.max_penetration, 0.0, 1e-9);
+}
+
 // Each fall criterion on its own, at the sample where it first holds (later samples do not move t_fall).
 TEST(WalkRecorder, ReportsTheFirstSampleOfEachKindOfFall) {
   const Scenario sc = standing();

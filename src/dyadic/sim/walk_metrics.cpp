@@ -95,6 +95,9 @@ std::string WalkRecorder::fall_cause(const model::State& st) {
 }
 
 void WalkRecorder::on_sample(const Sample& s) {
+  // The walk ends at the fall: what a fallen robot (or a plant that failed after it) does next is
+  // not walking (a tumbling body's distance, work and penetration would swamp the metrics).
+  if (t_fall_) return;
   const model::State& st = *s.state;
   const double x = st.X[torso_].x;
   const bool first = !started_;
