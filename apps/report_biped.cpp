@@ -49,7 +49,7 @@ std::vector<BipedCase> biped_cases() {
       {"walk_1.2", "walk_1.2", "Walking, demanded 1.2 m/s", "native", "fails", ""},
       {"schedule", "schedule", "Velocity schedule 0 -> 0.5 -> 1.0 -> 0.3 m/s", "native", "", ""},
       {"passive", "passive", "No controller (u = 0): the reference of the fall detection", "native", "", ""},
-      {"mujoco_walk_0.5", "walk_0.5", "Walking, demanded 0.5 m/s, on the MuJoCo plant", "mujoco",
+      {"mujoco_walk_0.5", "walk_0.5_mujoco", "Walking, demanded 0.5 m/s, on the MuJoCo plant (debounced switches)", "mujoco",
        "tuned case, steady state after the second step", "6.28-6.30"},
   };
 }

@@ -562,11 +562,12 @@ TEST(BipedEstimate, AContactThatIsOffCanBeHeldOnTheSurface) {
 // ---- closed loop
 
 namespace {
-// The scenario's first `seconds` on the native plant with its own controller and sensors.
-sim::RunSummary run_for(const sim::Scenario& scenario, double seconds, sim::RunObserver* observer = nullptr) {
+// The scenario's first `seconds` on a plant (native by default) with its own controller and sensors.
+sim::RunSummary run_for(const sim::Scenario& scenario, double seconds, sim::RunObserver* observer = nullptr,
+                        const std::string& backend = "native") {
   sim::Scenario sc = scenario;
   sc.periods = sim::sampling_periods(seconds, sc.sampling_period);
-  auto plant = sim::make_plant("native", sc);
+  auto plant = sim::make_plant(backend, sc);
   auto c = sim::make_controller(sc);
   sim::Sensors sensors(sc.model, sc.measurement);
   return sim::run(*plant, *c, sensors, sim::initial_state(sc), sim::run_setup(sc), observer);
@@ -651,6 +652,23 @@ TEST(BipedController, WalksTenStepsAtHalfAMeterPerSecondOnTheNativePlant) {
   ASSERT_TRUE(w.mean_velocity.has_value());
   EXPECT_GT(*w.mean_velocity, 0.3);
   EXPECT_LT(*w.mean_velocity, 0.9);
+}
+
+TEST(BipedController, WalksTenStepsAtHalfAMeterPerSecondOnTheMujocoPlant) {
+  // walk_0.5_mujoco: walk_0.5 with debounced contact switches (MuJoCo's soft contacts chatter
+  // from sample to sample). Over 11 s at least 10 foot strikes and no fall (measured: 15 strikes,
+  // a fall at 12.26 s; with the switches as read it fell at 1.4 s after 2 strikes).
+  if (!sim::plant_available("mujoco")) GTEST_SKIP() << "the MuJoCo plant is not part of this build";
+  const sim::Scenario sc = control::load_scenario_file(kExamples + "/biped/cases/walk_0.5_mujoco.yaml");
+  ASSERT_EQ(sc.measurement.contact_debounce, 2);
+  sim::WalkRecorder walk(sc.model);
+  run_for(sc, 11.0, &walk, "mujoco");
+  const sim::WalkMetrics w = walk.metrics();
+  EXPECT_FALSE(w.fell) << w.fall_cause << " at " << w.t_fall.value_or(-1);
+  EXPECT_GE(w.steps, 10);
+  ASSERT_TRUE(w.mean_velocity.has_value());
+  EXPECT_GT(*w.mean_velocity, 0.3);
+  EXPECT_LT(*w.mean_velocity, 1.1);
 }
 
 TEST(BipedScenario, VelocityScheduleAndItsErrors) {

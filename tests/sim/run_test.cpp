@@ -306,6 +306,41 @@ TEST(Sensors, ContactSwitches) {
   EXPECT_EQ(sensors.measure(0, st, {}).contact, (std::vector<char>{1, 0, 0, 1}));  // no held flags given
 }
 
+// contact_debounce n: a switch follows its contact only after n consecutive samples read the other
+// way; a one-sample chatter never reaches the controller, a real change arrives n - 1 samples late.
+TEST(Sensors, DebouncedContactSwitches) {
+  const model::Model m = model::load_model_file(kExamples + "/biped/biped.yaml");
+  SensorOptions o;
+  o.dofs = {0};
+  o.contact_debounce = 2;
+  Sensors sensors(m, o);
+  model::State st(m);
+  const auto s_of = [&](int c) -> double& { return st.s[m.dofs[sensors.contact_dofs()[c]].index_in_kind]; };
+  s_of(0) = s_of(1) = 0.0, s_of(2) = s_of(3) = 1e-3;  // right foot down, left up
+  sensors.reset(st);
+  const auto read = [&] { return sensors.measure(0, st, {}).contact; };
+  EXPECT_EQ(read(), (std::vector<char>{1, 1, 0, 0}));  // the first sample as read
+  s_of(0) = 2e-6;                                       // the ball chatters off for one sample
+  EXPECT_EQ(read(), (std::vector<char>{1, 1, 0, 0}));
+  s_of(0) = 0.0;
+  EXPECT_EQ(read(), (std::vector<char>{1, 1, 0, 0}));
+  s_of(2) = 0.0;                                        // the left ball lands: late by one sample
+  EXPECT_EQ(read(), (std::vector<char>{1, 1, 0, 0}));
+  EXPECT_EQ(read(), (std::vector<char>{1, 1, 1, 0}));
+  s_of(1) = 1e-3;                                       // the right heel lifts, with a bounce back
+  EXPECT_EQ(read(), (std::vector<char>{1, 1, 1, 0}));
+  s_of(1) = 0.0;
+  EXPECT_EQ(read(), (std::vector<char>{1, 1, 1, 0}));
+  s_of(1) = 1e-3;
+  EXPECT_EQ(read(), (std::vector<char>{1, 1, 1, 0}));
+  EXPECT_EQ(read(), (std::vector<char>{1, 0, 1, 0}));
+  sensors.reset(st);                                    // a reset starts from the reading again
+  s_of(1) = 0.0;
+  EXPECT_EQ(read(), (std::vector<char>{1, 1, 1, 0}));
+  o.contact_debounce = 0;
+  EXPECT_THROW(Sensors(m, o), std::invalid_argument);
+}
+
 TEST(Sensors, SlidesAndRatesMeasuredAsTheyAre) {
   const model::Model m = model::load_model_file(kExamples + "/cartpole/cartpole.yaml");
   SensorOptions o;

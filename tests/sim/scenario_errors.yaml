@@ -67,6 +67,8 @@ cases:
      line: 8, field: "measurement.dofs", message: "expected a list, got a scalar"}
   - {replace: "seed: 42", with: "seed: -1",
      line: 10, field: "measurement.seed", message: "expected a whole number >= 0, got '-1'"}
+  - {replace: "seed: 42", with: "contact_debounce: 0",
+     line: 10, field: "measurement.contact_debounce", message: "must be between 1 and 100 samples, got 0"}
   - {replace: "seed: 42", with: "seed: 1.5",
      line: 10, field: "measurement.seed", message: "expected a whole number >= 0, got '1.5'"}
   - {replace: "seed: 42", with: "seed: 99999999999999999999999",

@@ -49,7 +49,7 @@ const std::vector<std::string> kInitialKeys = {"position", "rate"};
 const std::vector<std::string> kPlantKeys = {"method",   "rtol",           "atol",  "max_step",
                                              "rk4_step", "projection_tol", "mujoco"};
 const std::vector<std::string> kMujocoKeys = {"timestep", "integrator", "drop_hinges", "contacts", "on_warning"};
-const std::vector<std::string> kMeasurementKeys = {"dofs", "noise", "seed", "contact_tolerance"};
+const std::vector<std::string> kMeasurementKeys = {"dofs", "noise", "seed", "contact_tolerance", "contact_debounce"};
 const std::vector<std::string> kNoiseKeys = {"q", "qdot"};
 const std::vector<std::string> kControllerKeys = {"type", "delay", "u", "gains"};
 const std::vector<std::string> kGainKeys = {"actuator", "dof", "kp", "kd", "q_ref"};
@@ -334,6 +334,11 @@ void ScenarioLoader::read_measurement(const Field& f) {
   }
   if (auto s = m.optional("seed")) o.seed = whole(*s);
   if (auto c = m.optional("contact_tolerance")) o.contact_tolerance = nonnegative(*c);
+  if (auto c = m.optional("contact_debounce")) {
+    const unsigned long long n = whole(*c);
+    if (n < 1 || n > 100) fail(*c, fmt::format("must be between 1 and 100 samples, got {}", n));
+    o.contact_debounce = static_cast<int>(n);
+  }
 }
 
 void ScenarioLoader::read_controller(const Field& f) {

@@ -81,12 +81,15 @@ Sensors::Sensors(const model::Model& model, SensorOptions options)
   y_.q.resize(n);
   y_.qdot.resize(n);
   y_.contact.resize(contact_dofs_.size());
+  if (options_.contact_debounce < 1) throw std::invalid_argument("Sensors: contact_debounce must be >= 1");
+  other_.assign(contact_dofs_.size(), 0);
 }
 
 void Sensors::reset(const model::State& state, std::span<const double> hint) {
   truth_.reset(state, hint);
   rng_.seed(options_.seed);
   normal_.reset();
+  first_ = true;
 }
 
 const Measurement& Sensors::measure(double t, const model::State& state, std::span<const char> held) {
@@ -102,8 +105,12 @@ const Measurement& Sensors::measure(double t, const model::State& state, std::sp
     const int d = contact_dofs_[c];
     const bool touching = state.s[model_.dofs[d].index_in_kind] <= model_.dofs[d].lower + options_.contact_tolerance;
     const bool is_held = !held.empty() && held[d] != 0;
-    y_.contact[c] = touching || is_held ? 1 : 0;
+    const char raw = touching || is_held ? 1 : 0;
+    // Debounce: the switch follows the contact once it has read the other way n times running.
+    other_[c] = first_ || raw == y_.contact[c] ? 0 : other_[c] + 1;
+    if (first_ || other_[c] >= options_.contact_debounce) y_.contact[c] = raw, other_[c] = 0;
   }
+  first_ = false;
   return y_;
 }
 

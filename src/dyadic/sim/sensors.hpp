@@ -9,7 +9,9 @@
 //  * qdot of a dof: theta' (rotations) or sdot' (slides), the state's hinge rates;
 //  * contact switches (6.19): one per contact normal dof of the model (Model::dofs order), 1 if
 //    s' <= lower + contact_tolerance (the contact surface is the dof's lower bound, 0 unless the
-//    model says otherwise) or if the plant reports the dof held, else 0;
+//    model says otherwise) or if the plant reports the dof held, else 0; with contact_debounce
+//    n > 1 a switch changes only after n consecutive samples have read the other way (the first
+//    sample after a reset is taken as read);
 //  * noise: q and qdot of every measured dof get independent Gaussian noise N(0, sigma^2) with the
 //    dof's own sigmas, drawn from a std::mt19937_64 seeded by the scenario. The draws happen for
 //    every measured dof in order (q, then qdot), whatever its sigma, so changing one sigma does not
@@ -59,6 +61,10 @@ struct SensorOptions {
   std::vector<double> sigma_qdot;  ///< per measured dof, >= 0 [rad/s or m/s]; empty: all 0
   std::uint64_t seed = 1;          ///< of the noise generator
   double contact_tolerance = 1e-9; ///< [m] a contact normal dof this close to its surface is "in contact"
+  /// A switch changes its reading only when the contact has read the other way at this many
+  /// consecutive samples (1: every sample as read). A soft plant's contacts chatter (MuJoCo's
+  /// loaded foot leaves the ground by micrometres every other sample); a debounced switch does not.
+  int contact_debounce = 1;
 };
 
 class Sensors {
@@ -88,6 +94,8 @@ class Sensors {
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_;
   Measurement y_;
+  std::vector<int> other_;  ///< per contact: consecutive samples that read against the switch
+  bool first_ = true;       ///< the next measurement is the first after a reset
 };
 
 }  // namespace dyadic::sim
