@@ -91,7 +91,9 @@ TEST(Simbicon, TheSwingHipTargetMovesWithTheCentreOfMassAsTheBalanceLawSays) {
   EXPECT_NEAR(u1[actuator(hip_l)] - u0[actuator(hip_l)], -du, 1e-6);
   EXPECT_NEAR(u1[actuator(hip_r)] - u0[actuator(hip_r)], du, 1e-6);
   for (std::size_t a = 0; a < m.actuators.size(); ++a)
-    if (a != actuator(hip_l) && a != actuator(hip_r)) EXPECT_NEAR(u1[a], u0[a], 1e-9) << m.actuators[a].name;
+    if (a != actuator(hip_l) && a != actuator(hip_r)) {
+      EXPECT_NEAR(u1[a], u0[a], 1e-9) << m.actuators[a].name;
+    }
 }
 
 TEST(Simbicon, TheStateMachineSwitchesOnTimeAndOnTheSwingFootsStrike) {

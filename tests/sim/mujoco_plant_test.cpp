@@ -357,15 +357,23 @@ const std::string kFreeBody = "name: free_body\nspace: planar\nbodies:\n  - {nam
                               "  - name: free\n    alpha: ground\n    beta: box\n    links:\n"
                               "      - {rotation: pin, slides: [{axis: [1, 0]}, {axis: [0, 1]}]}\n";
 
+// The free body turned by 0.7 rad and moving at (0.3, -0.2) m/s, in a MuJoCo plant at t = 0.
+struct MovingFreeBody {
+  model::Model m = model::load_model_string(kFreeBody, "free_body.yaml");
+  MujocoPlant plant{m};
+  model::State start{m};
+  MovingFreeBody() {
+    start.theta[0] = 0.7, start.sdot[0] = 0.3, start.sdot[1] = -0.2;
+    complete(m, start);
+    plant.reset(start);
+  }
+};
+
 // An impulse is a force p / h over the next advance's first step: the momentum jumps by p, plus
 // gravity's m g over the advance (exact for a free body: the forces are constant in each step).
 TEST(MujocoPlant, AnImpulseOnAFreeBodyChangesItsMomentumByItself) {
-  const model::Model m = model::load_model_string(kFreeBody, "free_body.yaml");
-  MujocoPlant plant(m);
-  model::State s(m);
-  s.theta[0] = 0.7, s.sdot[0] = 0.3, s.sdot[1] = -0.2;
-  complete(m, s);
-  plant.reset(s);
+  MovingFreeBody body;
+  MujocoPlant& plant = body.plant;
   plant.advance(0.137);
   const Vec3 v0 = plant.state().Xdot[1];
   const double w0 = plant.state().omega[1].z;
@@ -387,12 +395,8 @@ TEST(MujocoPlant, AnImpulseOnAFreeBodyChangesItsMomentumByItself) {
 }
 
 TEST(MujocoPlant, AForceOverADurationGivesTheSameMomentumAsItsImpulse) {
-  const model::Model m = model::load_model_string(kFreeBody, "free_body.yaml");
-  MujocoPlant plant(m);
-  model::State s(m);
-  s.theta[0] = 0.7, s.sdot[0] = 0.3, s.sdot[1] = -0.2;
-  complete(m, s);
-  plant.reset(s);
+  MovingFreeBody body;
+  MujocoPlant& plant = body.plant;
   const Vec3 v0 = plant.state().Xdot[1], F{4.0, 2.5, 0.0};
   plant.advance(0.2);
   plant.set_external_force(1, F);
@@ -406,7 +410,7 @@ TEST(MujocoPlant, AForceOverADurationGivesTheSameMomentumAsItsImpulse) {
   EXPECT_NEAR(ex, 0.0, 1e-9);
   EXPECT_NEAR(ey, 0.0, 1e-9);
   EXPECT_NEAR(plant.state().omega[1].z, 0.7, 1e-9);
-  plant.reset(s);  // a reset clears the force
+  plant.reset(body.start);  // a reset clears the force
   plant.advance(0.1);
   EXPECT_NEAR(plant.state().Xdot[1].x, v0.x, 1e-9);
 }

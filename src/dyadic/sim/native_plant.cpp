@@ -95,6 +95,8 @@ struct NativePlant::Impl final : OdeSystem {
       : m(model),
         opt(o),
         plain_dyn(model),
+        external_force(model.bodies.size()),
+        external_impulse(model.bodies.size()),
         pos(model, mechanics::TaskKind::position),
         vel(model, mechanics::TaskKind::velocity),
         pos_plan(lsq::analyze(pos.pattern())),
@@ -112,8 +114,6 @@ struct NativePlant::Impl final : OdeSystem {
         held(model.dofs.size(), 0),
         side(model.dofs.size(), 0),
         sliding(model.dofs.size(), 0.0),
-        external_force(model.bodies.size()),
-        external_impulse(model.bodies.size()),
         sv(model) {
     const size_t N = m.bodies.size() - 1, L = m.num_link_spinors, nr = m.num_rotation_dofs, nt = m.num_translation_dofs();
     oR = 0, oX = oR + 4 * N, oS = oX + 3 * N, os = oS + 4 * L, ow = os + nt, oV = ow + 3 * N, oth = oV + 3 * N, osd = oth + nr;
@@ -288,37 +288,44 @@ struct NativePlant::Impl final : OdeSystem {
     return false;
   }
 
+  // One pass of the boundary test on the last solve's constraint forces (or, after an impulse
+  // solve, impulses): a sticking contact beyond its cone slides, against what held it; only if
+  // none does, a held bound or contact that pulls is released. Friction first: a negative normal
+  // force under sticking may only be the sticking's doing. Returns whether anything changed.
+  bool release_pass() {
+    bool changed = false;
+    for (int d : tangential) {
+      if (!held[d]) continue;
+      const double ft = dyn->constraint_force(d), fn = dyn->constraint_force(m.dofs[d].friction_normal);
+      if (std::abs(ft) > m.dofs[d].friction * std::max(fn, 0.0) * (1 + 1e-12) + 1e-12) {
+        held[d] = 0, sliding[d] = ft > 0 ? -1.0 : 1.0, changed = true;
+        events_out.push_back({t, d, "slip", ft});
+      }
+    }
+    if (changed) return true;
+    for (int d : unilateral) {
+      if (!held[d]) continue;
+      const double f = dyn->constraint_force(d);
+      // Released only when it really pulls: a force at round-off level (a dof resting on its
+      // bound with nothing pressing) stays held, else it would chatter between held and free.
+      if ((side[d] < 0 && f < -kReleaseForce) || (side[d] > 0 && f > kReleaseForce)) {
+        held[d] = 0, side[d] = 0, changed = true;
+        free_tangentials_of(d);
+        events_out.push_back({t, d, "bound released", f});
+      }
+    }
+    return changed;
+  }
+
   bool settle(model::State& s) {
     if (!any_unilateral_active()) return false;  // nothing held, nothing sliding: nothing to test
     bool changed_any = false;
     for (int d : tangential)  // a sliding contact at rest (e.g. stopped by an impact elsewhere) sticks
       if (sliding[d] != 0.0 && std::abs(dof_rate(s, d)) < 1e-12) sliding[d] = 0.0, held[d] = 1;
     for (int pass = 0; pass < 10; ++pass) {
-      bool changed = false;
       cache_valid = false;
       dyn->forward(s, u, held, sliding, body_forces());
-      // Friction first: a negative normal force under sticking may only be the sticking's doing.
-      for (int d : tangential) {
-        if (!held[d]) continue;
-        const double ft = dyn->constraint_force(d), fn = dyn->constraint_force(m.dofs[d].friction_normal);
-        if (std::abs(ft) > m.dofs[d].friction * std::max(fn, 0.0) * (1 + 1e-12) + 1e-12) {
-          held[d] = 0, sliding[d] = ft > 0 ? -1.0 : 1.0, changed = true;
-          events_out.push_back({t, d, "slip", ft});
-        }
-      }
-      if (!changed)
-        for (int d : unilateral) {
-          if (!held[d]) continue;
-          const double f = dyn->constraint_force(d);
-          // Released only when it really pulls: a force at round-off level (a dof resting on its
-          // bound with nothing pressing) stays held, else it would chatter between held and free.
-          if ((side[d] < 0 && f < -kReleaseForce) || (side[d] > 0 && f > kReleaseForce)) {
-            held[d] = 0, side[d] = 0, changed = true;
-            free_tangentials_of(d);
-            events_out.push_back({t, d, "bound released", f});
-          }
-        }
-      if (!changed) {  // dyn holds the solve of s with the final sets
+      if (!release_pass()) {  // dyn holds the solve of s with the final sets
         pack_to(s, cache_y), cache_u = u, cache_held = held, cache_sliding = sliding, cache_valid = true;
         break;
       }
@@ -371,26 +378,7 @@ struct NativePlant::Impl final : OdeSystem {
     external_impulse[body] = p;
     for (int pass = 0; pass < 10; ++pass) {
       dyn->impulse(st, held, external_impulse, sliding);
-      bool changed = false;
-      for (int d : tangential) {
-        if (!held[d]) continue;
-        const double pt = dyn->constraint_force(d), pn = dyn->constraint_force(m.dofs[d].friction_normal);
-        if (std::abs(pt) > m.dofs[d].friction * std::max(pn, 0.0) * (1 + 1e-12) + 1e-12) {
-          held[d] = 0, sliding[d] = pt > 0 ? -1.0 : 1.0, changed = true;
-          events_out.push_back({t, d, "slip", pt});
-        }
-      }
-      if (!changed)
-        for (int d : unilateral) {
-          if (!held[d]) continue;
-          const double f = dyn->constraint_force(d);
-          if ((side[d] < 0 && f < -kReleaseForce) || (side[d] > 0 && f > kReleaseForce)) {
-            held[d] = 0, side[d] = 0, changed = true;
-            free_tangentials_of(d);
-            events_out.push_back({t, d, "bound released", f});
-          }
-        }
-      if (!changed) break;
+      if (!release_pass()) break;
     }
     add_jump(st, dyn->result());
     for (int d : tangential)  // a contact sliding on keeps its friction against its new velocity
