@@ -25,6 +25,8 @@ add_dependencies(dyadic dyadic_build_commit)
 target_link_libraries(dyadic PRIVATE dyadic::io dyadic::lsq dyadic::mechanics dyadic::model fmt::fmt nlohmann_json::nlohmann_json)
 # `dyadic simulate` (cmd_simulate.cpp): the sampled-data loop; --plot runs python/plot_run.py.
 target_link_libraries(dyadic PRIVATE dyadic::sim dyadic::control)
+# `dyadic report` (cmd_report.cpp, report_biped.cpp): the report lists and the agreement rule.
+target_link_libraries(dyadic PRIVATE dyadic::report)
 target_compile_definitions(dyadic PRIVATE DYADIC_VERSION="${PROJECT_VERSION}" DYADIC_BUILD_TYPE="${CMAKE_BUILD_TYPE}$<$<BOOL:${DYADIC_SANITIZE}>:+sanitize>")
 target_compile_definitions(dyadic PRIVATE DYADIC_PYTHON_DIR="${PROJECT_SOURCE_DIR}/python" DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 target_link_libraries(dyadic PRIVATE dyadic::control_baseline)

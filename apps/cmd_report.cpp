@@ -1,10 +1,13 @@
 // dyadic report BENCHMARK: a benchmark of the thesis end to end, into DIR/cases/<name>/ (CSV, JSON),
 // DIR/report.json and, through python/report_<benchmark>.py, DIR/figures/*.png, DIR/report.md and
 // DIR/report.html. This file: the command, the helpers the reports share (report.hpp) and the
-// cart-pole report (section 6.1.3): the scenario files of cases nominal and 1-10
-// (examples/cartpole/cases), the baseline (Åström–Furuta, two tunings) from starts A and B, cases
-// nominal and 4 on the MuJoCo plant, and the robustness sweeps (parameter error, sampling period) of
-// every controller. The biped report (section 6.2.3) is report_biped.cpp.
+// cart-pole report (section 6.1.3): the runs of examples/cartpole/report.yaml — the scenario files
+// of cases nominal and 1-10 (examples/cartpole/cases), the baseline (Åström–Furuta, two tunings)
+// from starts A and B, cases nominal and 4 on the MuJoCo plant — and the robustness sweeps
+// (parameter error, sampling period) of every controller. The titles, the thesis' statements,
+// numbers and tolerances are the case files' `report:` blocks; the agreement rule and the per-case
+// rows the library dyadic::report (src/dyadic/report/). The biped report (section 6.2.3) is
+// report_biped.cpp.
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -25,6 +28,9 @@
 #include "dyadic/control/cartpole_controller.hpp"
 #include "dyadic/control/cartpole_min_time.hpp"
 #include "dyadic/control/scenario_controllers.hpp"
+#include "dyadic/report/agreement.hpp"
+#include "dyadic/report/rows.hpp"
+#include "dyadic/report/run_list.hpp"
 #include "dyadic/sim/run.hpp"
 
 #ifndef DYADIC_EXAMPLES_DIR
@@ -59,17 +65,15 @@ void progress(int i, int n, const std::string& name, const std::string& plant, c
   fmt::print(stderr, "[{:2}/{}] {:<18} {:<7} {}\n", i, n, name, plant, text);
 }
 
-json optional_number(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+std::string list_file(const ReportOptions& o) {
+  return std::string(DYADIC_EXAMPLES_DIR) + "/" + o.what + "/report.yaml";
+}
 
-json run_fields(const sim::RunSummary& r) {
-  json j;
-  j["completed"] = r.completed;
-  j["ended"] = {{"t", r.ended_t}, {"reason", r.completed ? std::string("duration reached") : r.ended_reason}};
-  j["t_end"] = r.t_end;
-  j["wall_time"] = r.wall_seconds;
-  j["max_abs_u_demanded"] = r.max_abs_u_demanded;
-  j["max_abs_u_applied"] = r.max_abs_u_applied;
-  return j;
+dyadic::report::ReportList load_list(const ReportOptions& o) {
+  dyadic::report::ReportList list = dyadic::report::load_report_list(list_file(o));
+  if (list.benchmark != o.what)
+    throw std::invalid_argument(fmt::format("report {}: {} is the list of benchmark '{}'", o.what, list.file, list.benchmark));
+  return list;
 }
 
 int finish_report(const ReportOptions& o, const json& rep, const std::string& script) {
@@ -91,70 +95,6 @@ using report::json;
 using report::ReportOptions;
 
 constexpr double kHold = 5.0;      // s: the pole must stay within the band for the run's last 5 s
-
-struct Case {
-  std::string name, file, title, controller, plant, start, group;
-  std::vector<std::string> groups;
-  std::string thesis;
-  std::string note = {};  ///< where and why ours differs, when it does
-};
-
-// The numbers the thesis states for a case (section 6.1.3), each compared within its tolerance:
-// the try in which the pole comes up (exactly: ours counts upward passes through the horizontal),
-// the peak demanded force (within kForceTolerance of the thesis' "about" value). Zero: not stated.
-struct ThesisNumbers {
-  int tries = 0;
-  double peak_force = 0.0;  // [N]
-};
-constexpr double kForceTolerance = 0.5;  // |ours / thesis - 1| <= 0.5
-ThesisNumbers thesis_numbers(const std::string& name) {
-  if (name == "case1") return {3, 0.0};      // "up in the 3rd try"
-  if (name == "case2") return {1, 100.0};    // "1st try, about 100 N"
-  if (name == "case3") return {2, 200.0};    // "one more fall" than case 2, "about 200 N"
-  return {};
-}
-
-// The report's cases: the thesis' (section 6.1.3, Table 6.3; docs/cartpole.md), the baseline, MuJoCo.
-std::vector<Case> cases() {
-  std::vector<Case> c = {
-      {"nominal", "nominal", "Nominal (Table 6.3), start A", "hierarchical", "native", "A", "tuning", {}, "tuned case"},
-      {"case1", "case1", "Case 1: p21 = p41 = 10, p13 = -0.5", "hierarchical", "native", "A", "tuning", {}, "up in the 3rd try"},
-      {"case2", "case2", "Case 2: p21 = p41 = 120, p13 = -1, no force limit", "hierarchical", "native", "A", "tuning", {},
-       "up in the 1st try, peak force about 100 N",
-       "without the limit, in the plant and in the controller's model alike, the pole comes up, but after 10 upward "
-       "passes and with demands to about 1660 N where the thesis needs one try and about 100 N; why ours demands so "
-       "much more is not yet measured (until session 6 the scenario lifted the limit for the plant only, and the "
-       "controller, still predicting the clipped force, never brought the pole up)"},
-      {"case3", "case3", "Case 3: case 2 with +-20 N (clipped)", "hierarchical", "native", "A", "tuning", {},
-       "one more fall, peak demand about 200 N"},
-      {"case4", "case4", "Case 4: nominal, start B", "hierarchical", "native", "B", "start", {"parameters", "noise", "sampling"},
-       "stabilised"},
-      {"case5", "case5", "Case 5: model errors 20 %", "hierarchical", "native", "B", "parameters", {}, "stable"},
-      {"case6", "case6", "Case 6: model errors 45 %", "hierarchical", "native", "B", "parameters", {},
-       "stable, weakly damped (50 % fails)"},
-      {"case7", "case7", "Case 7: noise (6.17), p = 1", "hierarchical", "native", "B", "noise", {}, "stabilised",
-       "with sigma = 0.1 pi rad (18 deg) on the measured angle the pole is balanced but leaves the +-10 deg band now and "
-       "then, so the strict criterion fails"},
-      {"case8", "case8", "Case 8: noise (6.17), p = 0.4", "hierarchical", "native", "B", "noise", {},
-       "stabilised, closer to the noise-free case",
-       "fusing the rates (p = 0.4 on theta', sdot') lets the pole fall again in some noise seeds (here seed 1; 1 of 4 "
-       "seeds in our runs), fusing only the positions keeps it up in all four (96-100 % in band, rms 3-5 deg, as p = 1): "
-       "our rate estimate extrapolated with the predicted accelerations is not the improvement the thesis found; without "
-       "noise p = 0.4 swings up as p = 1 does (1.38 s)"},
-      {"case9", "case9", "Case 9: sampling 0.03 s", "hierarchical", "native", "B", "sampling", {}, "stabilised"},
-      {"case10", "case10", "Case 10: sampling 0.06 s", "hierarchical", "native", "B", "sampling", {}, "stabilised (0.07 s fails)"},
-  };
-  for (const char* tuning : {"fragile", "robust"})
-    for (const char* start : {"A", "B"})
-      c.push_back({fmt::format("af_{}_{}", tuning, start), fmt::format("af_{}_{}", tuning, start),
-                   fmt::format("Åström–Furuta ({}), start {}", tuning, start), fmt::format("af_{}", tuning), "native", start,
-                   "baseline", {}, ""});
-  c.push_back({"hier_baseline_A", "nominal", "Hierarchical, start A", "hierarchical", "native", "A", "baseline", {}, ""});
-  c.push_back({"hier_baseline_B", "case4", "Hierarchical, start B", "hierarchical", "native", "B", "baseline", {}, ""});
-  c.push_back({"mujoco_nominal", "nominal", "Nominal on the MuJoCo plant", "hierarchical", "mujoco", "A", "mujoco", {}, "tuned case"});
-  c.push_back({"mujoco_case4", "case4", "Case 4 on the MuJoCo plant", "hierarchical", "mujoco", "B", "mujoco", {}, "stabilised"});
-  return c;
-}
 
 struct Score {
   sim::SwingUpRecorder::Metrics m;
@@ -250,26 +190,24 @@ int run_cartpole_report(const ReportOptions& o) {
       });
   rep["upright_band_deg"] = 10;
   json jc = json::array();
-  const auto all = cases();
+  const dyadic::report::ReportList list = report::load_list(o);
+  const int n = static_cast<int>(list.runs.size());
   int i = 0;
-  for (const Case& c : all) {
+  for (const dyadic::report::ReportRun& c : list.runs) {
     ++i;
     if (c.plant == "mujoco" && !sim::plant_available("mujoco")) continue;
-    const std::string file = (fs::path(cases_dir) / (c.file + ".yaml")).string();
-    const sim::Scenario sc = report::load_case(cases_dir, c.file);
+    const std::string file = (fs::path(cases_dir) / (c.scenario + ".yaml")).string();
+    const sim::Scenario sc = report::load_case(cases_dir, c.scenario);
+    const sim::ReportInfo& info = dyadic::report::report_info(list, c, sc);
     const fs::path dir = out / "cases" / c.name;
     const RunResult r = run_case(sc, c.plant, &dir);
     const Score& s = r.score;
-    report::progress(i, static_cast<int>(all.size()), c.name, c.plant, statement(s, r.summary));
+    report::progress(i, n, c.name, c.plant, statement(s, r.summary));
     json j;
-    j["name"] = c.name, j["title"] = c.title, j["controller"] = c.controller, j["plant"] = c.plant, j["start"] = c.start;
-    j["figure_group"] = c.group;
-    if (!c.groups.empty()) {
-      std::vector<std::string> g{c.group};
-      g.insert(g.end(), c.groups.begin(), c.groups.end());
-      j["groups"] = g;
-    }
-    j["dir"] = "cases/" + c.name, j["scenario"] = file, j["thesis"] = c.thesis, j["success"] = s.success;
+    j["name"] = c.name, j["title"] = info.title, j["controller"] = c.controller, j["plant"] = c.plant, j["start"] = info.start;
+    j["figure_group"] = info.group;
+    if (const json g = dyadic::report::groups(info); !g.is_null()) j["groups"] = g;
+    j["dir"] = "cases/" + c.name, j["scenario"] = file, j["thesis"] = info.thesis, j["success"] = s.success;
     j.update(report::run_fields(r.summary));
     j["time_to_upright"] = s.success ? json(s.m.time_to_upright) : json(nullptr);
     j["ratio_to_min_time"] = nullptr;  // below, once the minimum time is solved
@@ -277,24 +215,17 @@ int run_cartpole_report(const ReportOptions& o) {
     j["max_abs_u_demanded"] = r.summary.max_abs_u_demanded, j["max_abs_u_applied"] = r.summary.max_abs_u_applied;
     j["track_usage"] = s.m.max_abs_x, j["hit_stop"] = s.m.hit_stop;
     j["ours"] = statement(s, r.summary);
-    // agrees: it succeeds as the thesis' case does, and every number the thesis states is within
-    // its tolerance.
-    const ThesisNumbers tn = thesis_numbers(c.name);
-    json cmp = json::array();
-    std::string differs;
-    const auto compare = [&](const char* quantity, double thesis, double ours, bool ok, const std::string& tolerance) {
-      cmp.push_back({{"quantity", quantity}, {"thesis", thesis}, {"ours", ours}, {"tolerance", tolerance}, {"agrees", ok}});
-      if (!ok) differs += fmt::format("{}{} (thesis {:g}, ours {:g})", differs.empty() ? "" : ", ", quantity, thesis, ours);
-    };
-    if (tn.tries > 0) compare("tries", tn.tries, s.m.swings, s.success && s.m.swings == tn.tries, "exact");
-    if (tn.peak_force > 0)
-      compare("peak demanded force [N]", tn.peak_force, r.summary.max_abs_u_demanded,
-              std::abs(r.summary.max_abs_u_demanded / tn.peak_force - 1.0) <= kForceTolerance,
-              fmt::format("within {:.0f} %", 100.0 * kForceTolerance));
-    j["comparison"] = cmp;
-    j["agrees"] = c.thesis.empty() ? json(nullptr) : json(s.success && differs.empty());
+    // The thesis' numbers of the case file (report.thesis_numbers, tolerance): the try in which the
+    // pole comes up (ours counts upward passes through the horizontal; no try if it never does),
+    // the peak demanded force.
+    const dyadic::report::Agreement a = dyadic::report::agreement(
+        info, {.succeeded = s.success, .failed = !s.success},
+        {{"tries", "tries", static_cast<double>(s.m.swings), s.success},
+         {"peak_force", "peak demanded force [N]", r.summary.max_abs_u_demanded, true}});
+    j["comparison"] = a.comparison;
+    j["agrees"] = a.agrees;
     j["in_band_last_5s"] = s.m.in_band_last, j["rms_angle_last_5s_deg"] = s.m.rms_deg_last;
-    std::string note = differs.empty() ? c.note : "differs in " + differs + (c.note.empty() ? "" : "; " + c.note);
+    std::string note = dyadic::report::agreement_note(info, a);
     if (!s.success)
       note += fmt::format("{}over the last {:.0f} s: within +-10 deg {:.0f} % of the time, rms angle from upright {:.1f} deg",
                           note.empty() ? "" : "; ", kHold, 100.0 * s.m.in_band_last, s.m.rms_deg_last);

@@ -1,7 +1,9 @@
 // What the benchmark reports of `dyadic report BENCHMARK` share (cmd_report.cpp: the command, these
-// helpers and the cart-pole report; report_biped.cpp: the biped report): the options, loading and
-// shortening the case files, one progress line per run, the run fields every case records, and
-// writing report.json and the Python report.
+// helpers and the cart-pole report; report_biped.cpp: the biped report): the options, the report
+// list and loading and shortening the case files, one progress line per run, and writing
+// report.json and the Python report. The runs, their titles and the thesis' statements are data
+// (examples/<benchmark>/report.yaml and the case files' `report:` blocks); the agreement rule and
+// the per-run JSON are the library dyadic::report (src/dyadic/report/).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -10,6 +12,8 @@
 #include <string>
 
 #include "run_output.hpp"
+#include "dyadic/report/rows.hpp"
+#include "dyadic/report/run_list.hpp"
 #include "dyadic/sim/run.hpp"
 #include "dyadic/sim/scenario.hpp"
 
@@ -35,11 +39,14 @@ void set_duration(sim::Scenario& sc, double duration);
 /// One progress line on stderr: "[ i/n] name plant text".
 void progress(int i, int n, const std::string& name, const std::string& plant, const std::string& text);
 
-/// The fields of a run every report's case has: completed, ended {t, reason}, t_end, wall_time,
-/// max_abs_u_demanded, max_abs_u_applied.
-json run_fields(const sim::RunSummary& r);
-/// null for an empty optional.
-json optional_number(const std::optional<double>& v);
+/// The per-run JSON both reports write (dyadic/report/rows.hpp).
+using dyadic::report::optional_number;
+using dyadic::report::run_fields;
+
+/// The benchmark's report list: examples/<what>/report.yaml (dyadic/report/run_list.hpp), checked
+/// to be the list of benchmark <what>.
+std::string list_file(const ReportOptions& o);
+dyadic::report::ReportList load_list(const ReportOptions& o);
 
 /// Writes DIR/report.json, runs python/<script> DIR unless --no-plots, prints "report: FILE" on
 /// stdout. Returns the exit status (0).

@@ -1,6 +1,7 @@
-// dyadic report biped: the biped benchmark of the thesis (section 6.2.3) end to end — the case
-// files examples/biped/cases/{stand,walk_0.1,walk_0.5,walk_1.0,walk_1.2,schedule,passive}.yaml on
-// the native plant and walk_0.5 on the MuJoCo plant (with --full, sweeps of walk_0.5), into
+// dyadic report biped: the biped benchmark of the thesis (section 6.2.3) end to end — the runs of
+// examples/biped/report.yaml: the case files examples/biped/cases/{stand,walk_0.1,walk_0.5,walk_1.0,
+// walk_1.2,schedule,passive}.yaml on the native plant and walk_0.5 on the MuJoCo plant, their titles
+// and the thesis' statements in the case files' `report:` blocks (with --full, sweeps of walk_0.5), into
 // DIR/cases/<name>/ (CSV, JSON) and DIR/report.json; python/report_biped.py draws the figures
 // (contact phases, torso velocity, stick figures, an HTML animation) and writes DIR/report.md,
 // DIR/report.html (docs/biped-report.md).
@@ -23,6 +24,7 @@
 #include "run_output.hpp"
 #include "dyadic/control/biped_controller.hpp"
 #include "dyadic/mechanics/kinematics.hpp"
+#include "dyadic/report/agreement.hpp"
 #include "dyadic/sim/run.hpp"
 #include "dyadic/sim/walk_metrics.hpp"
 
@@ -32,27 +34,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kQuickDuration = 1.5;  // s: --quick, every run at most this long
-
-struct BipedCase {
-  std::string name, file, title, plant;
-  std::string thesis;   ///< what the thesis says about the case; empty: not in the thesis
-  std::string figures;  ///< the thesis' figures of the case, if any
-};
-
-std::vector<BipedCase> biped_cases() {
-  return {
-      {"stand", "stand", "Standing, demanded velocity 0", "native", "", ""},
-      {"walk_0.1", "walk_0.1", "Walking, demanded 0.1 m/s", "native", "stabilised", ""},
-      {"walk_0.5", "walk_0.5", "Walking, demanded 0.5 m/s (the tuned case)", "native",
-       "tuned case, steady state after the second step", "6.28-6.30"},
-      {"walk_1.0", "walk_1.0", "Walking, demanded 1.0 m/s", "native", "stabilised", ""},
-      {"walk_1.2", "walk_1.2", "Walking, demanded 1.2 m/s", "native", "fails", ""},
-      {"schedule", "schedule", "Velocity schedule 0 -> 0.5 -> 1.0 -> 0.3 m/s", "native", "", ""},
-      {"passive", "passive", "No controller (u = 0): the reference of the fall detection", "native", "", ""},
-      {"mujoco_walk_0.5", "walk_0.5", "Walking, demanded 0.5 m/s, on the MuJoCo plant", "mujoco",
-       "tuned case, steady state after the second step", "6.28-6.30"},
-  };
-}
 
 /// Per actuator the peak |u| (demanded, applied) and per contact switch the time it was on and how
 /// often it changed, over the run and up to a time (the fall: what the robot does after it is no
@@ -188,15 +169,13 @@ std::string statement(const sim::WalkMetrics& w, const sim::RunSummary& r, doubl
   return s;
 }
 
-/// Whether ours agrees with the thesis' statement: "fails" needs a fall (or a failed run); the
-/// others (the robot walks, stabilised) a completed run without a fall whose mean velocity after
-/// the start-up is at least half the demanded one (`demanded`, the last of the schedule); no
-/// statement, null.
-json agrees(const std::string& thesis, const sim::WalkMetrics& w, const sim::RunSummary& r, double demanded) {
-  if (thesis.empty()) return nullptr;
+/// Our ending as the agreement rule (dyadic/report/agreement.hpp) sees it: failed, a fall or a
+/// failed run; succeeded, a completed run without a fall whose mean velocity after the start-up is
+/// at least half the demanded one (`demanded`, the last of the schedule). A case whose thesis
+/// statement is "fails" (thesis_outcome: failure) agrees if it failed.
+dyadic::report::Ending ending(const sim::WalkMetrics& w, const sim::RunSummary& r, double demanded) {
   const bool failed = w.fell || !r.completed;
-  if (thesis == "fails") return failed;
-  return !failed && w.mean_velocity && *w.mean_velocity >= 0.5 * demanded;
+  return {.succeeded = !failed && w.mean_velocity && *w.mean_velocity >= 0.5 * demanded, .failed = failed};
 }
 
 json walk_json(const sim::WalkMetrics& w) {
@@ -275,24 +254,26 @@ int run_biped_report(const ReportOptions& o) {
   rep["quick"] = o.quick;
   rep["quick_duration"] = o.quick ? json(kQuickDuration) : json(nullptr);
   json jc = json::array();
-  const auto all = biped_cases();
+  const dyadic::report::ReportList list = load_list(o);
+  const auto& all = list.runs;
   std::optional<json> skel;
   int i = 0;
-  for (const BipedCase& c : all) {
+  for (const dyadic::report::ReportRun& c : all) {
     ++i;
     if (c.plant == "mujoco" && !sim::plant_available("mujoco")) {
       progress(i, static_cast<int>(all.size()), c.name, c.plant, "skipped: the MuJoCo plant is not part of this build");
       continue;
     }
-    sim::Scenario sc = load_case(dir, c.file);
+    sim::Scenario sc = load_case(dir, c.scenario);
+    const sim::ReportInfo& info = dyadic::report::report_info(list, c, sc);
     if (o.quick && sc.duration > kQuickDuration) set_duration(sc, kQuickDuration);
     if (!skel) skel = skeleton(sc);
     const double scheduled = static_cast<double>(sc.periods) * sc.sampling_period;
     const fs::path case_dir = out / "cases" / c.name;
     json j;
-    j["name"] = c.name, j["title"] = c.title, j["plant"] = c.plant, j["dir"] = "cases/" + c.name;
+    j["name"] = c.name, j["title"] = info.title, j["plant"] = c.plant, j["dir"] = "cases/" + c.name;
     j["scenario"] = sc.file, j["controller"] = sim::controller_name(sc.controller);
-    j["thesis"] = c.thesis, j["thesis_figures"] = c.figures;
+    j["thesis"] = info.thesis, j["thesis_figures"] = info.figures;
     j["duration"] = scheduled, j["sampling_period"] = sc.sampling_period;
     j["demanded_velocity"] = demanded_velocity(sc);
     try {
@@ -303,7 +284,8 @@ int run_biped_report(const ReportOptions& o) {
       j.update(r.trace);
       j["ours"] = r.statement(scheduled);
       const json& dv = j["demanded_velocity"];
-      j["agrees"] = agrees(c.thesis, w, r.run.summary, dv.empty() ? 0.0 : dv.back()[1].get<double>());
+      j["agrees"] = dyadic::report::agreement(info, ending(w, r.run.summary, dv.empty() ? 0.0 : dv.back()[1].get<double>()), {})
+                        .agrees;
       j["error"] = nullptr;
       progress(i, static_cast<int>(all.size()), c.name, c.plant,
                fmt::format("{} (wall {:.1f} s)", j["ours"].get<std::string>(), r.run.summary.wall_seconds));

@@ -78,7 +78,7 @@ target_link_libraries(dyadic_sim_mujoco PUBLIC dyadic::model dyadic_mujoco PRIVA
 # exist (dyadic_sim_native, dyadic_sim_mujoco above, in any order: generator expressions); without
 # one, `make_plant` reports that backend as missing (DYADIC_HAVE_NATIVE_PLANT, DYADIC_HAVE_MUJOCO_PLANT).
 # A backend without a target of its own may instead add its sources to this target, with its define.
-add_library(dyadic_sim dyadic/sim/scenario.cpp dyadic/sim/sensors.cpp dyadic/sim/basic_controllers.cpp dyadic/sim/run.cpp
+add_library(dyadic_sim dyadic/sim/scenario.cpp dyadic/sim/report_info.cpp dyadic/sim/sensors.cpp dyadic/sim/basic_controllers.cpp dyadic/sim/run.cpp
   dyadic/sim/swing_up_metrics.cpp dyadic/sim/walk_metrics.cpp)
 add_library(dyadic::sim ALIAS dyadic_sim)
 # nlohmann_json is public: summary_json and WalkRecorder::to_json take and give its ordered_json.
@@ -96,3 +96,12 @@ endforeach()
 include(${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/control.cmake OPTIONAL)
 # The Åström–Furuta baseline for the cart-pole (energy swing-up + LQR catch).
 include(${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/baseline.cmake OPTIONAL)
+
+# dyadic::report — what the benchmark reports of `dyadic report` share: the report lists
+# (examples/<benchmark>/report.yaml), the agreement rule of a run with the thesis' case (its
+# statement, numbers and tolerances: the case files' `report:` blocks, sim::ReportInfo) and the
+# per-run JSON rows. Uses sim (the scenario and its report block, RunSummary).
+add_library(dyadic_report dyadic/report/run_list.cpp dyadic/report/agreement.cpp dyadic/report/rows.cpp)
+add_library(dyadic::report ALIAS dyadic_report)
+target_include_directories(dyadic_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dyadic_report PUBLIC dyadic::sim dyadic::model nlohmann_json::nlohmann_json PRIVATE yaml-cpp fmt::fmt)

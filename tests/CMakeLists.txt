@@ -102,6 +102,12 @@ gtest_discover_tests(sim_tests TEST_PREFIX "sim." DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(cli)
 
+# dyadic::report: the agreement rule on constructed cases, the report lists, the examples' lists.
+add_executable(report_tests report/report_test.cpp)
+target_link_libraries(report_tests PRIVATE dyadic::report dyadic::control GTest::gtest_main)
+target_compile_definitions(report_tests PRIVATE DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+gtest_discover_tests(report_tests TEST_PREFIX "report." DISCOVERY_TIMEOUT 60)
+
 add_executable(native_vs_mujoco_tests sim/native_vs_mujoco_test.cpp)
 target_link_libraries(native_vs_mujoco_tests PRIVATE dyadic::sim_native dyadic::sim_mujoco GTest::gtest_main)
 target_compile_definitions(native_vs_mujoco_tests PRIVATE DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

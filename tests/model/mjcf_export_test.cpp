@@ -793,11 +793,12 @@ std::map<std::string, model::MjcfOptions> example_options() {
 }
 
 // The model files of examples/ (scenario files — examples/scenarios/, examples/*/cases/ — name
-// their model with a top-level `model:` key and are not models).
+// their model with a top-level `model:` key, the report lists examples/*/report.yaml their
+// benchmark with `benchmark:`; neither is a model).
 bool is_scenario(const std::filesystem::path& p) {
   std::ifstream in(p);
   for (std::string line; std::getline(in, line);)
-    if (line.rfind("model:", 0) == 0) return true;
+    if (line.rfind("model:", 0) == 0 || line.rfind("benchmark:", 0) == 0) return true;
   return false;
 }
 

@@ -167,3 +167,27 @@ cases:
      line: 14, field: "actuator_limits.u1", message: "lower limit 3 is above the upper limit 1"}
   - {append: "version: 2\n",
      line: 14, field: "version", message: "unsupported format version 2"}
+
+  # Report (the `report:` block of dyadic report)
+  - {append: "report: 3\n",
+     line: 14, field: "report", message: "expected a report block (keys: title, group"}
+  - {append: "report: {title: t, grop: tuning}\n",
+     line: 14, field: "report.grop", message: "unknown key (did you mean 'group'?)"}
+  - {append: "report: {group: tuning}\n",
+     line: 14, field: "report.title", message: "required key is missing"}
+  - {append: "report: {title: [a, b]}\n",
+     line: 14, field: "report.title", message: "expected a string, got a list"}
+  - {append: "report: {title: t, groups: noise}\n",
+     line: 14, field: "report.groups", message: "expected a list, got a scalar"}
+  - {append: "report: {title: t, thesis_outcome: maybe}\n",
+     line: 14, field: "report.thesis_outcome", message: "expected success or failure, got 'maybe'"}
+  - {append: "report: {title: t, thesis_numbers: {trys: 3}}\n",
+     line: 14, field: "report.thesis_numbers.trys", message: "unknown quantity (did you mean 'tries'?)"}
+  - {append: "report: {title: t, thesis_numbers: {tries: three}}\n",
+     line: 14, field: "report.thesis_numbers.tries", message: "expected a number"}
+  - {append: "report: {title: t, tolerance: {tries: 0.5}}\n",
+     line: 14, field: "report.tolerance", message: "a tolerance needs thesis_numbers to apply to"}
+  - {append: "report: {title: t, thesis_numbers: {tries: 3}, tolerance: {peak_force: 0.5}}\n",
+     line: 14, field: "report.tolerance.peak_force", message: "unknown quantity; the tolerances (of thesis_numbers) has: tries"}
+  - {append: "report:\n  title: t\n  thesis_numbers: {peak_force: 100}\n  tolerance: {peak_force: -0.5}\n",
+     line: 17, field: "report.tolerance.peak_force", message: "must be >= 0, got -0.5"}

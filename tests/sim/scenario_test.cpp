@@ -79,6 +79,45 @@ TEST(Scenario, ValidBaseLoadsWithWhatItSays) {
   EXPECT_EQ(s.csv_every, 1);
   EXPECT_FALSE(s.controller_model_override);
   EXPECT_EQ(&s.controller_model(), &s.model);
+  EXPECT_FALSE(s.report);  // no `report:` block
+}
+
+// The `report:` block of dyadic report (docs/scenario-format.md): every key as written, the
+// numbers and tolerances in file order; the rest of the scenario as without it.
+TEST(Scenario, ReportBlockIsReadAsWritten) {
+  const Scenario s = load(base_scenario() +
+                          "report:\n"
+                          "  title: \"Case 2: p21 = 120\"\n"
+                          "  group: tuning\n"
+                          "  groups: [noise, sampling]\n"
+                          "  start: B\n"
+                          "  thesis: \"up in the 1st try, about 100 N\"\n"
+                          "  thesis_outcome: failure\n"
+                          "  figures: 6.28-6.30\n"
+                          "  thesis_numbers: {peak_force: 100, tries: 1}\n"
+                          "  tolerance: {peak_force: 0.5}\n"
+                          "  note: >-\n"
+                          "    two\n"
+                          "    lines\n");
+  ASSERT_TRUE(s.report);
+  const sim::ReportInfo& r = *s.report;
+  EXPECT_EQ(r.title, "Case 2: p21 = 120");
+  EXPECT_EQ(r.group, "tuning");
+  EXPECT_EQ(r.groups, (std::vector<std::string>{"noise", "sampling"}));
+  EXPECT_EQ(r.start, "B");
+  EXPECT_EQ(r.thesis, "up in the 1st try, about 100 N");
+  EXPECT_FALSE(r.thesis_succeeds);
+  EXPECT_EQ(r.figures, "6.28-6.30");
+  EXPECT_EQ(r.thesis_numbers, (std::vector<std::pair<std::string, double>>{{"peak_force", 100.0}, {"tries", 1.0}}));
+  EXPECT_EQ(r.tolerance, (std::vector<std::pair<std::string, double>>{{"peak_force", 0.5}}));
+  EXPECT_EQ(r.note, "two lines");
+  EXPECT_EQ(s.periods, 200);
+  // Only the title is required; a thesis' case succeeds unless it says otherwise.
+  const Scenario t = load(base_scenario() + "report: {title: t}\n");
+  ASSERT_TRUE(t.report);
+  EXPECT_TRUE(t.report->thesis_succeeds);
+  EXPECT_TRUE(t.report->thesis.empty());
+  EXPECT_TRUE(t.report->thesis_numbers.empty());
 }
 
 TEST(Scenario, DefaultsAreAsDocumented) {

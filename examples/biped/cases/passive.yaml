@@ -26,3 +26,6 @@ measurement:                        # what the thesis' robot measures: the actua
 
 controller:
   type: zero
+
+report:                            # dyadic report (docs/scenario-format.md, "report")
+  title: "No controller (u = 0): the reference of the fall detection"

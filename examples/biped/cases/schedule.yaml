@@ -26,3 +26,6 @@ controller:
   type: biped_hierarchical
   velocity: [[0, 0], [2, 0], [6, 0.5], [14, 0.5], [18, 1.0], [26, 1.0], [30, 0.3]]   # [t s, m/s]
   delay: 1
+
+report:                            # dyadic report (docs/scenario-format.md, "report")
+  title: "Velocity schedule 0 -> 0.5 -> 1.0 -> 0.3 m/s"

@@ -29,3 +29,6 @@ controller:
   type: biped_hierarchical
   velocity: 0                       # [m/s] stand still
   delay: 1                          # u computed for t + T (6.6) takes effect one period later
+
+report:                            # dyadic report (docs/scenario-format.md, "report")
+  title: "Standing, demanded velocity 0"

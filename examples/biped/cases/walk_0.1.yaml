@@ -29,3 +29,7 @@ controller:
   type: biped_hierarchical
   velocity: 0.1                     # [m/s] the demanded horizontal torso velocity
   delay: 1                          # u computed for t + T (6.6) takes effect one period later
+
+report:                            # dyadic report (docs/scenario-format.md, "report")
+  title: "Walking, demanded 0.1 m/s"
+  thesis: "stabilised"             # the thesis' statement (section 6.2.3)

@@ -29,3 +29,8 @@ controller:
   type: biped_hierarchical
   velocity: 0.5                     # [m/s] the demanded horizontal torso velocity
   delay: 1                          # u computed for t + T (6.6) takes effect one period later
+
+report:                            # dyadic report (docs/scenario-format.md, "report")
+  title: "Walking, demanded 0.5 m/s (the tuned case)"
+  thesis: "tuned case, steady state after the second step"  # the thesis' statement (section 6.2.3)
+  figures: "6.28-6.30"             # the thesis' figures of the case

@@ -29,3 +29,8 @@ controller:
   type: biped_hierarchical
   velocity: 1.2                     # [m/s] the demanded horizontal torso velocity
   delay: 1                          # u computed for t + T (6.6) takes effect one period later
+
+report:                            # dyadic report (docs/scenario-format.md, "report")
+  title: "Walking, demanded 1.2 m/s"
+  thesis: "fails"                  # the thesis' statement (section 6.2.3)
+  thesis_outcome: failure          # the thesis' case fails

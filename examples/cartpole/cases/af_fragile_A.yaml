@@ -14,3 +14,8 @@ measurement:
 controller:
   type: astrom_furuta
   tuning: fragile
+
+report:                            # dyadic report (docs/scenario-format.md, "report")
+  title: "Åström–Furuta (fragile), start A"
+  group: baseline                  # the report's table
+  start: "A"

@@ -14,3 +14,8 @@ measurement:
 controller:
   type: astrom_furuta
   tuning: robust
+
+report:                            # dyadic report (docs/scenario-format.md, "report")
+  title: "Åström–Furuta (robust), start A"
+  group: baseline                  # the report's table
+  start: "A"

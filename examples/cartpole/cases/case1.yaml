@@ -17,3 +17,10 @@ controller:
   type: cartpole_hierarchical
   delay: 1                 # u computed for the state extrapolated to t + T takes effect at t + T (6.6)
   laws: {p21: 10, p22: 2*3.16227766, p41: 10, p42: 2*3.16227766, p13: -0.5}
+
+report:                            # dyadic report (docs/scenario-format.md, "report")
+  title: "Case 1: p21 = p41 = 10, p13 = -0.5"
+  group: tuning                    # the report's table
+  start: "A"
+  thesis: "up in the 3rd try"      # the thesis' statement (section 6.1.3)
+  thesis_numbers: {tries: 3}       # compared with ours

@@ -17,3 +17,8 @@ controller:
   type: cartpole_hierarchical
   delay: 1                 # u computed for the state extrapolated to t + T takes effect at t + T (6.6)
 
+report:                            # dyadic report (docs/scenario-format.md, "report")
+  title: "Case 10: sampling 0.06 s"
+  group: sampling                  # the report's table
+  start: "B"
+  thesis: "stabilised (0.07 s fails)"  # the thesis' statement (section 6.1.3)

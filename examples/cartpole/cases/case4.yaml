@@ -17,3 +17,9 @@ controller:
   type: cartpole_hierarchical
   delay: 1                 # u computed for the state extrapolated to t + T takes effect at t + T (6.6)
 
+report:                            # dyadic report (docs/scenario-format.md, "report")
+  title: "Case 4: nominal, start B"
+  group: start                     # the report's table
+  groups: [parameters, noise, sampling]  # its tables also show it
+  start: "B"
+  thesis: "stabilised"             # the thesis' statement (section 6.1.3)

@@ -18,3 +18,11 @@ controller:
   type: cartpole_hierarchical
   delay: 1                 # u computed for the state extrapolated to t + T takes effect at t + T (6.6)
 
+report:                            # dyadic report (docs/scenario-format.md, "report")
+  title: "Case 7: noise (6.17), p = 1"
+  group: noise                     # the report's table
+  start: "B"
+  thesis: "stabilised"             # the thesis' statement (section 6.1.3)
+  note: >-                         # where and why ours differs
+    with sigma = 0.1 pi rad (18 deg) on the measured angle the pole is balanced but leaves the +-10
+    deg band now and then, so the strict criterion fails

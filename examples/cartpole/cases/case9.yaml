@@ -17,3 +17,8 @@ controller:
   type: cartpole_hierarchical
   delay: 1                 # u computed for the state extrapolated to t + T takes effect at t + T (6.6)
 
+report:                            # dyadic report (docs/scenario-format.md, "report")
+  title: "Case 9: sampling 0.03 s"
+  group: sampling                  # the report's table
+  start: "B"
+  thesis: "stabilised"             # the thesis' statement (section 6.1.3)

@@ -17,3 +17,8 @@ controller:
   type: cartpole_hierarchical
   delay: 1                 # u computed for the state extrapolated to t + T takes effect at t + T (6.6)
 
+report:                            # dyadic report (docs/scenario-format.md, "report")
+  title: "Nominal (Table 6.3), start A"
+  group: tuning                    # the report's table
+  start: "A"
+  thesis: "tuned case"             # the thesis' statement (section 6.1.3)

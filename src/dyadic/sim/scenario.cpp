@@ -44,7 +44,8 @@ constexpr long long kMaxPeriods = 100'000'000;
 
 const std::vector<std::string> kTopKeys = {"name",    "version",         "model",   "controller_model",
                                            "duration", "sampling_period", "initial", "plant",
-                                           "actuator_limits", "measurement", "controller", "output"};
+                                           "actuator_limits", "measurement", "controller", "output",
+                                           "report"};
 const std::vector<std::string> kInitialKeys = {"position", "rate"};
 const std::vector<std::string> kPlantKeys = {"method",   "rtol",           "atol",  "max_step",
                                              "rk4_step", "projection_tol", "mujoco"};
@@ -179,6 +180,7 @@ Scenario ScenarioLoader::load(const YAML::Node& root) {
   sc_.controller.u.assign(n_act, 0.0);
   if (auto f = top.optional("controller")) read_controller(*f);
   if (auto f = top.optional("output")) read_output(*f);
+  if (auto f = top.optional("report")) sc_.report = read_report_info(*this, *f);
   return std::move(sc_);
 }
 

@@ -1,7 +1,8 @@
 // The scenario file (docs/scenario-format.md): one simulation run of the sampled-data loop — the
 // plant's model, optionally a different model for the controller (parameter-error studies), the
 // initial state, duration and sampling period, the plant's integrator options, actuator limits,
-// the measurement (dofs, noise, seed), the controller and the output options.
+// the measurement (dofs, noise, seed), the controller, the output options and the report block
+// of `dyadic report` (report_info.hpp).
 //
 // The loader checks the file as the model loader does (yaml_fields.hpp): every problem is a
 // model::ModelError whose what() is one line "FILE:LINE: FIELD: what is wrong"; problems inside a
@@ -21,6 +22,7 @@
 #include "dyadic/sim/basic_controllers.hpp"
 #include "dyadic/sim/controller.hpp"
 #include "dyadic/sim/native_plant.hpp"
+#include "dyadic/sim/report_info.hpp"
 #include "dyadic/sim/sensors.hpp"
 
 namespace dyadic::sim {
@@ -96,6 +98,7 @@ struct Scenario {
   SensorOptions measurement;              ///< `measurement:` (default: every dof, no noise, seed 1)
   ControllerSpec controller;              ///< `controller:` (default zero)
   int csv_every = 1;                      ///< `output.csv_every`: a time-series row every N samples
+  std::optional<ReportInfo> report;       ///< `report:` (for `dyadic report`; absent: none)
 };
 
 /// Where the controller's model (`controller_model`) believes other actuator limits than the plant

@@ -1,0 +1,22 @@
+# The runs of `dyadic report biped` (docs/biped-report.md), in the report's order: per run its name
+# (its directory cases/<name>/ of the report), the case file it runs (`scenario`, without .yaml, in
+# cases/ or --cases DIR; default the name) and the plant (native or mujoco; default native). A run's
+# title, the thesis' statement and figures are its case file's `report:` block, or the run's own
+# `report:` block where a case file is run again (on the MuJoCo plant). Format:
+# docs/scenario-format.md, "Report lists".
+benchmark: biped
+runs:
+  - {name: stand}
+  - {name: walk_0.1}
+  - {name: walk_0.5}
+  - {name: walk_1.0}
+  - {name: walk_1.2}
+  - {name: schedule}
+  - {name: passive}              # no controller: the reference of the fall detection
+  - name: mujoco_walk_0.5        # skipped in a build without the MuJoCo plant
+    scenario: walk_0.5
+    plant: mujoco
+    report:
+      title: "Walking, demanded 0.5 m/s, on the MuJoCo plant"
+      thesis: "tuned case, steady state after the second step"
+      figures: "6.28-6.30"
