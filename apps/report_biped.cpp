@@ -1,6 +1,7 @@
-// dyadic report biped: the biped benchmark of the thesis (section 6.2.3) end to end — the case
-// files examples/biped/cases/{stand,walk_0.1,walk_0.5,walk_1.0,walk_1.2,schedule,passive}.yaml on
-// the native plant and walk_0.5 on the MuJoCo plant (with --full, sweeps of walk_0.5), into
+// dyadic report biped: the biped benchmark of the thesis (section 6.2.3) end to end — the runs of
+// examples/biped/report.yaml: the case files examples/biped/cases/{stand,walk_0.1,walk_0.5,walk_1.0,
+// walk_1.2,schedule,passive}.yaml on the native plant and walk_0.5 on the MuJoCo plant, their titles
+// and the thesis' statements in the case files' `report:` blocks (with --full, sweeps of walk_0.5), into
 // DIR/cases/<name>/ (CSV, JSON) and DIR/report.json; python/report_biped.py draws the figures
 // (contact phases, torso velocity, stick figures, an HTML animation) and writes DIR/report.md,
 // DIR/report.html (docs/biped-report.md).
@@ -23,6 +24,7 @@
 #include "run_output.hpp"
 #include "dyadic/control/biped_controller.hpp"
 #include "dyadic/mechanics/kinematics.hpp"
+#include "dyadic/report/agreement.hpp"
 #include "dyadic/sim/run.hpp"
 #include "dyadic/sim/walk_metrics.hpp"
 
@@ -33,40 +35,14 @@ namespace fs = std::filesystem;
 
 constexpr double kQuickDuration = 1.5;  // s: --quick, every run at most this long
 
-struct BipedCase {
-  std::string name, file, title, plant;
-  std::string thesis;   ///< what the thesis says about the case; empty: not in the thesis
-  std::string figures;  ///< the thesis' figures of the case, if any
-};
-
-std::vector<BipedCase> biped_cases() {
-  return {
-      {"stand", "stand", "Standing, demanded velocity 0", "native", "", ""},
-      {"walk_0.1", "walk_0.1", "Walking, demanded 0.1 m/s", "native", "stabilised", ""},
-      {"walk_0.5", "walk_0.5", "Walking, demanded 0.5 m/s (the tuned case)", "native",
-       "tuned case, steady state after the second step", "6.28-6.30"},
-      {"walk_1.0", "walk_1.0", "Walking, demanded 1.0 m/s", "native", "stabilised", ""},
-      {"walk_1.2", "walk_1.2", "Walking, demanded 1.2 m/s", "native", "fails", ""},
-      {"schedule", "schedule", "Velocity schedule 0 -> 0.5 -> 1.0 -> 0.3 m/s", "native", "", ""},
-      {"passive", "passive", "No controller (u = 0): the reference of the fall detection", "native", "", ""},
-      {"mujoco_walk_0.5", "walk_0.5_mujoco", "Walking, demanded 0.5 m/s, on the MuJoCo plant (debounced switches)", "mujoco",
-       "tuned case, steady state after the second step", "6.28-6.30"},
-  };
-}
-
 /// Per actuator the peak |u| (demanded, applied) and per contact switch the time it was on and how
 /// often it changed, over the run and up to a time (the fall: what the robot does after it is no
 /// gait, and the plant's inputs may blow up before it fails). A switch's value at t_k counts for
-/// [t_k, t_k+1). Also the torso's x and the foot strikes seen by the switches (a foot's first
-/// switch on after none) up to that time.
+/// [t_k, t_k+1). Also the torso's x up to that time. (The strikes are the walk metrics', which end
+/// at the fall and ignore bounces.)
 class BipedTrace final : public sim::RunObserver {
  public:
-  explicit BipedTrace(const model::Model& m) : m_(m), dofs_(m.contact_dofs()) {
-    for (int d : dofs_) {
-      const int body = m.hinges[m.dofs[d].hinge].alpha == 0 ? m.hinges[m.dofs[d].hinge].beta : m.hinges[m.dofs[d].hinge].alpha;
-      foot_.push_back(body);
-    }
-  }
+  explicit BipedTrace(const model::Model& m) : m_(m), dofs_(m.contact_dofs()) {}
   void on_sample(const sim::Sample& s) override {
     t_.push_back(s.t);
     x_.push_back(s.state->X[1].x);
@@ -97,24 +73,13 @@ class BipedTrace final : public sim::RunObserver {
       const model::Dof& d = m_.dofs[dofs_[i]];
       contacts[d.name] = {{"hinge", m_.hinges[d.hinge].name}, {"on", on}, {"off", std::max(span - on, 0.0)}, {"switches", sw}};
     }
-    long long strikes = 0;
-    std::vector<int> feet = foot_;
-    std::sort(feet.begin(), feet.end());
-    feet.erase(std::unique(feet.begin(), feet.end()), feet.end());
-    for (int f : feet)
-      for (std::size_t k = 1; k < n; ++k) {
-        bool before = false, now = false;
-        for (std::size_t i = 0; i < nc; ++i)
-          if (foot_[i] == f) before = before || c_[(k - 1) * nc + i], now = now || c_[k * nc + i];
-        strikes += now && !before;
-      }
-    return {{"t", n ? t_[n - 1] : 0.0}, {"distance", n ? x_[n - 1] - x_[0] : 0.0}, {"strikes", strikes},
-            {"max_abs_u", peaks}, {"contacts", contacts}};
+    return {{"t", n ? t_[n - 1] : 0.0}, {"distance", n ? x_[n - 1] - x_[0] : 0.0}, {"max_abs_u", peaks},
+            {"contacts", contacts}};
   }
 
  private:
   const model::Model& m_;
-  std::vector<int> dofs_, foot_;
+  std::vector<int> dofs_;
   std::vector<double> t_, x_, ud_, ua_;
   std::vector<char> c_;
 };
@@ -170,12 +135,11 @@ std::string fmt_opt(const std::optional<double>& v, const char* f) {
   return v ? fmt::format(fmt::runtime(f), *v) : std::string("—");
 }
 
-/// Our result in words; `strikes`: the foot strikes up to the fall (a fallen robot's later
-/// "steps" are no gait).
-std::string statement(const sim::WalkMetrics& w, const sim::RunSummary& r, double scheduled, long long strikes) {
+/// Our result in words (the walk metrics end at the fall: its steps are the strikes up to it).
+std::string statement(const sim::WalkMetrics& w, const sim::RunSummary& r, double scheduled) {
   std::string s;
   if (w.fell) {
-    s = fmt::format("fell at t = {:.2f} s ({}) after {} step{}", *w.t_fall, w.fall_cause, strikes, strikes == 1 ? "" : "s");
+    s = fmt::format("fell at t = {:.2f} s ({}) after {} step{}", *w.t_fall, w.fall_cause, w.steps, w.steps == 1 ? "" : "s");
   } else if (!r.completed) {
     s = fmt::format("did not fall, but the run ended at t = {:.2f} s", r.ended_t);
   } else if (w.steps == 0) {
@@ -188,15 +152,13 @@ std::string statement(const sim::WalkMetrics& w, const sim::RunSummary& r, doubl
   return s;
 }
 
-/// Whether ours agrees with the thesis' statement: "fails" needs a fall (or a failed run); the
-/// others (the robot walks, stabilised) a completed run without a fall whose mean velocity after
-/// the start-up is at least half the demanded one (`demanded`, the last of the schedule); no
-/// statement, null.
-json agrees(const std::string& thesis, const sim::WalkMetrics& w, const sim::RunSummary& r, double demanded) {
-  if (thesis.empty()) return nullptr;
+/// Our ending as the agreement rule (dyadic/report/agreement.hpp) sees it: failed, a fall or a
+/// failed run; succeeded, a completed run without a fall whose mean velocity after the start-up is
+/// at least half the demanded one (`demanded`, the last of the schedule). A case whose thesis
+/// statement is "fails" (thesis_outcome: failure) agrees if it failed.
+dyadic::report::Ending ending(const sim::WalkMetrics& w, const sim::RunSummary& r, double demanded) {
   const bool failed = w.fell || !r.completed;
-  if (thesis == "fails") return failed;
-  return !failed && w.mean_velocity && *w.mean_velocity >= 0.5 * demanded;
+  return {.succeeded = !failed && w.mean_velocity && *w.mean_velocity >= 0.5 * demanded, .failed = failed};
 }
 
 json walk_json(const sim::WalkMetrics& w) {
@@ -216,10 +178,7 @@ json walk_json(const sim::WalkMetrics& w) {
 struct Outcome {
   ScenarioRun run;
   json trace;  ///< peaks and contacts
-  long long strikes_before_fall = 0;
-  std::string statement(double scheduled) const {
-    return report::statement(*run.walk, run.summary, scheduled, strikes_before_fall);
-  }
+  std::string statement(double scheduled) const { return report::statement(*run.walk, run.summary, scheduled); }
 };
 
 Outcome run_biped(const sim::Scenario& sc, const std::string& plant, const fs::path* dir) {
@@ -231,7 +190,6 @@ Outcome run_biped(const sim::Scenario& sc, const std::string& plant, const fs::p
   o.trace = {{"max_abs_u", whole["max_abs_u"]}, {"contacts", whole["contacts"]}};
   // Up to the fall: what the report's table shows for a robot that fell.
   o.trace["before_fall"] = o.run.walk->t_fall ? trace.summary(*o.run.walk->t_fall) : json(nullptr);
-  if (o.run.walk->t_fall) o.strikes_before_fall = o.trace["before_fall"]["strikes"].get<long long>();
   return o;
 }
 
@@ -275,24 +233,26 @@ int run_biped_report(const ReportOptions& o) {
   rep["quick"] = o.quick;
   rep["quick_duration"] = o.quick ? json(kQuickDuration) : json(nullptr);
   json jc = json::array();
-  const auto all = biped_cases();
+  const dyadic::report::ReportList list = load_list(o);
+  const auto& all = list.runs;
   std::optional<json> skel;
   int i = 0;
-  for (const BipedCase& c : all) {
+  for (const dyadic::report::ReportRun& c : all) {
     ++i;
     if (c.plant == "mujoco" && !sim::plant_available("mujoco")) {
       progress(i, static_cast<int>(all.size()), c.name, c.plant, "skipped: the MuJoCo plant is not part of this build");
       continue;
     }
-    sim::Scenario sc = load_case(dir, c.file);
+    sim::Scenario sc = load_case(dir, c.scenario);
+    const sim::ReportInfo& info = dyadic::report::report_info(list, c, sc);
     if (o.quick && sc.duration > kQuickDuration) set_duration(sc, kQuickDuration);
     if (!skel) skel = skeleton(sc);
     const double scheduled = static_cast<double>(sc.periods) * sc.sampling_period;
     const fs::path case_dir = out / "cases" / c.name;
     json j;
-    j["name"] = c.name, j["title"] = c.title, j["plant"] = c.plant, j["dir"] = "cases/" + c.name;
+    j["name"] = c.name, j["title"] = info.title, j["plant"] = c.plant, j["dir"] = "cases/" + c.name;
     j["scenario"] = sc.file, j["controller"] = sim::controller_name(sc.controller);
-    j["thesis"] = c.thesis, j["thesis_figures"] = c.figures;
+    j["thesis"] = info.thesis, j["thesis_figures"] = info.figures;
     j["duration"] = scheduled, j["sampling_period"] = sc.sampling_period;
     j["demanded_velocity"] = demanded_velocity(sc);
     try {
@@ -303,7 +263,8 @@ int run_biped_report(const ReportOptions& o) {
       j.update(r.trace);
       j["ours"] = r.statement(scheduled);
       const json& dv = j["demanded_velocity"];
-      j["agrees"] = agrees(c.thesis, w, r.run.summary, dv.empty() ? 0.0 : dv.back()[1].get<double>());
+      j["agrees"] = dyadic::report::agreement(info, ending(w, r.run.summary, dv.empty() ? 0.0 : dv.back()[1].get<double>()), {})
+                        .agrees;
       j["error"] = nullptr;
       progress(i, static_cast<int>(all.size()), c.name, c.plant,
                fmt::format("{} (wall {:.1f} s)", j["ours"].get<std::string>(), r.run.summary.wall_seconds));

@@ -430,11 +430,10 @@ def summary_blocks(report, cases):
     rows = []
     for case in cases:
         w = case.get("walk") or {}
-        bf = case.get("before_fall") or {}
         fell = bool(w.get("fell"))
         # A fallen robot's steps and distance are counted up to the fall (after it, no gait).
-        steps = f"{fmt(bf.get('strikes'))} (to the fall)" if fell and bf else fmt(w.get("steps"))
-        distance = f"{fmt(bf.get('distance'))} (to the fall)" if fell and bf else fmt(w.get("distance"))
+        steps = f"{fmt(w.get('steps'))} (to the fall)" if fell else fmt(w.get("steps"))
+        distance = f"{fmt(w.get('distance'))} (to the fall)" if fell else fmt(w.get("distance"))
         ended = case.get("ended") or {}
         if case.get("error"):
             run = f"error: {case['error']}"
@@ -450,9 +449,9 @@ def summary_blocks(report, cases):
                      fmt(peak_u(case), 1), run])
     blocks = [("h", 2, "Cases"), ("table", header, rows),
               ("p", "Fell: the torso centre below 0.6 of its start height, the torso turned more than 45°, or a body "
-                    "other than a foot on the ground (docs/scenario-format.md, walk). Steps: foot strikes; for a robot "
-                    "that fell, the strikes the contact switches show up to the fall, and the distance the torso "
-                    "travelled up to it. Mean velocity, step length and frequency are measured after 5 s (null "
+                    "other than a foot on the ground (docs/scenario-format.md, walk). Steps: foot strikes (a foot down "
+                    "again within 0.1 s bounced: no new strike); for a robot that fell, the strikes and the distance "
+                    "the torso travelled up to the fall. Mean velocity, step length and frequency are measured after 5 s (null "
                     "before; not shown for a robot that fell). Peak |u|: the largest applied joint torque, up to the fall for a robot that fell. "
                     "Run: completed, or where and why the plant ended it (after a fall the native plant's "
                     "integration may fail: a result, not an error).")]

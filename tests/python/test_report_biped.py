@@ -51,15 +51,16 @@ def case(name, thesis, fell, t_fall, agrees, ours, completed=True):
             "ended": {"t": 1.7 if not completed else 2.0,
                       "reason": "native plant: integration failed at t = 1.7" if not completed else "duration reached"},
             "t_end": 1.7 if not completed else 2.0,
-            "walk": {"fell": fell, "t_fall": t_fall, "fall_cause": "torso tilted" if fell else None, "steps": 3,
-                     "distance": 1.0, "mean_velocity": None, "step_length": None, "step_frequency": None,
+            # the walk metrics end at the fall
+            "walk": {"fell": fell, "t_fall": t_fall, "fall_cause": "torso tilted" if fell else None,
+                     "steps": 2 if fell else 3, "distance": 0.42 if fell else 1.0, "mean_velocity": None, "step_length": None, "step_frequency": None,
                      "cost_of_transport": 0.4, "max_penetration": 1e-9},
             # a fallen robot's inputs blew up after the fall
             "max_abs_u": {"u1": {"demanded": 1e9 if fell else 50.0, "applied": 1e9 if fell else 50.0},
                           "u2": {"demanded": 12.0, "applied": 12.0}},
             "contacts": {"ball_r.2.t2": {"hinge": "ball_r", "on": 2.0, "off": 0.0, "switches": 0},
                          "heel_r.2.t2": {"hinge": "heel_r", "on": 1.0, "off": 1.0, "switches": 1}},
-            "before_fall": ({"t": t_fall, "distance": 0.42, "strikes": 2,
+            "before_fall": ({"t": t_fall, "distance": 0.42,
                              "max_abs_u": {"u1": {"demanded": 77.0, "applied": 77.0}, "u2": {"demanded": 5.0, "applied": 5.0}},
                              "contacts": {}} if fell else None),
             "ours": ours, "agrees": agrees, "error": None}
@@ -111,7 +112,7 @@ class ReportBipedTest(unittest.TestCase):
                     self.assertIn(c["thesis"], text, name)
             self.assertIn("not in the thesis", text, name)
             self.assertIn("0.80 (torso tilted)", text, name)           # fell at
-            self.assertIn("2 (to the fall)", text, name)               # strikes up to the fall, not 3
+            self.assertIn("2 (to the fall)", text, name)               # strikes up to the fall
             self.assertIn("ended at 1.70 s: native plant: integration failed", text, name)
             self.assertIn("77.0", text, name)                          # peak |u| up to the fall ...
             self.assertNotIn("1000000000.0", text, name)               # ... not after it
