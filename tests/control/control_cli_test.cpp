@@ -15,7 +15,26 @@ namespace {
 using dyadic::testing::read_text;
 const std::string kExamples = DYADIC_EXAMPLES_DIR;
 
-class ControlCli : public dyadic::testing::DyadicProcessTest {};
+class ControlCli : public dyadic::testing::DyadicProcessTest {
+ protected:
+  // A result file's "build" (apps/build_info.cpp): the version of CMakeLists.txt, a commit of 40 hex
+  // digits, "-dirty" if the work tree differed from it (or "unknown" outside git), the build type this test binary was configured with, and
+  // the same three that `dyadic --version` prints.
+  void expect_build_recorded(const nlohmann::json& j, const std::string& what) {
+    ASSERT_TRUE(j.contains("build")) << what;
+    const auto& b = j["build"];
+    EXPECT_EQ(b["version"], "0.1.0") << what;
+    EXPECT_EQ(b["build_type"], DYADIC_TEST_BUILD_TYPE) << what;
+    const std::string commit = b["commit"];
+    const std::string hash = commit.substr(0, 40), rest = commit.size() > 40 ? commit.substr(40) : "";
+    EXPECT_TRUE(commit == "unknown" ||
+                (hash.size() == 40 && hash.find_first_not_of("0123456789abcdef") == std::string::npos && (rest.empty() || rest == "-dirty")))
+        << what << ": " << commit;
+    const auto v = run("--version");
+    EXPECT_EQ(v.exit_code, 0);
+    EXPECT_EQ(v.out, "dyadic 0.1.0 (commit " + commit + ", " + DYADIC_TEST_BUILD_TYPE + ")\n") << what;
+  }
+};
 
 TEST_F(ControlCli, ControllerShowPrintsTheLevelsAndWritesDot) {
   const auto r = run("controller show '" + kExamples + "/cartpole/cases/nominal.yaml' --dot sub/g.dot");
@@ -78,6 +97,10 @@ TEST_F(ControlCli, ReportCartpoleWritesEveryCaseAndTheSweeps) {
   const auto r = run("report cartpole --out rep --no-plots --quick");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(read_text(dir_ / "rep" / "report.json"));
+  // report.json records its build as every summary.json does, and the cases' summaries the same one.
+  expect_build_recorded(j, "report.json");
+  const auto nominal_summary = nlohmann::json::parse(read_text(dir_ / "rep" / "cases" / "nominal" / "summary.json"));
+  EXPECT_EQ(nominal_summary["build"], j["build"]);
   ASSERT_GE(j["cases"].size(), 17u);
   std::map<std::string, nlohmann::json> by;
   for (const auto& c : j["cases"]) by[c["name"]] = c;
@@ -119,6 +142,7 @@ TEST_F(ControlCli, ReportBipedQuickHasEveryCaseAndReportsTheFall) {
   EXPECT_NE(r.out.find("report: rep/report.json"), std::string::npos) << r.out;
   const auto j = nlohmann::json::parse(read_text(dir_ / "rep" / "report.json"));
   EXPECT_EQ(j["quick"], true);
+  expect_build_recorded(j, "report.json (biped)");
   std::map<std::string, nlohmann::json> by;
   for (const auto& c : j["cases"]) by[c["name"]] = c;
   const bool mujoco = by.count("mujoco_walk_0.5") > 0;

@@ -2,15 +2,18 @@
 // cases; the cart-pole controller in closed loop on both plants; scenario errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "dyadic/control/boundary_test.hpp"
 #include "dyadic/control/cartpole_controller.hpp"
 #include "dyadic/control/constraint_fits.hpp"
 #include "dyadic/control/dynamical_constraints.hpp"
 #include "dyadic/control/graph.hpp"
+#include "dyadic/control/graph_controller.hpp"
 #include "dyadic/control/model_signals.hpp"
 #include "dyadic/control/scenario_controllers.hpp"
 #include "dyadic/control/update_extrapolation.hpp"
@@ -342,6 +345,126 @@ TEST(CartpoleController, TheNoisyCasesSevenAndEightAsReported) {
   // (thesis: much closer to the noise-free case).
   const Outcome c8 = run_case("case8.yaml");
   EXPECT_NEAR(c8.m.in_band_last, 0.52, 0.05);
+}
+
+// The documented robustness threshold (docs/cartpole.md, README: 0.75 model error), as `dyadic
+// report cartpole` measures it (apps/cmd_report.cpp, "Robustness sweeps"): the nominal scenario
+// (start A) with the controller's model m1 (1 - e), m2 (1 + e), l (1 + e) for e = 0, 0.05, ...;
+// a run succeeds if the pole is within +-10 deg from some time on to the end, at least the last
+// 5 s; the threshold is the largest e up to which every run succeeds. So every e up to 0.75 must
+// succeed and 0.80 must fail (the report's test runs only the quick sweep to 0.45).
+TEST(CartpoleController, TheModelErrorSweepSucceedsUpToTheDocumented075AndFailsAt080) {
+  const sim::Scenario base = control::load_scenario_file(kExamples + "/cartpole/cases/nominal.yaml");
+  const auto succeeds = [&](double e) {
+    sim::Scenario sc = base;
+    sc.controller_model_override = sim::cartpole_with_error(base.model, e);
+    auto p = sim::make_plant("native", sc);
+    auto c = sim::make_controller(sc);
+    sim::Sensors sensors(sc.model, sc.measurement);
+    sim::SwingUpRecorder rec(sc.model);
+    sim::run(*p, *c, sensors, sim::initial_state(sc), sim::run_setup(sc), &rec);
+    const auto m = rec.metrics(sim::kUprightTolerance, 5.0);
+    return std::isfinite(m.time_to_upright) && m.time_to_upright + 5.0 <= m.t_end;
+  };
+  for (int k = 0; k <= 15; ++k) EXPECT_TRUE(succeeds(0.05 * k)) << "model error " << 0.05 * k;
+  EXPECT_FALSE(succeeds(0.05 * 16)) << "model error 0.80 succeeds: the documented threshold 0.75 is out of date";
+}
+
+// The cart-pole's end stops in closed loop: case 1 (slower gains, no noise) drives the cart into
+// both stops again and again before the pole comes up. The plant locates each hit ("lower / upper
+// bound reached" on x) and holds the cart there; the cart never passes a stop. The controller's
+// boundary test (Table 6.2), which sees only the measurements, flags the stop active within one
+// cycle of the first sample that finds the cart held: in that cycle or the next, or one cycle
+// before, since the controller works on the state extrapolated to t + T (delay: 1) and so sees a
+// fast cart at the stop a period early. When the flag is on, the cart is at the stop (to 1 mm)
+// at that sample or the next. The same run is clipped: the demands exceed the +-20 N limit, the
+// applied force never does, and it is the demand of the previous sample clipped to it, exactly.
+TEST(CartpoleController, Case1ReachesTheEndStopsAndItsBoundaryTestFlagsThem) {
+  const sim::Scenario sc = control::load_scenario_file(kExamples + "/cartpole/cases/case1.yaml");
+  const int x = dof(sc.model, "x");
+  ASSERT_EQ(sc.controller.delay, 1);
+  ASSERT_EQ(sc.u_lower, (std::vector<double>{-20.0}));
+  ASSERT_EQ(sc.u_upper, (std::vector<double>{20.0}));
+  auto p = sim::make_plant("native", sc);
+  auto c = sim::make_controller(sc);
+  auto* gc = dynamic_cast<control::GraphController*>(c.get());
+  ASSERT_NE(gc, nullptr);
+  const control::Signals& sig = gc->graph().signals();
+  const SignalId active = sig.id("boundary active");
+  ASSERT_EQ(active.width, 1);  // x is the cart-pole's only bounded dof
+  struct Row {
+    long long k;
+    double t, x, u_demanded, u_applied, active;
+    bool held;
+  };
+  struct Trace final : sim::RunObserver {
+    const control::Signals* sig = nullptr;
+    SignalId active;
+    int x = -1;
+    std::vector<Row> rows;
+    std::vector<sim::PlantEvent> events;
+    void on_sample(const sim::Sample& s) override {  // after the controller's cycle of sample k
+      rows.push_back({s.k, s.t, s.q[x], s.u_demanded[0], s.u_applied[0], (*sig)[active][0], s.held[x] != 0});
+    }
+    void on_event(const sim::PlantEvent& e) override { events.push_back(e); }
+  } trace;
+  trace.sig = &sig, trace.active = active, trace.x = x;
+  sim::Sensors sensors(sc.model, sc.measurement);
+  sim::run(*p, *c, sensors, sim::initial_state(sc), sim::run_setup(sc), &trace);
+  const auto& rows = trace.rows;
+  ASSERT_EQ(rows.size(), static_cast<size_t>(sc.periods + 1));
+
+  // The plant: located hits of both stops, the cart held at +-5 m, never beyond.
+  int lower_hits = 0, upper_hits = 0;
+  for (const auto& e : trace.events) {
+    if (e.dof != x) continue;
+    lower_hits += e.what == "lower bound reached";
+    upper_hits += e.what == "upper bound reached";
+  }
+  EXPECT_GE(lower_hits, 2);
+  EXPECT_GE(upper_hits, 2);
+  double max_abs_x = 0.0;
+  for (const Row& r : rows) {
+    max_abs_x = std::max(max_abs_x, std::abs(r.x));
+    EXPECT_LE(std::abs(r.x), 5.0 + 1e-9) << "the cart passed a stop at t = " << r.t;
+    if (r.held) {
+      EXPECT_NEAR(std::abs(r.x), 5.0, 1e-9) << "held away from the stop at t = " << r.t;
+    }
+  }
+  EXPECT_NEAR(max_abs_x, 5.0, 1e-9);
+  // The controller: each held episode (from its first held sample k0) is flagged at k0 - 1, k0 or k0 + 1.
+  int episodes = 0;
+  for (size_t k = 0; k < rows.size(); ++k) {
+    if (!rows[k].held || (k > 0 && rows[k - 1].held)) continue;
+    ++episodes;
+    bool flagged = false;
+    for (size_t j = k > 0 ? k - 1 : 0; j <= std::min(k + 1, rows.size() - 1); ++j) flagged = flagged || rows[j].active == 1.0;
+    EXPECT_TRUE(flagged) << "held from t = " << rows[k].t << " but the boundary test stayed free";
+  }
+  EXPECT_GE(episodes, 4);
+  // ... and only at a stop: while the flag is on, the cart is there now or at the next sample.
+  int active_samples = 0;
+  for (size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_TRUE(rows[k].active == 0.0 || rows[k].active == 1.0) << rows[k].active;
+    if (rows[k].active != 1.0) continue;
+    ++active_samples;
+    const double reach = std::max(std::abs(rows[k].x), std::abs(rows[std::min(k + 1, rows.size() - 1)].x));
+    EXPECT_GT(reach, 4.999) << "boundary active at x = " << rows[k].x << ", t = " << rows[k].t;
+  }
+  EXPECT_GE(active_samples, episodes);
+
+  // Clipping: the demand exceeds +-20 N, the applied force is the previous demand clipped to it.
+  double max_demand = 0.0;
+  int over = 0;
+  for (size_t k = 0; k < rows.size(); ++k) {
+    max_demand = std::max(max_demand, std::abs(rows[k].u_demanded));
+    over += std::abs(rows[k].u_demanded) > 20.0;
+    EXPECT_LE(std::abs(rows[k].u_applied), 20.0) << "t = " << rows[k].t;
+    const double due = k == 0 ? 0.0 : std::clamp(rows[k - 1].u_demanded, -20.0, 20.0);
+    EXPECT_EQ(rows[k].u_applied, due) << "t = " << rows[k].t;
+  }
+  EXPECT_GT(max_demand, 100.0);  // docs/cartpole.md: peak demand 252 N
+  EXPECT_GE(over, 10);
 }
 
 TEST(CartpoleController, SwingsUpOnTheMuJoCoPlant) {

@@ -24,7 +24,8 @@ add_test(NAME control.report_biped_script
 add_executable(control_cli_tests ${CMAKE_CURRENT_SOURCE_DIR}/control/control_cli_test.cpp)
 target_link_libraries(control_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(control_cli_tests PRIVATE DYADIC_EXE="$<TARGET_FILE:dyadic>"
-  DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+  DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+  DYADIC_TEST_BUILD_TYPE="${CMAKE_BUILD_TYPE}$<$<BOOL:${DYADIC_SANITIZE}>:+sanitize>")  # what report.json must record
 add_dependencies(control_cli_tests dyadic)
 gtest_discover_tests(control_cli_tests TEST_PREFIX "control." DISCOVERY_TIMEOUT 60)
 

@@ -122,6 +122,69 @@ TEST(SolverEdgeCases, ARowWithoutEntriesOnlyAddsItsResidualToJ) {
   }
 }
 
+TEST(SolverEdgeCases, StoredZeroRowsAndColumnsChangeNothing) {
+  // A row and a column whose entries are in the pattern but all 0.0 (a task row or an unknown a
+  // configuration switches off). Rows z1 + z2 - 3 = 0 and z2 - z1 - 1 = 0 fix z = (1, 2); row 2
+  // has stored zeros on all three unknowns and b = 2; column 3 has stored zeros in rows 2 and 3.
+  // The epsilon rule: with b_rp = 0, d~_p = d_p, and whichever branch (4.36) takes (d~_p > eps_r
+  // or not) it gives c = 1 and k_r = 0: a step on a stored zero leaves both rows exactly as they
+  // were. So the zero row keeps its b, adding 1/2 D1 b^2 to J, the zero column's unknown takes
+  // its z_d (D0 = 0: undetermined; D0 > 0: demanded, and nothing pulls it away), and no 0/0
+  // appears, also with D1 = 1e300 on the zero row (eps_r = 5e-29 D1 b^2 = 2e272 there: the
+  // second branch). The planned program (which takes the steps on stored entries; the dense
+  // reference skips exact zeros, Remark 4.2) gives bit for bit what it gives without the stored
+  // zeros in the pattern (natural order, the same steps otherwise).
+  const std::vector<int> rows = {0, 0, 1, 1, 1, 2, 2, 2}, cols = {0, 1, 0, 1, 2, 0, 1, 2};
+  const Pattern p = Pattern::from_coordinates(3, 3, rows, cols, {1, 1, 1}, {1, 1, 1});
+  ASSERT_EQ(p.nnz(), 8);
+  ProblemData d = values(p);
+  const auto set = [&](int i, int j, double v) {
+    ASSERT_GE(p.find(i, j), 0);
+    d.a[p.find(i, j)] = v;
+  };
+  set(0, 0, 1.0), set(0, 1, 1.0), set(2, 0, -1.0), set(2, 1, 1.0);  // row 1 and column 2 stay 0.0
+  d.b = {-3.0, 2.0, -1.0}, d.zd = {-5.0, 9.0, 7.0};
+  for (const double d0_col : {0.0, 3.0})
+    for (const double d1_row : {4.0, 1e300}) {
+      d.d1 = {1.0, d1_row, 1.0}, d.d0 = {0.0, 0.0, d0_col};
+      ASSERT_EQ(validate(p, d.view()), "");
+      const double j_expected = 0.5 * d1_row * 2.0 * 2.0;  // the zero row's residual b = 2, nothing else
+      for (const Solved& s : solve_all(p, d)) {
+        SCOPED_TRACE("D0 of the zero column " + std::to_string(d0_col) + ", D1 of the zero row " + std::to_string(d1_row));
+        EXPECT_NEAR(s.z[0], 1.0, 1e-14);
+        EXPECT_NEAR(s.z[1], 2.0, 1e-14);
+        EXPECT_EQ(s.z[2], 7.0);  // its z_d exactly
+        EXPECT_TRUE(std::isfinite(s.J));
+        EXPECT_NEAR(s.J, j_expected, 1e-14 * j_expected);
+        EXPECT_NEAR(objective(p, d.view(), s.z), j_expected, 1e-14 * j_expected);
+      }
+    }
+  // Without the stored zeros: the same numbers bit for bit (natural order).
+  {
+    const std::vector<int> r2 = {0, 0, 2, 2}, c2 = {0, 1, 0, 1};
+    const Pattern q = Pattern::from_coordinates(3, 3, r2, c2, {1, 1, 1}, {1, 1, 1});
+    ProblemData e = values(q);
+    e.a = {1.0, 1.0, -1.0, 1.0}, e.b = d.b, e.zd = d.zd, e.d1 = {1.0, 4.0, 1.0}, e.d0 = {0.0, 0.0, 3.0};
+    d.d1 = e.d1, d.d0 = e.d0;
+    const Plan pa = analyze(p, {Strategy::natural}), pb = analyze(q, {Strategy::natural});
+    Workspace wa(pa), wb(pb);
+    std::vector<double> za(3), zb(3);
+    const double ja = solve(pa, d.view(), wa, za), jb = solve(pb, e.view(), wb, zb);
+    EXPECT_EQ(za, zb);
+    EXPECT_EQ(ja, jb);
+    EXPECT_GT(pa.steps.size(), pb.steps.size());  // the stored zeros' steps are taken
+  }
+  // The same values with the zero row's b = 0 and the zero column demanded: J = 0 exactly from the
+  // zero row, however heavy.
+  d.b[1] = 0.0, d.d1 = {1.0, 1e300, 1.0}, d.d0 = {0.0, 0.0, 3.0};
+  for (const Solved& s : solve_all(p, d)) {
+    EXPECT_NEAR(s.z[0], 1.0, 1e-14);
+    EXPECT_NEAR(s.z[1], 2.0, 1e-14);
+    EXPECT_EQ(s.z[2], 7.0);
+    EXPECT_NEAR(s.J, 0.0, 1e-28);
+  }
+}
+
 TEST(SolverEdgeCases, ValidateNamesWhatASolveWouldSpread) {
   // solve() does not check its values (the control cycle pays nothing for it); validate() does,
   // and the CLI runs it (`dyadic solve` exits 1 with the file and entry).

@@ -408,6 +408,46 @@ TEST(Run, ZeroOrderHold) {
   EXPECT_NE(ctrl.outputs[1], ctrl.outputs[2]);
 }
 
+// The scenario's `controller: {delay: N}`: the input demanded at sample k takes effect at sample
+// k + N exactly (zero before the first one arrives), and the plant integrates period k with the
+// demand of sample k - N. The controller's output is its sample index + 1, so a delay off by one,
+// a ring read in the wrong order or a nonzero start shows as a wrong number. With a limit, the
+// clip acts on the delayed input, not on this sample's demand.
+TEST(Run, DelayKeyAppliesEachInputExactlyNSamplesLater) {
+  for (const int n : {0, 1, 3}) {
+    for (const bool limited : {false, true}) {
+      SCOPED_TRACE("delay " + std::to_string(n) + (limited ? ", limit 5" : ""));
+      const Scenario sc = scenario("model: pendulum.yaml\nduration: 0.2\nsampling_period: 0.01\n"
+                                   "controller: {type: zero, delay: " + std::to_string(n) + "}\n" +
+                                   (limited ? "actuator_limits: {tau: [~, 5]}\n" : ""));
+      ASSERT_EQ(sc.controller.delay, n);
+      ASSERT_EQ(run_setup(sc).delay, n);
+      FakePlant plant(sc.model, 0.003);  // sub-steps that do not divide the period
+      Sensors sensors(sc.model, sc.measurement);
+      FunctionController ctrl;
+      ctrl.f = [](double t, const Measurement&) { return 1.0 + std::round(t / 0.01); };
+      Keep keep;
+      const RunSummary r = run(plant, ctrl, sensors, initial_state(sc), run_setup(sc), &keep);
+      const auto expected = [&](long long k) {  // the input in effect from sample k on
+        const double u = k >= n ? static_cast<double>(k - n + 1) : 0.0;
+        return limited ? std::min(u, 5.0) : u;
+      };
+      ASSERT_EQ(keep.rows.size(), 21u);
+      for (const auto& row : keep.rows) {
+        EXPECT_EQ(row.u_demanded.at(0), static_cast<double>(row.k + 1)) << "sample " << row.k;
+        EXPECT_EQ(row.u_applied.at(0), expected(row.k)) << "sample " << row.k;
+      }
+      ASSERT_GT(plant.uses.size(), 60u);
+      for (const auto& use : plant.uses) {
+        const auto k = static_cast<long long>(std::floor(use.t0 / 0.01 + 1e-9));
+        EXPECT_EQ(use.u.at(0), expected(k)) << "sub-step at " << use.t0;
+      }
+      EXPECT_EQ(r.max_abs_u_demanded, 21.0);
+      EXPECT_EQ(r.max_abs_u_applied, limited ? 5.0 : 21.0 - n);
+    }
+  }
+}
+
 // Clipping to the actuator limits: demanded and applied both recorded; a scenario override lifts
 // the model's limit.
 TEST(Run, ClipsToActuatorLimits) {
