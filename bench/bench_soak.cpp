@@ -5,13 +5,17 @@
 //
 //   median, p99, p99.9, max of the cycle time and max / median, p99.9 / median
 //   operator new calls after the first cycle (must be 0)
-//   resident memory (RSS) after the first cycle and at the end (must not grow)
+//   resident memory (RSS) after the first cycle, after every tenth of the cycles and at the end
+//   (must not grow)
 //   non-finite u (must be 0)
 //
 // Controllers (bench/control_replay.hpp records the run; the window is then cycled without a reset,
 // so the controller's own state runs on and the time keeps increasing):
 //   cartpole   examples/cartpole/cases/nominal.yaml, samples 500..999 (balancing after the swing-up)
 //   biped      examples/biped/cases/stand.yaml, samples 100..599 (standing)
+//   biped_walk examples/biped/cases/walk_0.5.yaml, samples 250..549 (walking: contacts switch;
+//              at the window's end the measurements jump back to its start, which the estimate
+//              follows as it would a disturbance)
 // Noise: every measured angle + N(0, sigma_q), every rate + N(0, sigma_qdot), one seeded generator.
 // Solver: the task_107x97 fixture (the biped's dynamical task size, Table 6.18) with random values
 // (a new set from a pool of 64 each solve): lsq::solve (the interpreter of the best plan) and, if the
@@ -25,6 +29,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <fcntl.h>
 #include <fstream>
 #include <functional>
 #include <random>
@@ -50,10 +56,18 @@ using Steady = std::chrono::steady_clock;
 // nothing allocated in between can differ by a few pages; growth up to this much is not counted.
 constexpr long kRssSlackKib = 128;
 
+// Resident memory [KiB] from /proc/self/statm, read with open/read into a stack buffer: no
+// allocation, so it can be read between timed cycles without counting as one.
 long rss_kib() {
-  std::ifstream f("/proc/self/statm");
-  long pages = 0, resident = 0;
-  f >> pages >> resident;
+  char buf[128] = {};
+  const int fd = ::open("/proc/self/statm", O_RDONLY);
+  if (fd < 0) return -1;
+  const ssize_t n = ::read(fd, buf, sizeof buf - 1);
+  ::close(fd);
+  if (n <= 0) return -1;
+  char* end = nullptr;
+  std::strtol(buf, &end, 10);                    // total pages
+  const long resident = std::strtol(end, nullptr, 10);
   return resident * (sysconf(_SC_PAGESIZE) / 1024);
 }
 
@@ -61,10 +75,11 @@ struct Result {
   std::string name;
   long long cycles = 0, allocs = 0, nonfinite = 0;
   long rss_first = 0, rss_end = 0;
+  std::vector<long> rss_series;  ///< [KiB] after the first cycle and after every tenth of the cycles
   double median = 0, p99 = 0, p999 = 0, max = 0;  // [us]
   nlohmann::json json() const {
     return {{"name", name},         {"cycles", cycles},   {"allocs_after_first", allocs}, {"nonfinite_u", nonfinite},
-            {"rss_kib_first", rss_first}, {"rss_kib_end", rss_end}, {"median_us", median}, {"p99_us", p99},
+            {"rss_kib_first", rss_first}, {"rss_kib_end", rss_end}, {"rss_kib_over_time", rss_series}, {"median_us", median}, {"p99_us", p99},
             {"p999_us", p999},     {"max_us", max},       {"max_over_median", max / median},
             {"p999_over_median", p999 / median}};
   }
@@ -88,7 +103,9 @@ Result soak(const std::string& name, long long cycles, const std::function<long 
   fmt::print(stderr, "\r{}: {}%", name, 0);  // the first print pages in what printing needs
   std::fill(us.begin(), us.end(), 0.0f);
   const long long a_warm = bench::allocs() - w0;
-  r.rss_first = rss_kib();  // (reading /proc allocates: not counted)
+  r.rss_first = rss_kib();
+  r.rss_series.reserve(12);
+  r.rss_series.push_back(r.rss_first);
   const long long a0 = bench::allocs();
   const long long progress = std::max(1LL, cycles / 10);
   for (long long k = 1; k <= cycles; ++k) {
@@ -96,7 +113,10 @@ Result soak(const std::string& name, long long cycles, const std::function<long 
     r.nonfinite += step(warm + k);
     const auto t1 = Steady::now();
     us[k - 1] = std::chrono::duration<float, std::micro>(t1 - t0).count();
-    if (k % progress == 0) fmt::print(stderr, "\r{}: {}%", name, 100 * k / cycles);
+    if (k % progress == 0) {
+      fmt::print(stderr, "\r{}: {}%", name, 100 * k / cycles);
+      if (r.rss_series.size() < r.rss_series.capacity()) r.rss_series.push_back(rss_kib());
+    }
   }
   r.allocs = a_warm + bench::allocs() - a0;  // progress printing does not allocate (fmt::print to a FILE*)
   r.rss_end = rss_kib();
@@ -144,7 +164,7 @@ int main(int argc, char** argv) {
   app.add_option("--sigma-q", sigma_q, "noise on the measured angles [rad]")->check(CLI::NonNegativeNumber);
   app.add_option("--sigma-qdot", sigma_qdot, "noise on the measured rates [rad/s]")->check(CLI::NonNegativeNumber);
   app.add_option("--seed", seed, "seed of the noise and of the solver's values");
-  app.add_option("--only", only, "run only the case of this name (spin_2us, spin_15us, cartpole, biped, solve_interp, solve_generated)");
+  app.add_option("--only", only, "run only the case of this name (spin_2us, spin_15us, cartpole, biped, biped_walk, solve_interp, solve_generated)");
   app.add_option("--json", json_path, "write the results as JSON to this file");
   CLI11_PARSE(app, argc, argv);
 
@@ -168,6 +188,9 @@ int main(int argc, char** argv) {
   if (want("biped"))
     results.push_back(soak_controller("biped", DYADIC_EXAMPLES_DIR "/biped/cases/stand.yaml", 100, 500, cycles, sigma_q,
                                       sigma_qdot, seed));
+  if (want("biped_walk"))
+    results.push_back(soak_controller("biped_walk", DYADIC_EXAMPLES_DIR "/biped/cases/walk_0.5.yaml", 250, 300, cycles,
+                                      sigma_q, sigma_qdot, seed));
 
   // The solver at n = 107: random value sets in the fixture's pattern.
   lsq::Pattern pattern;
