@@ -20,3 +20,9 @@ runs:
       title: "Walking, demanded 0.5 m/s, on the MuJoCo plant (debounced switches)"
       thesis: "tuned case, steady state after the second step"
       figures: "6.28-6.30"
+  - name: simbicon               # the baseline (docs/biped.md, "The SIMBICON baseline"): not the thesis'
+    report:
+      title: "SIMBICON baseline at 1 kHz (measures the full state)"
+  - name: simbicon_100hz
+    report:
+      title: "SIMBICON baseline at 100 Hz, the thesis' sampling rate"

@@ -146,8 +146,9 @@ TEST_F(ControlCli, ReportBipedQuickHasEveryCaseAndReportsTheFall) {
   std::map<std::string, nlohmann::json> by;
   for (const auto& c : j["cases"]) by[c["name"]] = c;
   const bool mujoco = by.count("mujoco_walk_0.5") > 0;
-  EXPECT_EQ(j["cases"].size(), mujoco ? 8u : 7u);
-  for (const char* n : {"stand", "walk_0.1", "walk_0.5", "walk_1.0", "walk_1.2", "schedule", "passive"}) {
+  EXPECT_EQ(j["cases"].size(), mujoco ? 10u : 9u);
+  for (const char* n : {"stand", "walk_0.1", "walk_0.5", "walk_1.0", "walk_1.2", "schedule", "passive", "simbicon",
+                        "simbicon_100hz"}) {
     ASSERT_TRUE(by.count(n)) << n;
     const auto& c = by[n];
     for (const char* key : {"title", "plant", "thesis", "completed", "ended", "t_end", "walk", "max_abs_u", "contacts",
@@ -168,6 +169,12 @@ TEST_F(ControlCli, ReportBipedQuickHasEveryCaseAndReportsTheFall) {
     EXPECT_EQ(summary["walk"]["fell"], c["walk"]["fell"]) << n;
   }
   EXPECT_EQ(by["walk_0.5"]["thesis"], "tuned case, steady state after the second step");
+  // The SIMBICON baseline is in the report (not a thesis case): at 1 kHz it is up at 1.5 s; at the
+  // thesis' 100 Hz it falls before (measured: 0.41 s).
+  EXPECT_EQ(by["simbicon"]["controller"], "simbicon");
+  EXPECT_TRUE(by["simbicon"]["agrees"].is_null());
+  EXPECT_FALSE(by["simbicon"]["walk"]["fell"].get<bool>());
+  EXPECT_TRUE(by["simbicon_100hz"]["walk"]["fell"].get<bool>());
   EXPECT_EQ(by["walk_1.2"]["thesis"], "fails");
   EXPECT_EQ(by["walk_0.1"]["thesis"], "stabilised");
   EXPECT_EQ(by["stand"]["thesis"], "");
