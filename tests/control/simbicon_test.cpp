@@ -155,3 +155,35 @@ TEST(Simbicon, WalksTenStepsAtOneKilohertz) {
   ASSERT_TRUE(w.mean_velocity.has_value());
   EXPECT_GT(*w.mean_velocity, 0.2);
 }
+
+TEST(Simbicon, WalksThroughATwentyNewtonSecondPushOnBothPlantsButNotFourHundred) {
+  // simbicon.yaml with an impulse on the torso at t = 3 s (scenario `disturbances`; the controller
+  // is told nothing), on each plant: -20 N s is walked through to 6 s, -400 N s falls (measured:
+  // native 3.75 s, MuJoCo 3.21 s; the bisected thresholds are in docs/biped.md, "Pushes").
+  for (const char* backend : {"native", "mujoco"}) {
+    if (!sim::plant_available(backend)) continue;
+    for (const double p : {-20.0, -400.0}) {
+      sim::Scenario sc = simbicon_scenario();
+      sc.periods = sim::sampling_periods(6.0, sc.sampling_period);
+      sim::Disturbance d;
+      d.t = 3.0, d.value = {p, 0.0, 0.0};
+      for (int b = 1; b <= sc.model.num_bodies(); ++b)
+        if (sc.model.bodies[b].name == "torso") d.body = b;
+      sc.disturbances = {d};
+      auto plant = sim::make_plant(backend, sc);
+      auto c = sim::make_controller(sc);
+      sim::Sensors sensors(sc.model, sc.measurement);
+      sim::WalkRecorder walk(sc.model);
+      const sim::RunSummary r = sim::run(*plant, *c, sensors, sim::initial_state(sc), sim::run_setup(sc), &walk);
+      if (!r.completed) walk.plant_failed(r.ended_t);
+      ASSERT_EQ(r.disturbances.size(), 1u) << backend;
+      const sim::WalkMetrics w = walk.metrics();
+      if (p == -20.0) {
+        EXPECT_FALSE(w.fell) << backend << ": " << w.fall_cause << " at " << w.t_fall.value_or(-1);
+      } else {
+        EXPECT_TRUE(w.fell) << backend;
+        EXPECT_GT(w.t_fall.value_or(0.0), 3.0) << backend;  // after the push, not before
+      }
+    }
+  }
+}
