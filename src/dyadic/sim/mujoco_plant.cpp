@@ -233,24 +233,14 @@ void MujocoPlant::set_input(std::span<const double> u) {
   mj_.set_controls(d_, u);
 }
 
-namespace {
-
-void check_disturbance(const model::Model& m, int body, const Vec3& v, const char* what) {
-  if (body < 1 || body > m.num_bodies()) throw std::invalid_argument(fmt::format("MujocoPlant::{}: no body {}", what, body));
-  if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
-    throw std::invalid_argument(fmt::format("MujocoPlant::{}: not finite", what));
-}
-
-}  // namespace
-
 void MujocoPlant::set_external_force(int body, const Vec3& force) {
-  check_disturbance(mj_.model(), body, force, "set_external_force");
+  check_disturbance(mj_.model(), body, force, "MujocoPlant::set_external_force");
   external_force_[body] = force;
   set_xfrc(false, 0.0);
 }
 
 void MujocoPlant::apply_impulse(int body, const Vec3& impulse) {
-  check_disturbance(mj_.model(), body, impulse, "apply_impulse");
+  check_disturbance(mj_.model(), body, impulse, "MujocoPlant::apply_impulse");
   pending_impulse_[body] += impulse;
   impulse_pending_ = true;
 }

@@ -361,10 +361,6 @@ struct NativePlant::Impl final : OdeSystem {
     if (!forced_dyn) forced_dyn = std::make_unique<mechanics::Dynamics>(m, lsq::Strategy::best, true), dyn = forced_dyn.get();
     cache_valid = false, forces_valid = false;
   }
-  void check_body(int body, const Vec3& v, const char* what) const {
-    if (body < 1 || body > m.num_bodies()) throw std::invalid_argument(std::string(what) + ": no body " + std::to_string(body));
-    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) throw std::invalid_argument(std::string(what) + ": not finite");
-  }
 
   // An impulse p on `body` at its centre of mass: the momentum-level solve of a plastic impact
   // with p in the Newton rows, holding what is held. A held bound or contact whose share of the
@@ -490,13 +486,13 @@ void NativePlant::advance(double t_end) {
 }
 
 void NativePlant::set_external_force(int body, const ga::Vec3& force) {
-  impl_->check_body(body, force, "set_external_force");
+  check_disturbance(impl_->m, body, force, "set_external_force");
   impl_->use_forced_dynamics();
   impl_->external_force[body] = force;
 }
 
 void NativePlant::apply_impulse(int body, const ga::Vec3& impulse) {
-  impl_->check_body(body, impulse, "apply_impulse");
+  check_disturbance(impl_->m, body, impulse, "apply_impulse");
   impl_->kick(body, impulse);
 }
 

@@ -7,7 +7,9 @@
 // integrates, so measurements, controllers and outputs are backend-independent.
 #pragma once
 
+#include <cmath>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,6 +28,13 @@ struct Disturbance {
   ga::Vec3 value;           ///< impulse [N s] or force [N], world frame, at the centre of mass
   double duration = 0.0;    ///< force: [s] > 0; impulse: 0
 };
+
+/// For the plants' set_external_force and apply_impulse: throws std::invalid_argument ("WHO: ...")
+/// unless `body` is a moving body of `model` and `v` is finite.
+inline void check_disturbance(const model::Model& model, int body, const ga::Vec3& v, const std::string& who) {
+  if (body < 1 || body > model.num_bodies()) throw std::invalid_argument(who + ": no body " + std::to_string(body));
+  if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) throw std::invalid_argument(who + ": not finite");
+}
 
 /// Something discrete that happened inside an advance: a dof reached or left a bound or contact,
 /// a contact started or stopped sliding, an impact.
