@@ -185,14 +185,9 @@ AstromFurutaController::AstromFurutaController(const model::Model& model, const 
   ix_ = measurement_index(measured, dofs.x, model.dofs[dofs.x].name);
   iphi_ = measurement_index(measured, dofs.phi, model.dofs[dofs.phi].name);
 
-  bool found = false;
-  for (std::size_t a = 0; a < model.actuators.size() && !found; ++a)
-    for (const auto& drive : model.actuators[a].drives)
-      if (drive.dof == dofs.x && drive.coefficient != 0.0) {
-        actuator_ = a, drive_ = drive.coefficient, found = true;
-        break;
-      }
-  if (!found) bad("no actuator drives dof " + model.dofs[dofs.x].name);
+  const auto [actuator, drive] = model.drive_of(dofs.x);
+  if (actuator < 0) bad("no actuator drives dof " + model.dofs[dofs.x].name);
+  actuator_ = static_cast<std::size_t>(actuator), drive_ = drive;
 
   const model::Dof& dp = model.dofs[dofs.phi];
   const model::Hinge& pivot = model.hinges[dp.hinge];

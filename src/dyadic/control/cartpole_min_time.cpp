@@ -29,11 +29,9 @@ struct CartDrive {
   double limit = 0.0;  ///< U [N]: the force it can exert on the cart, +inf if unlimited
 };
 CartDrive cart_drive(const model::Model& m, int x_dof) {
-  for (std::size_t a = 0; a < m.actuators.size(); ++a)
-    for (const auto& d : m.actuators[a].drives)
-      if (d.dof == x_dof)
-        return {static_cast<int>(a), d.coefficient, std::min(-m.actuators[a].lower, m.actuators[a].upper) * std::abs(d.coefficient)};
-  throw std::invalid_argument("cartpole_min_time: no actuator drives the cart");
+  const auto [a, c] = m.drive_of(x_dof);
+  if (a < 0) throw std::invalid_argument("cartpole_min_time: no actuator drives the cart");
+  return {a, c, std::min(-m.actuators[a].lower, m.actuators[a].upper) * std::abs(c)};
 }
 
 // Runs bang-bang sequences from hanging at rest: the plant and the start built once, each run a

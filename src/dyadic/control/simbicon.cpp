@@ -9,6 +9,8 @@
 #include <tuple>
 #include <utility>
 
+#include "dyadic/sim/sensors.hpp"
+
 namespace dyadic::control {
 
 namespace {
@@ -27,13 +29,11 @@ int dof_named(const model::Model& m, const char* name) {
 
 /// The actuator that drives dof `d` alone, and its coefficient.
 std::pair<int, double> actuator_of(const model::Model& m, int d) {
-  for (std::size_t a = 0; a < m.actuators.size(); ++a)
-    for (const auto& drive : m.actuators[a].drives)
-      if (drive.dof == d && drive.coefficient != 0.0) {
-        if (m.actuators[a].drives.size() != 1) bad("actuator " + m.actuators[a].name + " drives more than dof " + m.dofs[d].name);
-        return {static_cast<int>(a), drive.coefficient};
-      }
-  bad("no actuator drives dof " + m.dofs[d].name);
+  const auto drive = m.drive_of(d);
+  if (drive.first < 0) bad("no actuator drives dof " + m.dofs[d].name);
+  if (m.actuators[drive.first].drives.size() != 1)
+    bad("actuator " + m.actuators[drive.first].name + " drives more than dof " + m.dofs[d].name);
+  return drive;
 }
 
 }  // namespace
@@ -75,6 +75,7 @@ SimbiconController::SimbiconController(const model::Model& model, const std::vec
   }
   for (int d = 0; d < nd; ++d)
     if (meas_of_dof_[d] < 0) bad("dof " + model.dofs[d].name + " is not measured (a full-state baseline: measure every dof)");
+  q_.assign(nd, 0.0), qdot_.assign(nd, 0.0);
 
   const char* names[2][3] = {{"hip_r", "knee_r", "ankle_r"}, {"hip_l", "knee_l", "ankle_l"}};
   const std::vector<int> contacts = model.contact_dofs();
@@ -135,22 +136,8 @@ void SimbiconController::step(double t, const sim::Measurement& y, std::span<dou
 
   // The state from the measured dof coordinates and rates (as sim::initial_state builds one).
   const model::Model& m = model_;
-  for (const model::Hinge& h : m.hinges)
-    for (const model::Link& l : h.links)
-      if (l.rotation == model::RotationKind::pin) {
-        const int d = l.rotation_dofs[0];
-        st_.link_spinor[l.spinor] = ga::from_axis_angle(m.dofs[d].axis, y.q[meas_of_dof_[d]]);
-      }
-  for (std::size_t d = 0; d < m.dofs.size(); ++d) {
-    const model::Dof& dof = m.dofs[d];
-    const int i = meas_of_dof_[d];
-    if (dof.kind == model::DofKind::translation) {
-      st_.s[dof.index_in_kind] = y.q[i];
-      st_.sdot[dof.index_in_kind] = y.qdot[i];
-    } else {
-      st_.theta[dof.index_in_kind] = y.qdot[i];
-    }
-  }
+  for (std::size_t d = 0; d < m.dofs.size(); ++d) q_[d] = y.q[meas_of_dof_[d]], qdot_[d] = y.qdot[meas_of_dof_[d]];
+  sim::set_dof_values(m, q_, qdot_, st_);
   mechanics::complete_state(m, tree_, st_, kin_);
   kin_.update(m, st_);
 

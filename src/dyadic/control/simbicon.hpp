@@ -121,6 +121,7 @@ class SimbiconController final : public sim::Controller {
   int torso_ = -1;
   double mass_ = 0.0;
   std::vector<int> meas_of_dof_;  ///< per dof: its index in Measurement::q
+  std::vector<double> q_, qdot_;  ///< per dof: the measurement in Model::dofs order
   std::vector<mechanics::TreeHinge> tree_;
   model::State st_;
   mechanics::Kinematics kin_;

@@ -20,6 +20,7 @@
 #include <limits>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "dyadic/ga/spinor.hpp"
@@ -113,6 +114,14 @@ struct Model {
     return -1;
   }
   int num_translation_dofs() const { return static_cast<int>(dofs.size()) - num_rotation_dofs; }
+  /// The first actuator (Model::actuators order) that drives dof `dof` with a nonzero coefficient:
+  /// {its index, the coefficient}, or {-1, 0} if none does.
+  std::pair<int, double> drive_of(int dof) const {
+    for (size_t a = 0; a < actuators.size(); ++a)
+      for (const Actuator::Drive& d : actuators[a].drives)
+        if (d.dof == dof && d.coefficient != 0.0) return {static_cast<int>(a), d.coefficient};
+    return {-1, 0.0};
+  }
   /// The contact normal dofs (Dof::contact_normal) in Model::dofs order: the order of the contact
   /// switches (6.19) of the measurement.
   std::vector<int> contact_dofs() const {

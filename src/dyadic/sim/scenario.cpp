@@ -511,27 +511,7 @@ Scenario load_scenario_file(const std::string& path, std::span<const ExternalCon
 model::State initial_state(const Scenario& sc) {
   const Model& m = sc.model;
   model::State st(m);
-  for (const model::Hinge& h : m.hinges)
-    for (const model::Link& l : h.links) {
-      if (l.rotation == model::RotationKind::pin) {
-        const int d = l.rotation_dofs[0];
-        st.link_spinor[l.spinor] = ga::from_axis_angle(m.dofs[d].axis, sc.initial_q[d]);
-      } else if (l.rotation == model::RotationKind::ball) {
-        ga::Vec3 v;  // the rotation vector phi n in the frame of link j+1
-        for (int k = 0; k < 3; ++k) v[k] = sc.initial_q[l.rotation_dofs[k]];
-        const double phi = ga::norm(v);
-        st.link_spinor[l.spinor] = phi > 0.0 ? ga::from_axis_angle((1.0 / phi) * v, phi) : ga::Spinor{};
-      }
-    }
-  for (std::size_t d = 0; d < m.dofs.size(); ++d) {
-    const model::Dof& dof = m.dofs[d];
-    if (dof.kind == model::DofKind::translation) {
-      st.s[dof.index_in_kind] = sc.initial_q[d];
-      st.sdot[dof.index_in_kind] = sc.initial_qdot[d];
-    } else {
-      st.theta[dof.index_in_kind] = sc.initial_qdot[d];
-    }
-  }
+  set_dof_values(m, sc.initial_q, sc.initial_qdot, st);
   mechanics::Kinematics kin(m);
   mechanics::complete_state(m, mechanics::spanning_tree(m), st, kin);
   return st;

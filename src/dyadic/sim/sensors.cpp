@@ -9,6 +9,30 @@
 
 namespace dyadic::sim {
 
+void set_dof_values(const model::Model& m, std::span<const double> q, std::span<const double> qdot, model::State& st) {
+  for (const model::Hinge& h : m.hinges)
+    for (const model::Link& l : h.links) {
+      if (l.rotation == model::RotationKind::pin) {
+        const int d = l.rotation_dofs[0];
+        st.link_spinor[l.spinor] = ga::from_axis_angle(m.dofs[d].axis, q[d]);
+      } else if (l.rotation == model::RotationKind::ball) {
+        ga::Vec3 v;  // the rotation vector phi n in the frame of link j+1
+        for (int k = 0; k < 3; ++k) v[k] = q[l.rotation_dofs[k]];
+        const double phi = ga::norm(v);
+        st.link_spinor[l.spinor] = phi > 0.0 ? ga::from_axis_angle((1.0 / phi) * v, phi) : ga::Spinor{};
+      }
+    }
+  for (std::size_t d = 0; d < m.dofs.size(); ++d) {
+    const model::Dof& dof = m.dofs[d];
+    if (dof.kind == model::DofKind::translation) {
+      st.s[dof.index_in_kind] = q[d];
+      st.sdot[dof.index_in_kind] = qdot[d];
+    } else {
+      st.theta[dof.index_in_kind] = qdot[d];
+    }
+  }
+}
+
 namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;

@@ -34,6 +34,11 @@ namespace dyadic::sim {
 double dof_coordinate(const model::Model& model, const model::State& state, int d);
 /// theta' or sdot' of dof `d` (mechanics/bounds.hpp).
 using mechanics::dof_rate;
+/// The inverse of both: the link spinors, slides s' and hinge rates (theta', sdot') of `state`
+/// from each dof's coordinate `q` and rate `qdot` (Model::dofs order, as above). The bodies' poses
+/// and velocities are left as they are (mechanics::complete_state makes them). Allocates nothing.
+void set_dof_values(const model::Model& model, std::span<const double> q, std::span<const double> qdot,
+                    model::State& state);
 
 /// The coordinates and rates of every dof (Model::dofs order), pins unwrapped over the updates.
 class DofTracker {
