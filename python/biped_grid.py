@@ -51,8 +51,8 @@ def scenario_text(base, duration, velocity, posture, keys):
             sys.exit(f'biped_grid: {path} has no initial value of {dof} to replace')
     for key, value in keys:
         text, n = re.subn(rf'^  {re.escape(key)}: .*$', f'  {key}: {value}', text, flags=re.M)
-        if n == 0:
-            text += f'  {key}: {value}\n'  # the controller section is the file's last
+        if n == 0:  # a new controller key: after the controller's velocity line
+            text = re.sub(r'^(  velocity: .*)$', lambda m: f'{m.group(1)}\n  {key}: {value}', text, count=1, flags=re.M)
     return text
 
 

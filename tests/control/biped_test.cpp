@@ -644,7 +644,7 @@ TEST(BipedController, FlexesTheKneeBeforeLiftingTheFoot) {
 TEST(BipedController, WalksTenStepsAtHalfAMeterPerSecondOnTheNativePlant) {
   // walk_0.5 with the thesis' sensors (joint angles and rates, the four contact switches): over
   // 15 s at least 10 foot strikes, no fall, and a mean velocity after the first 5 s within
-  // 0.3-0.9 m/s of the demanded 0.5 (measured: 0.67 m/s over 30 s, 29 strikes, no fall).
+  // 0.3-0.9 m/s of the demanded 0.5 (measured: 0.52 m/s over 30 s, 25 strikes, no fall).
   const sim::Scenario sc = control::load_scenario_file(kExamples + "/biped/cases/walk_0.5.yaml");
   sim::WalkRecorder walk(sc.model);
   run_for(sc, 15.0, &walk);
@@ -654,6 +654,31 @@ TEST(BipedController, WalksTenStepsAtHalfAMeterPerSecondOnTheNativePlant) {
   ASSERT_TRUE(w.mean_velocity.has_value());
   EXPECT_GT(*w.mean_velocity, 0.3);
   EXPECT_LT(*w.mean_velocity, 0.9);
+}
+
+TEST(BipedController, TheMeanVelocityIsTheDemandNotTheMinimum) {
+  // Ours (VelocityDemand, `mean_gain`): (6.29) draws the torso to the demand only while the
+  // support can brake it, so each step's minimum velocity sat at the demand and the mean 34 %
+  // above (0.67 m/s at 0.5). The demand corrected by the mean's error brings the mean to within
+  // 10 % (measured over 5-15 s: 0.52 with the correction, 0.67 without).
+  std::ifstream in(kExamples + "/biped/cases/walk_0.5.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  const auto mean_velocity = [&](const char* gain) {
+    std::string yaml = text.str();
+    const std::string anchor = "  velocity: 0.5";
+    yaml.insert(yaml.find(anchor) + anchor.size(), std::string("\n  mean_gain: ") + gain + "  #");
+    const sim::Scenario sc = control::load_scenario_string(yaml, "walk_0.5.yaml", kExamples + "/biped/cases");
+    EXPECT_EQ(std::any_cast<const control::BipedControllerOptions&>(sc.controller.external).mean_gain, std::stod(gain));
+    sim::WalkRecorder walk(sc.model);
+    run_for(sc, 15.0, &walk);
+    const sim::WalkMetrics w = walk.metrics();
+    EXPECT_FALSE(w.fell) << "mean_gain " << gain << ": " << w.fall_cause << " at " << w.t_fall.value_or(-1);
+    return w.mean_velocity.value_or(0.0);
+  };
+  const double corrected = mean_velocity("0.3"), thesis = mean_velocity("0");
+  EXPECT_NEAR(corrected, 0.5, 0.05);
+  EXPECT_GT(thesis, 0.6);
 }
 
 TEST(BipedController, WalksThroughABackwardPushOfTwentyNewtonSecondsButNotFourHundred) {
@@ -683,19 +708,19 @@ TEST(BipedController, WalksThroughABackwardPushOfTwentyNewtonSecondsButNotFourHu
 
 TEST(BipedController, WalksTenStepsAtHalfAMeterPerSecondOnTheMujocoPlant) {
   // walk_0.5_mujoco: walk_0.5 with debounced contact switches (MuJoCo's soft contacts chatter
-  // from sample to sample). Over 11 s at least 10 foot strikes and no fall (measured: 15 strikes,
-  // a fall at 12.26 s; with the switches as read it fell at 1.4 s after 2 strikes).
+  // from sample to sample). Over 20 s at least 15 foot strikes and no fall, the mean velocity
+  // within 20 % of the demand (measured: 30 s, 26 strikes, 0.51 m/s; without the mean-velocity
+  // correction it fell at 12.26 s after 15, and with the switches as read at 1.4 s after 2).
   if (!sim::plant_available("mujoco")) GTEST_SKIP() << "the MuJoCo plant is not part of this build";
   const sim::Scenario sc = control::load_scenario_file(kExamples + "/biped/cases/walk_0.5_mujoco.yaml");
   ASSERT_EQ(sc.measurement.contact_debounce, 2);
   sim::WalkRecorder walk(sc.model);
-  run_for(sc, 11.0, &walk, "mujoco");
+  run_for(sc, 20.0, &walk, "mujoco");
   const sim::WalkMetrics w = walk.metrics();
   EXPECT_FALSE(w.fell) << w.fall_cause << " at " << w.t_fall.value_or(-1);
-  EXPECT_GE(w.steps, 10);
+  EXPECT_GE(w.steps, 15);
   ASSERT_TRUE(w.mean_velocity.has_value());
-  EXPECT_GT(*w.mean_velocity, 0.3);
-  EXPECT_LT(*w.mean_velocity, 1.1);
+  EXPECT_NEAR(*w.mean_velocity, 0.5, 0.1);
 }
 
 TEST(BipedScenario, VelocityScheduleAndItsErrors) {

@@ -7,6 +7,7 @@
 #include "dyadic/control/biped_demanded_accelerations.hpp"
 #include "dyadic/control/biped_feet_coordination.hpp"
 #include "dyadic/control/biped_state_detection.hpp"
+#include "dyadic/control/biped_velocity_demand.hpp"
 #include "dyadic/control/boundary_test.hpp"
 #include "dyadic/control/constraint_fits.hpp"
 #include "dyadic/control/dynamical_constraints.hpp"
@@ -24,7 +25,6 @@ std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::
       if (std::find(measured.begin(), measured.end(), drive.dof) == measured.end())
         throw std::invalid_argument("biped controller: the actuated dof '" + m.dofs[drive.dof].name + "' must be measured");
   if (o.velocity.empty()) throw std::invalid_argument("biped controller: the demanded velocity needs at least one point");
-  const Interp velocity(o.velocity);
 
   auto g = std::make_unique<Graph>();
   const int nm = static_cast<int>(measured.size());
@@ -61,11 +61,9 @@ std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::
   // ---- coordination -------------------------------------------------------------------------
   auto est = std::make_shared<EstimateKinematics>(m);
   g->add(std::make_unique<EstimateKinematicsNode>(est));
-  g->add(std::make_unique<FunctionNode>(
-      "demanded velocity", Level::coordination, std::vector<Port>{{"time", 1}}, std::vector<Port>{{"velocity demand", 1, "Xdot_d1_1 [m/s]"}},
-      [velocity](Signals& s, const std::vector<SignalId>& in, const std::vector<SignalId>& out) {
-        s.scalar(out[0]) = velocity(s.scalar(in[0]));
-      }));
+  VelocityDemandOptions vdo;
+  vdo.velocity = o.velocity, vdo.period = o.period, vdo.mean_gain = o.mean_gain, vdo.mean_tau = o.mean_tau;
+  g->add(std::make_unique<VelocityDemand>(p, est, vdo));
   BoundaryTestOptions bt;
   bt.dofs = {p.knee_r, p.ankle_r, p.knee_l, p.ankle_l, p.arm_dofs[1], p.arm_dofs[3]};
   for (const BipedContact& c : p.contacts) bt.contacts.push_back(c.normal);

@@ -27,6 +27,8 @@ struct BipedControllerOptions {
   /// The demanded horizontal torso velocity Xdot_d1_1 [m/s]: (t, v) points, piecewise linear in t,
   /// constant before the first and after the last.
   std::vector<std::pair<double, double>> velocity{{0.0, 0.5}};
+  /// Ours [1/s, s]: the demand corrected by the mean velocity's error (VelocityDemandOptions).
+  double mean_gain = 0.3, mean_tau = 1.0;
   double height = 1.19;        ///< [m] X_d1_2 of (6.30)
   double lead = 0.8;           ///< [s] Table 6.11 rule 7
   double step_height = 0.14;   ///< [m] Table 6.11 rules 9, 10

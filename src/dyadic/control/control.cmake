@@ -16,6 +16,7 @@ add_library(dyadic_control
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/cartpole_min_time.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/biped_parts.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/biped_state_detection.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/biped_velocity_demand.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/biped_feet_coordination.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/biped_contact_forces.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/biped_demanded_accelerations.cpp

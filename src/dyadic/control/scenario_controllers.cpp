@@ -126,7 +126,7 @@ std::any read_astrom_furuta(const Reader& r, const Field& f, const sim::Scenario
 
 std::any read_biped(const Reader& r, const Field& f, const sim::Scenario& sc) {
   const Map m(r, f, "a biped_hierarchical controller", {"type", "delay", "velocity", "height", "lead", "step_height", "contact_eps",
-                                                            "dynamics_d1", "foot_level_k", "friction_margin", "static_speed", "knee_flex", "release_force", "is_hysteresis",
+                                                            "dynamics_d1", "foot_level_k", "friction_margin", "static_speed", "knee_flex", "release_force", "is_hysteresis", "mean_gain", "mean_tau",
                                                             "balance_gain", "balance_one_sided", "hold_off_contacts"});
   BipedControllerOptions o;
   o.period = sc.sampling_period;
@@ -152,6 +152,8 @@ std::any read_biped(const Reader& r, const Field& f, const sim::Scenario& sc) {
   if (auto v = m.optional("knee_flex")) o.knee_flex = r.nonnegative(*v);
   if (auto v = m.optional("release_force")) o.release_force = r.nonnegative(*v);
   if (auto v = m.optional("is_hysteresis")) o.is_hysteresis = r.nonnegative(*v);
+  if (auto v = m.optional("mean_gain")) o.mean_gain = r.nonnegative(*v);
+  if (auto v = m.optional("mean_tau")) o.mean_tau = r.positive(*v);
   if (auto v = m.optional("balance_gain")) o.balance_gain = r.nonnegative(*v);
   if (auto v = m.optional("balance_one_sided")) o.balance_one_sided = r.boolean(*v);
   if (auto v = m.optional("hold_off_contacts")) o.hold_off_contacts = r.boolean(*v);

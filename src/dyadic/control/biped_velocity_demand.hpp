@@ -1,0 +1,54 @@
+// Demanded Velocity (coordination level of the biped, section 6.2.2): the feed-forward signal
+// Xdot_d1_1 of (6.29), the scenario's demand v_d(t) (piecewise linear in t).
+//
+// Ours (`mean_gain` > 0): the demand handed on is corrected by the error of the mean velocity,
+//   vbar += (T / tau) (Xdot1_1 - vbar)                       (a low-pass over about a step)
+//   c    += T k (v_d - vbar),   c clipped to +-max_fraction |v_d|
+//   Xdot_d1_1 = v_d + c.
+// (6.29) draws the torso's velocity to the demand only while the support can brake it; in single
+// support the torso gains speed as an inverted pendulum, so the velocity's minimum in each step is
+// at the demand and its mean 25-40 % above (docs/biped.md). The correction makes the mean velocity,
+// not the minimum, the demand's. With v_d = 0 the clip makes it 0: standing is the thesis'.
+//
+// Inputs: `time`, the estimate through a shared EstimateKinematics. Output: `velocity demand` [1].
+#pragma once
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "dyadic/control/biped_parts.hpp"
+#include "dyadic/control/estimate_kinematics.hpp"
+#include "dyadic/control/node.hpp"
+#include "dyadic/control/weights.hpp"
+
+namespace dyadic::control {
+
+struct VelocityDemandOptions {
+  std::string time = "time", output = "velocity demand";
+  std::vector<std::pair<double, double>> velocity{{0.0, 0.5}};  ///< (t, v_d) points [s, m/s]
+  double period = 0.01;        ///< [s] T
+  double mean_gain = 0.0;      ///< [1/s] k (0: the thesis' feed-forward v_d alone)
+  double mean_tau = 1.0;       ///< [s] tau of the mean velocity's low-pass
+  double max_fraction = 0.6;   ///< |c| <= max_fraction |v_d|
+};
+
+class VelocityDemand final : public Node {
+ public:
+  VelocityDemand(const BipedParts& parts, std::shared_ptr<const EstimateKinematics> estimate, VelocityDemandOptions options,
+                 std::string name = "demanded velocity");
+  void bind(const Signals& signals) override;
+  void evaluate(Signals& signals) override;
+  void reset() override { mean_ = correction_ = 0.0; }
+
+ private:
+  int torso_;
+  std::shared_ptr<const EstimateKinematics> est_;
+  VelocityDemandOptions o_;
+  Interp demand_;
+  double mean_ = 0.0, correction_ = 0.0;
+  SignalId time_, out_;
+};
+
+}  // namespace dyadic::control
