@@ -681,6 +681,47 @@ TEST(BipedController, TheMeanVelocityIsTheDemandNotTheMinimum) {
   EXPECT_GT(thesis, 0.6);
 }
 
+TEST(BipedController, KeepsWalkingThroughTheTransitionsOfAVelocitySchedule) {
+  // The schedule case's robot and start with a schedule inside the range ours walks (0.1-0.65 m/s):
+  // 0 -> 0.5 -> 0.3 -> 0.6 -> 0.2 m/s with linear changes of 2-3 s. Over 30 s no fall, and the
+  // strikes go on after every change (measured: 21 strikes, mean 0.47 m/s; the case file's own
+  // schedule falls at 23.4 s near 1.0 m/s, and one that stops, 0.5 -> 0 at 14-16 s, at 18.6 s).
+  std::ifstream in(kExamples + "/biped/cases/schedule.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::size_t at = yaml.find("  velocity: [");
+  ASSERT_NE(at, std::string::npos);
+  yaml.replace(at, yaml.find('\n', at) - at,
+               "  velocity: [[0, 0], [2, 0], [5, 0.5], [10, 0.5], [13, 0.3], [18, 0.3], [21, 0.6], [26, 0.6], [28, 0.2]]");
+  const sim::Scenario sc = control::load_scenario_string(yaml, "schedule.yaml", kExamples + "/biped/cases");
+  sim::WalkRecorder walk(sc.model);
+  struct Strikes final : sim::RunObserver {  // the walk scores, and the times the switches touch down
+    explicit Strikes(sim::WalkRecorder& w) : walk(w) {}
+    sim::WalkRecorder& walk;
+    std::vector<double> t;
+    bool down[2] = {true, true};
+    void on_sample(const sim::Sample& s) override {
+      walk.on_sample(s);
+      for (int foot = 0; foot < 2; ++foot) {
+        const bool d = s.y->contact[2 * foot] + s.y->contact[2 * foot + 1] > 0;
+        if (d && !down[foot]) t.push_back(s.t);
+        down[foot] = d;
+      }
+    }
+  } strikes(walk);
+  run_for(sc, 30.0, &strikes);
+  const sim::WalkMetrics w = walk.metrics();
+  EXPECT_FALSE(w.fell) << w.fall_cause << " at " << w.t_fall.value_or(-1);
+  EXPECT_GE(w.steps, 15);
+  // A touchdown after each change of the demand has ended (10, 18, 26 s): the walk goes on.
+  for (double t_change : {10.0, 18.0, 26.0}) {
+    bool after = false;
+    for (double t : strikes.t) after |= t > t_change + 1.0;
+    EXPECT_TRUE(after) << "no touchdown after " << t_change + 1.0 << " s";
+  }
+}
+
 TEST(BipedController, WalksThroughABackwardPushOfTwentyNewtonSecondsButNotFourHundred) {
   // walk_0.5 with an impulse on the torso at t = 3 s (scenario `disturbances`; the controller is
   // told nothing). -20 N s: the torso's velocity drops from 0.53 to 0.16 m/s, the stance foot
