@@ -9,6 +9,7 @@ add_executable(dyadic
   cmd_controller.cpp
   cmd_report.cpp
   report_biped.cpp
+  report_biped_compare.cpp
   run_output.cpp
   lsq_input.cpp
   plan_report.cpp

@@ -330,7 +330,9 @@ Command add_report_command(CLI::App& app) {
       "dyadic report biped --out DIR runs the biped cases stand, walk_0.1, walk_0.5, walk_1.0, walk_1.2 and\n"
       "schedule (examples/biped/cases) and passive (no controller: the fall detection's reference) on the native\n"
       "plant and walk_0.5 on the MuJoCo plant; --full adds sweeps of walk_0.5 (demanded velocity, the controller's\n"
-      "mass error, sampling period, joint sensor noise). A run that falls, or whose plant fails after a fall,\n"
+      "mass error, sampling period, joint sensor noise); --compare the hierarchical controller beside the SIMBICON\n"
+      "baseline, every threshold by bisection (velocity or lean, pushes, sampling period, model error, noise) and\n"
+      "a run to 1000 strikes each (about 10 minutes on two cores). A run that falls, or whose plant fails after a fall,\n"
       "is a result (fell at t, ended at t), not an error.\n"
       "Both write DIR/cases/<case>/{timeseries.csv,events.csv,summary.json}, DIR/report.json and, through\n"
       "python/report_<benchmark>.py, DIR/figures/*, DIR/report.md and DIR/report.html. Progress on stderr.");
@@ -342,11 +344,14 @@ Command add_report_command(CLI::App& app) {
       ->type_name("DIR");
   cmd->add_flag("--no-plots", o->no_plots, "write report.json and the CSV files only (no Python)");
   cmd->add_flag("--full", o->full, "biped: also the sweeps (velocity, mass error, sampling period, noise)");
+  cmd->add_flag("--compare", o->compare,
+                "biped: also the comparison with the SIMBICON baseline (thresholds by bisection, 1000-strike runs)");
   cmd->add_flag("--quick", o->quick,
                 "for tests: cartpole a shorter parameter-error sweep (0..0.45); biped every run at most 1.5 s");
   return {cmd, [o] {
             if (o->full && o->what == "cartpole")
               throw std::invalid_argument("report cartpole: --full is for the biped (the cart-pole report always runs its sweeps)");
+            if (o->compare && o->what == "cartpole") throw std::invalid_argument("report cartpole: --compare is for the biped");
             return run_report(*o);
           }};
 }

@@ -24,9 +24,12 @@ using json = nlohmann::ordered_json;
 struct ReportOptions {
   std::string what, out;
   std::string cases_dir;  ///< empty: examples/<what>/cases
-  bool no_plots = false, quick = false, full = false;
+  bool no_plots = false, quick = false, full = false, compare = false;
 };
 
+/// report biped --compare: the hierarchical controller and the SIMBICON baseline side by side,
+/// every threshold by bisection (report_biped_compare.cpp); report.json's "comparison".
+json compare_biped_controllers(const std::string& cases_dir, bool quick);
 /// o.cases_dir or the benchmark's examples directory.
 std::string cases_dir(const ReportOptions& o);
 /// The case file DIR/FILE.yaml (dyadic::control's controller types).

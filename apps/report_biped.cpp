@@ -304,6 +304,7 @@ int run_biped_report(const ReportOptions& o) {
                         }, "noise");
     rep["sweeps"] = sw;
   }
+  if (o.compare) rep["comparison"] = compare_biped_controllers(dir, o.quick);
   return finish_report(o, rep, "report_biped.py");
 }
 

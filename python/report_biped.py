@@ -560,6 +560,90 @@ def sweep_blocks(report):
     return blocks
 
 
+def num(x):
+    """Four significant digits, or '—'."""
+    return f"{x:.4g}" if isinstance(x, (int, float)) and not isinstance(x, bool) else "—"
+
+
+def bracket(row):
+    """A threshold row's result: the last value that passed and the first failure."""
+    unit = row.get("unit") or ""
+    if not row.get("nominal_passes"):
+        return f"the nominal {num(row.get('nominal'))} {unit} fails"
+    passed, failed = row.get("passed"), row.get("failed")
+    if failed is None:
+        return f"{num(row.get('limit'))} {unit} (the limit: no failure)"
+    return f"{num(passed)} {unit} (fails at {num(failed)})"
+
+
+def comparison_blocks(report):
+    """--compare: ours and the SIMBICON baseline side by side, and a plain statement wherever ours
+    is worse (judged on the bracket's passed end, in each row's direction)."""
+    comp = report.get("comparison")
+    if not isinstance(comp, dict) or not isinstance(comp.get("columns"), list) or len(comp["columns"]) != 2:
+        return []
+    ours, base = comp["columns"]
+    rows, worse = [], []
+
+    def nominal(col):
+        n = col.get("nominal") or {}
+        return (f"{'walks' if n.get('walks') else 'falls'}, {fmt(n.get('mean_velocity'), 2)} m/s, "
+                f"{n.get('steps')} strikes")
+    rows.append(["nominal run (30 s)", nominal(ours), nominal(base)])
+    cot = [c.get("nominal", {}).get("cost_of_transport") for c in (ours, base)]
+    rows.append(["cost of transport", fmt(cot[0], 2), fmt(cot[1], 2)])
+    if all(isinstance(x, (int, float)) for x in cot) and cot[0] > cot[1]:
+        worse.append(f"cost of transport {fmt(cot[0], 2)} against {fmt(cot[1], 2)}")
+    rows.append(["sampling period of the nominal run [s]", fmt(ours.get("sampling_period"), 3), fmt(base.get("sampling_period"), 3)])
+
+    def by_what(col):
+        return {r.get("what"): r for r in col.get("thresholds") or [] if isinstance(r, dict)}
+    to, tb = by_what(ours), by_what(base)
+    # Velocity range: ours by the demanded velocity, SIMBICON by its lean; both as mean velocities.
+    def speed(col_rows, up, down):
+        lo, hi = col_rows.get(down) or {}, col_rows.get(up) or {}
+        v = [(r.get("farthest_walk") or {}).get("mean_velocity") for r in (lo, hi)]
+        return f"{fmt(v[0], 2)} .. {fmt(v[1], 2)} m/s", v
+    so, vo = speed(to, "demanded velocity up", "demanded velocity down")
+    sb, vb = speed(tb, "torso lean up", "torso lean down")
+    rows.append(["mean velocities walked (30 s)", so + f" (demanded: {bracket(to.get('demanded velocity down', {}))} down, "
+                 f"{bracket(to.get('demanded velocity up', {}))} up)",
+                 sb + f" (torso lean {bracket(tb.get('torso lean down', {}))} down, {bracket(tb.get('torso lean up', {}))} up)"])
+    if all(isinstance(x, (int, float)) for x in vo + vb):
+        if vo[1] - vo[0] < vb[1] - vb[0]:
+            worse.append(f"velocity range {so} against {sb}")
+        if vo[1] < vb[1]:
+            worse.append(f"top speed {fmt(vo[1], 2)} m/s against {fmt(vb[1], 2)}")
+    for what in ("push backward", "push forward", "sampling period", "robot's masses up", "robot's masses down", "joint noise"):
+        a, b = to.get(what), tb.get(what)
+        if a is None or b is None:
+            continue
+        rows.append([what, bracket(a), bracket(b)])
+        if a.get("nominal_passes") and b.get("nominal_passes"):
+            reach = lambda r: abs(r["passed"] - r["nominal"]) if r.get("failed") is not None else abs(r["limit"] - r["nominal"])
+            if reach(a) < reach(b):
+                worse.append(f"{what}: {bracket(a)} against {bracket(b)}")
+    def long_run(col):
+        r = col.get("long_run")
+        if not isinstance(r, dict):
+            return "—"
+        return (f"{r.get('steps')} strikes in {fmt(r.get('duration'), 0)} s"
+                + (f", fell at {fmt(r.get('t_fall'), 1)} s" if r.get("fell") else ", no fall"))
+    rows.append(["run to 1000 strikes", long_run(ours), long_run(base)])
+    lo, lb = ours.get("long_run") or {}, base.get("long_run") or {}
+    if lo and lb and (lo.get("steps") or 0) < min(1000, lb.get("steps") or 0):
+        worse.append(f"the long run: {long_run(ours)} against {long_run(base)}")
+    blocks = [("h", 2, "Ours beside the SIMBICON baseline (--compare)"),
+              ("p", f"Both on the native plant, the same robot and start; ours = walk_0.5 (100 Hz), SIMBICON = simbicon "
+                    f"(1 kHz, full state). A run walks: {comp.get('walks')}. Pushes: {comp.get('push')}. Model error: "
+                    f"{comp.get('model_error')}. Noise: {comp.get('noise')}. Every threshold is a bisection from the "
+                    "nominal value (the last value that walked, and the first failure on the sequence of trials; every "
+                    "trial is in report.json)."),
+              ("table", ["", ours.get("name") or "ours", base.get("name") or "SIMBICON"], rows)]
+    blocks.append(("p", "Where ours is worse: " + ("; ".join(worse) + "." if worse else "nowhere in this table.")))
+    return blocks
+
+
 def figure_blocks(cases, made):
     blocks = [("h", 2, "Figures")]
     for case in cases:
@@ -617,6 +701,7 @@ def main(argv):
     if report.get("quick"):
         blocks.append(("p", f"Quick mode: every run cut to {fmt(report.get('quick_duration'), 1)} s (for tests)."))
     blocks += summary_blocks(report, cases) + contact_blocks(cases) + input_blocks(cases) + sweep_blocks(report)
+    blocks += comparison_blocks(report)
     blocks += figure_blocks(cases, made)
     write_report(out, title, blocks)
     print(f"{PROG}: wrote {os.path.join(out, 'report.md')}, report.html, {len(os.listdir(figures))} figures in "

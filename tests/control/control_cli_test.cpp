@@ -202,6 +202,40 @@ TEST_F(ControlCli, ReportBipedQuickHasEveryCaseAndReportsTheFall) {
   EXPECT_NEAR(j["skeleton"]["bodies"][0]["points"][0][1].get<double>(), -0.32, 1e-12);
 }
 
+// --compare in the quick mode (3 s runs, too short for the 5 strikes a walk needs, no 1000-strike
+// runs): both columns with every threshold row, each search starting at its nominal value. The
+// bisection itself is tested on known thresholds (tests/report/threshold_test.cpp).
+TEST_F(ControlCli, ReportBipedCompareHasBothControllersAndEveryThreshold) {
+  const auto r = run("report biped --out rep --no-plots --quick --compare");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(read_text(dir_ / "rep" / "report.json"));
+  ASSERT_TRUE(j.contains("comparison"));
+  const auto& cols = j["comparison"]["columns"];
+  ASSERT_EQ(cols.size(), 2u);
+  EXPECT_EQ(cols[0]["name"], "ours");
+  EXPECT_EQ(cols[1]["name"], "simbicon");
+  EXPECT_EQ(cols[0]["sampling_period"], 0.01);
+  EXPECT_EQ(cols[1]["sampling_period"], 0.001);
+  const std::vector<std::string> common = {"push backward", "push forward", "sampling period", "robot's masses up",
+                                           "robot's masses down", "joint noise"};
+  for (int c = 0; c < 2; ++c) {
+    std::vector<std::string> whats;
+    for (const auto& t : cols[c]["thresholds"]) {
+      whats.push_back(t["what"]);
+      ASSERT_FALSE(t["tried"].empty()) << t["what"];
+      EXPECT_EQ(t["tried"][0][0], t["nominal"]) << t["what"];
+      EXPECT_EQ(t["tried"][0][1], t["nominal_passes"]) << t["what"];
+    }
+    std::vector<std::string> want = c == 0 ? std::vector<std::string>{"demanded velocity up", "demanded velocity down"}
+                                           : std::vector<std::string>{"torso lean up", "torso lean down"};
+    want.insert(want.end(), common.begin(), common.end());
+    EXPECT_EQ(whats, want) << c;
+    EXPECT_TRUE(cols[c]["long_run"].is_null());
+  }
+  EXPECT_NE(r.err.find("compare ours"), std::string::npos) << r.err;  // progress per trial
+  EXPECT_NE(r.err.find("compare simbicon"), std::string::npos) << r.err;
+}
+
 TEST_F(ControlCli, ReportUsageErrors) {
   const auto r = run("report walker --out rep");
   EXPECT_EQ(r.exit_code, 2) << r.err;
@@ -211,7 +245,7 @@ TEST_F(ControlCli, ReportUsageErrors) {
   EXPECT_EQ(f.err, "error: report cartpole: --full is for the biped (the cart-pole report always runs its sweeps)\n");
   const auto h = run("report --help");
   EXPECT_EQ(h.exit_code, 0);
-  for (const char* s : {"cartpole | biped", "--full", "--quick", "dyadic report biped --out DIR"})
+  for (const char* s : {"cartpole | biped", "--full", "--compare", "--quick", "dyadic report biped --out DIR"})
     EXPECT_NE(h.out.find(s), std::string::npos) << s << "\n" << h.out;
 }
 

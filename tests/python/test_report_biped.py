@@ -73,6 +73,31 @@ CASES = [
 ]
 
 
+def threshold(what, unit, nominal, passed, failed, limit, far=None):
+    return {"what": what, "unit": unit, "nominal": nominal, "nominal_passes": True, "passed": passed, "failed": failed,
+            "limit": limit, "tol": 0.01, "tried": [[nominal, True], [passed, True]] + ([[failed, False]] if failed else []),
+            "farthest_walk": far}
+
+
+COMPARISON = {
+    "walks": "no fall in 30 s and at least 5 strikes", "push": "a force for 0.1 s", "model_error": "masses x (1 + e)",
+    "noise": "sigma", "columns": [
+        {"name": "ours", "sampling_period": 0.01,
+         "nominal": {"walks": True, "steps": 25, "mean_velocity": 0.52, "cost_of_transport": 0.46},
+         "thresholds": [threshold("demanded velocity up", "m/s", 0.5, 0.65, 0.675, 2.0, {"mean_velocity": 0.67}),
+                        threshold("demanded velocity down", "m/s", 0.5, 0.075, 0.05, -0.5, {"mean_velocity": 0.08}),
+                        threshold("push backward", "N s", 0.0, -85.0, -87.5, -400.0),
+                        threshold("push forward", "N s", 0.0, 42.5, 45.0, 400.0)],
+         "long_run": {"duration": 1380, "steps": 1104, "fell": False, "t_fall": None}},
+        {"name": "simbicon", "sampling_period": 0.001,
+         "nominal": {"walks": True, "steps": 82, "mean_velocity": 0.9, "cost_of_transport": 0.62},
+         "thresholds": [threshold("torso lean up", "rad", 0.0, 0.125, 0.13125, 0.5, {"mean_velocity": 1.12}),
+                        threshold("torso lean down", "rad", 0.0, -0.08125, -0.0875, -0.5, {"mean_velocity": 0.79}),
+                        threshold("push backward", "N s", 0.0, -120.0, -122.5, -400.0),
+                        threshold("push forward", "N s", 0.0, 35.0, 37.5, 400.0)],
+         "long_run": {"duration": 410, "steps": 1123, "fell": False, "t_fall": None}}]}
+
+
 class ReportBipedTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -88,7 +113,8 @@ class ReportBipedTest(unittest.TestCase):
                                           for v in (0.1, 0.3, 0.5, 1.0, 1.5)],
                              "sampling": [{"period": T, "t_end": 2.0, "ours": f"ours at {T}",
                                            "walk": {"fell": T != 0.02, "t_fall": None if T == 0.02 else 1.0}}
-                                          for T in (0.01, 0.02)]}}
+                                          for T in (0.01, 0.02)]},
+                  "comparison": COMPARISON}
         with open(os.path.join(cls.dir, "report.json"), "w") as f:
             json.dump(report, f)
         cls.result = subprocess.run([PYTHON, SCRIPT, cls.dir], capture_output=True, text=True, timeout=300)
@@ -123,6 +149,17 @@ class ReportBipedTest(unittest.TestCase):
             self.assertIn("1.500 falls", text, name)                   # ... and 1.5
             self.assertIn("the nominal value 0.010 does not walk", text, name)
             self.assertIn("Fig. 6.29", text, name)
+            # --compare: both columns, the brackets, and where ours is worse (backward push only).
+            self.assertIn("Ours beside the SIMBICON baseline", text, name)
+            self.assertIn("-85 N s (fails at -87.5)", text, name)
+            self.assertIn("0.08 .. 0.67 m/s", text, name)               # ours' velocities walked
+            self.assertIn("1104 strikes in 1380 s, no fall", text, name)
+            worse = text[text.index("Where ours is worse"):].split("\n")[0]
+            self.assertIn("push backward", worse, name)
+            self.assertIn("top speed 0.67 m/s against 1.12", worse, name)
+            self.assertNotIn("velocity range", worse, name)            # ours' range is the wider
+            self.assertNotIn("push forward", worse, name)              # ours survives more forward
+            self.assertNotIn("cost of transport", worse, name)         # and costs less
         with open(os.path.join(self.dir, "report.html")) as f:
             page = f.read()
         self.assertIn('<img src="figures/sticks_walk_0.5.png"', page)
