@@ -77,7 +77,9 @@ ScenarioRun run_scenario(const sim::Scenario& sc, const std::string& backend, co
   if (extra) observers.to.push_back(extra);
   // Every legged run is scored as a walk (summary.json "walk"), whatever its controller.
   std::optional<sim::WalkRecorder> walk;
-  if (sim::WalkRecorder::applies(sc.model)) observers.to.push_back(&walk.emplace(sc.model));
+  sim::WalkOptions walk_options;
+  walk_options.ground = sc.ground;  // heights from the ground under the robot
+  if (sim::WalkRecorder::applies(sc.model)) observers.to.push_back(&walk.emplace(sc.model, walk_options));
   // The trace's names are checked before any output file is opened.
   std::unique_ptr<control::SignalTrace> tracer;
   if (!trace.empty()) {

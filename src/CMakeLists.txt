@@ -29,6 +29,7 @@ add_library(dyadic_model
   dyadic/model/model.cpp
   dyadic/model/yaml_fields.cpp
   dyadic/model/load_model.cpp
+  dyadic/model/ground.cpp
   dyadic/model/mjcf_export.cpp
 )
 add_library(dyadic::model ALIAS dyadic_model)

@@ -108,6 +108,12 @@ target_link_libraries(report_tests PRIVATE dyadic::report dyadic::control GTest:
 target_compile_definitions(report_tests PRIVATE DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 gtest_discover_tests(report_tests TEST_PREFIX "report." DISCOVERY_TIMEOUT 60)
 
+# The ground profile (scenario `ground:`): h(x), the key, both plants on slopes and steps.
+add_executable(ground_tests sim/ground_test.cpp)
+target_link_libraries(ground_tests PRIVATE dyadic::sim GTest::gtest_main)
+target_compile_definitions(ground_tests PRIVATE DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+gtest_discover_tests(ground_tests TEST_PREFIX "sim." DISCOVERY_TIMEOUT 60)
+
 add_executable(native_vs_mujoco_tests sim/native_vs_mujoco_test.cpp)
 target_link_libraries(native_vs_mujoco_tests PRIVATE dyadic::sim_native dyadic::sim_mujoco GTest::gtest_main)
 target_compile_definitions(native_vs_mujoco_tests PRIVATE DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -43,6 +43,12 @@ target_link_libraries(cartpole_min_time_tests PRIVATE dyadic::control dyadic::si
 target_compile_definitions(cartpole_min_time_tests PRIVATE DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 add_test(NAME control.CartPoleMinTime COMMAND cartpole_min_time_tests)
 
+# The biped over steps and slopes (scenario `ground:`; terrain_test.cpp).
+add_executable(terrain_tests ${CMAKE_CURRENT_SOURCE_DIR}/control/terrain_test.cpp)
+target_link_libraries(terrain_tests PRIVATE dyadic::control dyadic::sim GTest::gtest_main)
+target_compile_definitions(terrain_tests PRIVATE DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+gtest_discover_tests(terrain_tests TEST_PREFIX "control." DISCOVERY_TIMEOUT 60)
+
 # The SIMBICON baseline for the biped (simbicon_test.cpp).
 add_executable(simbicon_tests ${CMAKE_CURRENT_SOURCE_DIR}/control/simbicon_test.cpp)
 target_link_libraries(simbicon_tests PRIVATE dyadic::control dyadic::sim GTest::gtest_main)

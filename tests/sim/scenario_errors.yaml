@@ -171,6 +171,26 @@ cases:
      line: 14, field: "version", message: "unsupported format version 2"}
 
   # Disturbances (the base has bodies cart and pole, duration 2)
+  # Ground
+  - {append: "ground: [[0, 0], [1, 0.1]]\n",
+     line: 14, field: "ground", message: "expected a ground (keys: profile)"}
+  - {append: "ground: {}\n",
+     line: 14, field: "ground.profile", message: "required key is missing"}
+  - {append: "ground: {profile: {x: 0}}\n",
+     line: 14, field: "ground.profile", message: "expected a list of points [x, h], got a map"}
+  - {append: "ground: {profile: [[0, 0]]}\n",
+     line: 14, field: "ground.profile", message: "expected at least 2 points [x, h], got 1"}
+  - {append: "ground:\n  profile:\n    - [0, 0]\n    - [1]\n",
+     line: 17, field: "ground.profile[1]", message: "expected a point [x, h] (2 numbers [m]), got 1 number"}
+  - {append: "ground:\n  profile:\n    - [0, 0]\n    - [2, 0.1]\n    - [1, 0]\n",
+     line: 18, field: "ground.profile[2][0]", message: "x = 1 is not greater than the previous point's x = 2 (x must increase strictly; a step is a short steep ramp)"}
+  - {append: "ground:\n  profile:\n    - [0, 0]\n    - [0, 0.1]\n",
+     line: 17, field: "ground.profile[1][0]", message: "x = 0 is not greater than the previous point's x = 0"}
+  - {append: "ground:\n  profile:\n    - [0, 0]\n    - [1, .inf]\n",
+     line: 17, field: "ground.profile[1][1]", message: "'.inf' is not a finite number"}
+  - {append: "ground: {profile: [[0, 0], [1, 0.1]]}\n",
+     line: 14, field: "ground", message: "model 'cartpole' has no contacts (contact-normal dofs) for the ground to carry"}
+
   - {append: "disturbances: {t: 1, body: pole, impulse: [1, 0]}\n",
      line: 14, field: "disturbances", message: "expected a list, got a map"}
   - {append: "disturbances:\n  - [1, pole]\n",

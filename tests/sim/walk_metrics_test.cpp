@@ -291,5 +291,45 @@ TEST(WalkRecorder, ReportsTheFirstSampleOfEachKindOfFall) {
   EXPECT_FALSE(rec.metrics().fell) << rec.metrics().fall_cause;
 }
 
+
+// On a ground profile the heights are measured from the ground under the point (WalkOptions::ground):
+// the ground raised by 0.1 m under the standing biped makes a torso 0.59 of its clearance above
+// it low and a shank 5 cm above it on the ground, neither of which is a fall on the flat ground;
+// a foot on the raised ground is on it, not 0.1 m deep.
+TEST(WalkRecorder, OnAGroundProfileHeightsAreMeasuredFromTheGroundUnderTheRobot) {
+  const Scenario sc = standing();
+  const model::Model& m = sc.model;
+  const int torso = body(m, "torso"), shank = body(m, "shank_r");
+  const double y0 = initial_state(sc).X[torso].y;
+  WalkOptions raised;
+  raised.ground = {{-5.0, 5.0}, {0.1, 0.1}};
+  struct Case {
+    const char* cause;
+    std::function<void(model::State&)> change;
+  };
+  const std::vector<Case> cases = {
+      {"torso low", [&](model::State& s) { s.X[torso].y = 0.1 + 0.59 * (y0 - 0.1); }},
+      {"shank_r on the ground", [&](model::State& s) { s.X[shank].y = 0.05; }},
+  };
+  for (const Case& c : cases) {
+    for (const bool on_profile : {true, false}) {
+      HandSample h(sc);
+      h.foot("r", 0.1), h.foot("l", 0.1);  // the feet on the raised ground
+      WalkRecorder rec(m, on_profile ? raised : WalkOptions{});
+      rec.on_sample(h.at(0, 0.0));
+      c.change(h.st);
+      rec.on_sample(h.at(1, 0.01));
+      const WalkMetrics w = rec.metrics();
+      EXPECT_EQ(w.fell, on_profile) << c.cause;
+      if (on_profile) EXPECT_EQ(w.fall_cause, c.cause);
+    }
+  }
+  HandSample h(sc);
+  h.foot("r", 0.1), h.foot("l", 0.08);  // the left foot 2 cm into the raised ground
+  WalkRecorder rec(m, raised);
+  rec.on_sample(h.at(0, 0.0));
+  EXPECT_NEAR(rec.metrics().max_penetration, 0.02, 1e-12);
+}
+
 }  // namespace
 }  // namespace dyadic::sim

@@ -5,9 +5,9 @@
 
 namespace dyadic::mechanics {
 
-Dynamics::Dynamics(const model::Model& model, lsq::Strategy strategy, bool body_forces)
+Dynamics::Dynamics(const model::Model& model, lsq::Strategy strategy, bool body_forces, bool contact_rows)
     : model_(&model),
-      task_(model, TaskKind::dynamics, body_forces),
+      task_(model, TaskKind::dynamics, body_forces, contact_rows),
       plan_(lsq::analyze(task_.pattern(), {strategy})),
       ws_(plan_),
       kin_(model),
@@ -21,9 +21,10 @@ Dynamics::Dynamics(const model::Model& model, lsq::Strategy strategy, bool body_
   values_.d0.assign(n, 0.0);
 }
 
-void Dynamics::fill(const model::State& state, std::span<const double> sliding, std::span<const ga::Vec3> body_force) {
+void Dynamics::fill(const model::State& state, std::span<const double> sliding, std::span<const ga::Vec3> body_force,
+                    std::span<const double> slope) {
   kin_.update(*model_, state);
-  task_.fill(state, kin_, values_.a, values_.b, sliding, body_force);
+  task_.fill(state, kin_, values_.a, values_.b, sliding, body_force, slope);
 }
 
 void Dynamics::solve() {
@@ -46,24 +47,44 @@ void Dynamics::reset_weights() {
   std::fill(values_.d0.begin(), values_.d0.end(), 0.0);
   std::fill(values_.zd.begin(), values_.zd.end(), 0.0);
   std::fill(values_.d1.begin(), values_.d1.end(), 1.0);
+  for (std::size_t d = 0; d < model_->dofs.size(); ++d)  // contact rows: off unless hold() uses them
+    if (const int r = task_.contact_row(static_cast<int>(d)); r >= 0) values_.d1[r] = 0.0;
 }
 
 // Held dofs: explicit row "acceleration (or jump) = target" and the joint-force row released.
+// A held contact normal with a contact row whose tangential dof is not held (sliding): the
+// contact row n . sddot' = 0 (jump: n . jump = -n . sdot') instead.
 void Dynamics::hold(std::span<const char> held, const model::State& state, bool jump) {
   const model::Model& m = *model_;
+  const auto rate_of = [&](int d) {
+    const model::Dof& dof = m.dofs[d];
+    return dof.kind == model::DofKind::rotation ? state.theta[dof.index_in_kind] : state.sdot[dof.index_in_kind];
+  };
   for (size_t d = 0; d < held.size(); ++d) {
     if (!held[d]) continue;
     const int col = task_.layout().col_dof(m, static_cast<int>(d));
-    const model::Dof& dof = m.dofs[d];
-    const double rate = dof.kind == model::DofKind::rotation ? state.theta[dof.index_in_kind] : state.sdot[dof.index_in_kind];
+    if (const int r = task_.contact_row(static_cast<int>(d)); r >= 0 && !held[m.friction_dof(static_cast<int>(d))]) {
+      values_.d1[r] = 1.0;
+      if (jump) {  // b = n . sdot' over the row's two entries
+        const lsq::Pattern& p = task_.pattern();
+        double v = 0.0;
+        for (int e = p.row_start()[r]; e < p.row_start()[r + 1]; ++e)
+          v += values_.a[e] * (p.col_index()[e] == col ? rate_of(static_cast<int>(d)) : rate_of(m.friction_dof(static_cast<int>(d))));
+        values_.b[r] = v;
+      }
+      values_.d1[task_.joint_row(static_cast<int>(d))] = 0.0;
+      continue;
+    }
+    const double rate = rate_of(static_cast<int>(d));
     values_.d0[col] = 1.0, values_.zd[col] = jump ? -rate : 0.0;
     values_.d1[task_.joint_row(static_cast<int>(d))] = 0.0;
   }
 }
 
 const DynamicsResult& Dynamics::forward(const model::State& state, std::span<const double> u, std::span<const char> held,
-                                        std::span<const double> sliding, std::span<const ga::Vec3> body_force) {
-  fill(state, sliding, body_force);
+                                        std::span<const double> sliding, std::span<const ga::Vec3> body_force,
+                                        std::span<const double> slope) {
+  fill(state, sliding, body_force, slope);
   const Layout& L = task_.layout();
   reset_weights();
   for (size_t p = 0; p < u.size(); ++p) values_.d0[L.col_u(static_cast<int>(p))] = 1.0, values_.zd[L.col_u(static_cast<int>(p))] = u[p];
@@ -73,8 +94,9 @@ const DynamicsResult& Dynamics::forward(const model::State& state, std::span<con
 }
 
 const DynamicsResult& Dynamics::impulse(const model::State& state, std::span<const char> held,
-                                        std::span<const ga::Vec3> body_impulse, std::span<const double> sliding) {
-  fill(state, sliding);
+                                        std::span<const ga::Vec3> body_impulse, std::span<const double> sliding,
+                                        std::span<const double> slope) {
+  fill(state, sliding, {}, slope);
   std::fill(values_.b.begin(), values_.b.end(), 0.0);
   const Layout& L = task_.layout();
   if (!body_impulse.empty()) {

@@ -44,7 +44,11 @@ class Dynamics {
  public:
   /// `body_forces`: the task takes external forces and impulses on the bodies (Task's
   /// body_forces; forward's body_force, impulse's body_impulse).
-  explicit Dynamics(const model::Model& model, lsq::Strategy strategy = lsq::Strategy::best, bool body_forces = false);
+  /// `contact_rows`: the task's contact rows (Task), for contacts on a sloped ground profile: a
+  /// held contact normal whose tangential dof is not held (it slides) is then held by its contact
+  /// row n . sddot' = 0 (n from `slope`) instead of "sddot'_n = 0".
+  explicit Dynamics(const model::Model& model, lsq::Strategy strategy = lsq::Strategy::best, bool body_forces = false,
+                    bool contact_rows = false);
 
   /// u and state -> accelerations and hinge forces. `held` (optional, one flag per dof): dofs held
   /// at a bound or contact get the explicit row "acceleration = 0" and their joint-force row is
@@ -52,8 +56,10 @@ class Dynamics {
   /// `sliding` (optional, per dof): sgn(v) of sliding tangential contact dofs (Task::fill).
   /// `body_force` (optional, per body, [0] unused; needs body_forces): external forces at the
   /// centres of mass, world frame.
+  /// `slope` (optional, per dof; Task::fill): the ground's slope under each contact.
   const DynamicsResult& forward(const model::State& state, std::span<const double> u, std::span<const char> held = {},
-                                std::span<const double> sliding = {}, std::span<const ga::Vec3> body_force = {});
+                                std::span<const double> sliding = {}, std::span<const ga::Vec3> body_force = {},
+                                std::span<const double> slope = {});
   /// Plastic impact: the velocity jumps (in result().acc: jumps of omega, Xdot, theta', sdot') and
   /// the impulses (result().tau, f) that bring the rates of the `held` dofs to zero while keeping
   /// every other constraint and the momentum balance: the dynamical task with b = 0 (no finite
@@ -63,7 +69,8 @@ class Dynamics {
   /// the held constraints take). `sliding` (optional, per dof): tangential contact dofs sliding
   /// during the jump, their impulse mu times the normal one against sgn(v) (Task::fill).
   const DynamicsResult& impulse(const model::State& state, std::span<const char> held,
-                                std::span<const ga::Vec3> body_impulse = {}, std::span<const double> sliding = {});
+                                std::span<const ga::Vec3> body_impulse = {}, std::span<const double> sliding = {},
+                                std::span<const double> slope = {});
   /// Force (translational dof) or torque (rotational dof) the joint of `dof` transmits, from the
   /// last result: f_a . s_ajk or tau_a . b_ajk + f_a . (b_ajk x (s_a - ^js_a)) ((3.73), (3.74)).
   double dof_force(int dof) const;
@@ -80,7 +87,8 @@ class Dynamics {
   const DynamicsResult& result() const { return result_; }
 
  private:
-  void fill(const model::State& state, std::span<const double> sliding = {}, std::span<const ga::Vec3> body_force = {});
+  void fill(const model::State& state, std::span<const double> sliding = {}, std::span<const ga::Vec3> body_force = {},
+            std::span<const double> slope = {});
   void reset_weights();
   void hold(std::span<const char> held, const model::State& state, bool jump);
   void solve();

@@ -23,7 +23,7 @@ void actuator_entries(const model::Model&, const Layout& L, int dof, RowSink& si
 
 void joint_force_rows(const model::Model& m, const Layout& L, const model::State& st, const Kinematics& kin,
                       std::span<const double> rest_a, std::span<const double> rest_b, std::span<const double> sliding,
-                      RowSink& sink, int& row) {
+                      std::span<const double> slope, RowSink& sink, int& row) {
   for (int d = 0; d < static_cast<int>(m.dofs.size()); ++d, ++row) {
     const model::Dof& dof = m.dofs[d];
     const model::Hinge& h = m.hinges[dof.hinge];
@@ -52,8 +52,12 @@ void joint_force_rows(const model::Model& m, const Layout& L, const model::State
     } else if (dof.friction > 0.0 && dof.friction_normal >= 0) {
       // Tangential contact dof: f_a . (s_t + mu sgn(v) s_n), every component in the pattern since
       // the sliding term couples the normal direction in (Coulomb friction while sliding).
-      const double sigma = sliding.empty() ? 0.0 : sliding[d];
-      const Vec3 w = e + (dof.friction * sigma) * kin.axis(dof.friction_normal);
+      const double sigma = sliding.empty() ? 0.0 : sliding[d], h = slope.empty() ? 0.0 : slope[d];
+      Vec3 w = e + (dof.friction * sigma) * kin.axis(dof.friction_normal);
+      if (h != 0.0) {  // on a slope h' of a ground profile: t = (e + h' e_n), n = (e_n - h' e), normalised
+        const Vec3& en = kin.axis(dof.friction_normal);
+        w = (1.0 / std::sqrt(1.0 + h * h)) * ((e + h * en) + (dof.friction * sigma) * (en - h * e));
+      }
       for (int c = 0; c < L.nt; ++c) sink.add(row, L.col_force(dof.hinge, c), w[L.trans_comp[c]]);
       actuator_entries(m, L, d, sink, row);
       if (has_passive(dof)) {

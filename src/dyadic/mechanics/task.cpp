@@ -55,12 +55,12 @@ Layout make_layout(const model::Model& m, TaskKind kind) {
   return L;
 }
 
-int row_count(const model::Model& m, const Layout& L, TaskKind kind) {
+int row_count(const model::Model& m, const Layout& L, TaskKind kind, int contact_rows) {
   const int N = m.num_bodies(), H = m.num_hinges();
   switch (kind) {
     case TaskKind::position: return H * (L.ns + L.nt);
     case TaskKind::velocity: return H * (L.nr + L.nt);
-    case TaskKind::dynamics: return N * (L.nr + L.nt) + H * (L.nr + L.nt) + static_cast<int>(m.dofs.size());
+    case TaskKind::dynamics: return N * (L.nr + L.nt) + H * (L.nr + L.nt) + static_cast<int>(m.dofs.size()) + contact_rows;
   }
   return 0;
 }
@@ -68,7 +68,8 @@ int row_count(const model::Model& m, const Layout& L, TaskKind kind) {
 // The rows of a task in the order of the header, into any sink.
 void emit(const model::Model& m, const Layout& L, TaskKind kind, const model::State& st, const Kinematics& kin,
           std::span<const double> rest_a, std::span<const double> rest_b, std::span<const double> sliding,
-          bool body_forces, std::span<const ga::Vec3> body_force, detail::RowSink& sink) {
+          bool body_forces, std::span<const ga::Vec3> body_force, std::span<const double> slope,
+          std::span<const int> contact_tangent, detail::RowSink& sink) {
   int row = 0;
   switch (kind) {
     case TaskKind::position:
@@ -83,7 +84,17 @@ void emit(const model::Model& m, const Layout& L, TaskKind kind, const model::St
       detail::body_dynamics_rows(m, L, st, kin, body_forces, body_force, sink, row);
       detail::rotation_rows(m, L, kin, detail::Level::acceleration, sink, row);
       detail::translation_rows(m, L, st, kin, detail::Level::acceleration, sink, row);
-      detail::joint_force_rows(m, L, st, kin, rest_a, rest_b, sliding, sink, row);
+      detail::joint_force_rows(m, L, st, kin, rest_a, rest_b, sliding, slope, sink, row);
+      // Contact rows: n . (sddot'_t, sddot'_d) + b = 0, n = (-h', 1) / |(-h', 1)| (b: the caller's).
+      for (int d = 0; d < static_cast<int>(contact_tangent.size()); ++d) {
+        const int t = contact_tangent[d];
+        if (t < 0) continue;
+        const double s = slope.empty() ? 0.0 : slope[d], inv = 1.0 / std::sqrt(1.0 + s * s);
+        sink.add(row, L.col_dof(m, t), -s * inv);
+        sink.add(row, L.col_dof(m, d), inv);
+        sink.rhs(row, 0.0);
+        ++row;
+      }
       break;
   }
 }
@@ -92,10 +103,21 @@ const char* axis_name(int k) { return k == 0 ? "x" : (k == 1 ? "y" : "z"); }
 
 }  // namespace
 
-Task::Task(const model::Model& model, TaskKind kind, bool body_forces)
+Task::Task(const model::Model& model, TaskKind kind, bool body_forces, bool contact_rows)
     : model_(&model), kind_(kind), body_forces_(body_forces && kind == TaskKind::dynamics), layout_(make_layout(model, kind)) {
   const model::Model& m = model;
   const Layout& L = layout_;
+  int n_contact = 0;
+  if (contact_rows && kind == TaskKind::dynamics) {
+    contact_row_.assign(m.dofs.size(), -1), contact_tangent_.assign(m.dofs.size(), -1);
+    for (int d = 0; d < static_cast<int>(m.dofs.size()); ++d) {
+      const int t = m.dofs[d].contact_normal ? m.friction_dof(d) : -1;
+      if (t < 0 || m.dofs[t].link != m.dofs[d].link || m.dofs[t].kind != model::DofKind::translation ||
+          m.dofs[d].kind != model::DofKind::translation)
+        continue;
+      contact_tangent_[d] = t, contact_row_[d] = n_contact++;  // offset by joint_row0_ + dofs below
+    }
+  }
   for (const model::Dof& d : m.dofs)
     if (d.friction > 0.0 && d.friction_normal >= 0 && m.dofs[d.friction_normal].hinge != d.hinge)
       throw std::invalid_argument("dof '" + d.name + "': its friction's normal dof must belong to the same hinge");
@@ -111,9 +133,12 @@ Task::Task(const model::Model& model, TaskKind kind, bool body_forces)
   const model::State ref(m);
   Kinematics kin(m);
   kin.update(m, ref);
-  const int rows = row_count(m, L, kind);
+  const int rows = row_count(m, L, kind, n_contact);
+  joint_row0_ = rows - n_contact - static_cast<int>(m.dofs.size());
+  for (int& r : contact_row_)
+    if (r >= 0) r += joint_row0_ + static_cast<int>(m.dofs.size());
   detail::RowSink rec(rows);
-  emit(m, L, kind, ref, kin, rest_a_, rest_b_, {}, body_forces_, {}, rec);
+  emit(m, L, kind, ref, kin, rest_a_, rest_b_, {}, body_forces_, {}, {}, contact_tangent_, rec);
   std::vector<char> zd(L.n, 0);
   if (kind == TaskKind::velocity) zd.assign(L.n, 1);  // estimates of every unknown (5.18)
   if (kind == TaskKind::dynamics)                      // demanded u and accelerations (5.29)
@@ -155,6 +180,8 @@ Task::Task(const model::Model& model, TaskKind kind, bool body_forces)
   hinge_rows("translation", L.nt, L.trans_comp, false);
   if (kind == TaskKind::dynamics)
     for (const model::Dof& d : m.dofs) row_names_.push_back((d.kind == model::DofKind::rotation ? "torque:" : "force:") + d.name);
+  for (std::size_t d = 0; d < contact_tangent_.size(); ++d)
+    if (contact_tangent_[d] >= 0) row_names_.push_back("contact:" + m.dofs[d].name);
   if (static_cast<int>(row_names_.size()) != rows) throw std::logic_error("task: row names");
 }
 
@@ -181,10 +208,10 @@ void z_to_rates(const model::Model& m, const Layout& L, std::span<const double> 
 }
 
 void Task::fill(const model::State& state, const Kinematics& kin, std::span<double> a, std::span<double> b,
-                std::span<const double> sliding, std::span<const ga::Vec3> body_force) const {
+                std::span<const double> sliding, std::span<const ga::Vec3> body_force, std::span<const double> slope) const {
   if (!body_force.empty() && !body_forces_) throw std::logic_error("task: body forces need a task built with body_forces");
   detail::RowSink sink(slot_, a, b);
-  emit(*model_, layout_, kind_, state, kin, rest_a_, rest_b_, sliding, body_forces_, body_force, sink);
+  emit(*model_, layout_, kind_, state, kin, rest_a_, rest_b_, sliding, body_forces_, body_force, slope, contact_tangent_, sink);
 }
 
 }  // namespace dyadic::mechanics

@@ -69,7 +69,11 @@ class Task {
   /// `body_forces` (dynamics): every Newton row (3.93) gets a b entry, not only the components
   /// gravity acts in, so that fill's `body_force` (external forces at the centres of mass) can
   /// enter; off by default, since it adds work to every solve.
-  Task(const model::Model& model, TaskKind kind, bool body_forces = false);
+  /// `contact_rows` (dynamics): one more row per contact normal dof d with a tangential dof t of the
+  /// same link, appended after the joint-force rows: n_t sddot'_t + n_n sddot'_d + b = 0, n the
+  /// ground's unit normal in the (t, d) axes from fill's `slope` (a held contact on a sloped ground
+  /// profile, docs/plant.md); its weight is the caller's (Dynamics: 0 unless such a contact slides).
+  Task(const model::Model& model, TaskKind kind, bool body_forces = false, bool contact_rows = false);
 
   TaskKind kind() const { return kind_; }
   const lsq::Pattern& pattern() const { return pattern_; }
@@ -77,7 +81,9 @@ class Task {
   int n() const { return pattern_.cols(); }
   int m() const { return pattern_.rows(); }
   /// Dynamics: the joint-force row (3.73)/(3.74) of dof d (Model::dofs); these rows come last.
-  int joint_row(int dof) const { return m() - static_cast<int>(model_->dofs.size()) + dof; }
+  int joint_row(int dof) const { return joint_row0_ + dof; }
+  /// Dynamics with contact_rows: the contact row of contact normal dof d, or -1.
+  int contact_row(int dof) const { return contact_row_.empty() ? -1 : contact_row_[dof]; }
   /// Dynamics: the Newton row (3.93) of body b (Model::bodies, >= 1), component k of Layout::trans_comp.
   int newton_row(int body, int k) const { return model_->num_bodies() * layout_.nr + (body - 1) * layout_.nt + k; }
   bool body_forces() const { return body_forces_; }
@@ -90,8 +96,13 @@ class Task {
   /// `body_force` (dynamics of a Task built with body_forces; optional, Model::bodies order, [0]
   /// unused): an external force on each body at its centre of mass, world frame, in b of its
   /// Newton rows next to gravity.
+  /// `slope` (dynamics, optional, per dof): for a contact's normal and tangential dof, the slope
+  /// h' of the ground under it (planar, normal along e2, tangent along e1): a sliding tangential
+  /// row reads f_a . (t + mu sgn(v) n) with t = (1, h'), n = (-h', 1) normalised, and the contact
+  /// row is n . (sddot'_t, sddot'_d). 0 (or empty): as without a ground profile.
   void fill(const model::State& state, const Kinematics& kin, std::span<double> a, std::span<double> b,
-            std::span<const double> sliding = {}, std::span<const ga::Vec3> body_force = {}) const;
+            std::span<const double> sliding = {}, std::span<const ga::Vec3> body_force = {},
+            std::span<const double> slope = {}) const;
 
   const std::string& column_name(int col) const { return col_names_[col]; }
   const std::string& row_name(int row) const { return row_names_[row]; }
@@ -101,6 +112,8 @@ class Task {
   TaskKind kind_;
   bool body_forces_ = false;
   Layout layout_;
+  int joint_row0_ = 0;
+  std::vector<int> contact_row_, contact_tangent_;  ///< per dof: its contact row / tangential dof, -1
   lsq::Pattern pattern_;
   std::vector<int> slot_;  ///< CSR position of every emitted entry, in emission order
   std::vector<double> rest_a_, rest_b_;  ///< cos/sin(rest/2) of each rotation dof's spring

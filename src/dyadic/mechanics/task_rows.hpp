@@ -59,9 +59,10 @@ void body_dynamics_rows(const model::Model& m, const Layout& L, const model::Sta
                         bool body_forces, std::span<const ga::Vec3> body_force, RowSink& sink, int& row);
 /// Force and torque rows (3.73), (3.74) of every dof; rest_a/rest_b: spinor of each pin's spring rest.
 /// `sliding`: per dof, sgn(v) of a sliding tangential contact dof (else 0; may be empty).
+/// `slope`: per dof, the ground's slope under a tangential contact dof (Task::fill; may be empty).
 void joint_force_rows(const model::Model& m, const Layout& L, const model::State& st, const Kinematics& kin,
                       std::span<const double> rest_a, std::span<const double> rest_b, std::span<const double> sliding,
-                      RowSink& sink, int& row);
+                      std::span<const double> slope, RowSink& sink, int& row);
 
 /// Component c of a spinor in the order (a, b1, b2, b3).
 inline double spinor_component(const ga::Spinor& s, int c) { return c == 0 ? s.a : s.b[c - 1]; }

@@ -497,6 +497,34 @@ std::string joint_name(const Model& m, const Factor& f, int hinge) {
   return fmt::format("{}.{}", m.hinges[hinge].name, f.link + 1);
 }
 
+// A ground profile's boxes in place of each plane (MjcfOptions::ground): segment i from
+// (x_i, offset + h_i) to (x_i+1, offset + h_i+1), the two constant ends 1000 m long; the top face
+// lowered by the sphere radius along its normal, so that a sphere touches it when its centre (the
+// contact point) is on the segment.
+void ground_boxes(const Model& m, const MjcfOptions& o, MjcfLayout& L) {
+  constexpr double kEnd = 1000.0, kHalfThickness = 0.5;
+  if (m.space != Space::planar) fail("a ground profile needs a planar model");
+  for (MjcfPlane& p : L.planes) {
+    if (ga::norm(p.normal - Vec3{0, 1, 0}) > 1e-12)
+      fail(fmt::format("a ground profile needs contact normals along e2; plane '{}' has another normal", p.geom));
+    const GroundProfile& g = o.ground;
+    std::vector<double> xs = g.x, hs = g.h;
+    xs.insert(xs.begin(), g.x.front() - kEnd), hs.insert(hs.begin(), g.h.front());
+    xs.push_back(g.x.back() + kEnd), hs.push_back(g.h.back());
+    for (std::size_t i = 0; i + 1 < xs.size(); ++i) {
+      const Vec3 a{xs[i], p.offset + hs[i], 0}, b{xs[i + 1], p.offset + hs[i + 1], 0};
+      const double len = ga::norm(b - a);
+      const Vec3 t = (1.0 / len) * (b - a), n{-t.y, t.x, 0};
+      MjcfPlane::Box box;
+      box.geom = fmt::format("{}.{}", p.geom, i);
+      box.tangent = t;
+      box.half_length = 0.5 * len, box.half_thickness = kHalfThickness;
+      box.centre = 0.5 * (a + b) - (o.contact_radius + kHalfThickness) * n;
+      p.boxes.push_back(std::move(box));
+    }
+  }
+}
+
 MjcfLayout build(const Model& m, const MjcfOptions& o) {
   validate(m);
   const Structure s = structure(m, o);
@@ -523,6 +551,7 @@ MjcfLayout build(const Model& m, const MjcfOptions& o) {
       }
       L.contacts.push_back(std::move(c));
     }
+    if (!o.ground.flat()) ground_boxes(m, o, L);
   }
   L.dof_joint.assign(m.dofs.size(), -1);
   const Space sp = m.space;
@@ -815,10 +844,16 @@ std::string export_mjcf(const Model& m, const MjcfOptions& o) {
   out += "  </default>\n";
   out += "  <worldbody>\n";
   out += geoms(0, "    ");
-  for (const MjcfPlane& p : L.planes)  // the surface lowered by the sphere radius
-    out += fmt::format("    <geom name=\"{}\" type=\"plane\" size=\"0 0 1\" pos=\"{}\" zaxis=\"{}\" rgba=\"0.8 0.8 0.8 1\"/>\n",
-                       xml_escape(p.geom), vec(to_mujoco(sp, (p.offset - o.contact_radius) * p.normal)),
-                       vec(to_mujoco(sp, p.normal)));
+  for (const MjcfPlane& p : L.planes) {  // the surface lowered by the sphere radius
+    if (p.boxes.empty())
+      out += fmt::format("    <geom name=\"{}\" type=\"plane\" size=\"0 0 1\" pos=\"{}\" zaxis=\"{}\" rgba=\"0.8 0.8 0.8 1\"/>\n",
+                         xml_escape(p.geom), vec(to_mujoco(sp, (p.offset - o.contact_radius) * p.normal)),
+                         vec(to_mujoco(sp, p.normal)));
+    for (const MjcfPlane::Box& b : p.boxes)  // x along the segment, y across the plane (MuJoCo y), z up out of the face
+      out += fmt::format("    <geom name=\"{}\" type=\"box\" size=\"{} 1 {}\" pos=\"{}\" xyaxes=\"{} 0 1 0\" rgba=\"0.8 0.8 0.8 1\"/>\n",
+                         xml_escape(b.geom), num(b.half_length), num(b.half_thickness), vec(to_mujoco(sp, b.centre)),
+                         vec(to_mujoco(sp, b.tangent)));
+  }
   // Bodies are in depth-first order; close each body when the next one is not its descendant.
   std::vector<int> open;  // our body indices of the open <body> elements
   const auto close_to = [&](int parent) {
@@ -856,10 +891,16 @@ std::string export_mjcf(const Model& m, const MjcfOptions& o) {
   }
   if (!L.contacts.empty()) {
     out += "  <contact>\n";
-    for (const MjcfContact& c : L.contacts)
+    const auto pair = [&](const MjcfContact& c, const std::string& name, const std::string& ground) {
       out += fmt::format("    <pair name=\"{}\" geom1=\"{}\" geom2=\"{}\" condim=\"{}\" friction=\"{} {} 0 0 0\" {}/>\n",
-                         xml_escape(m.hinges[c.hinge].name), xml_escape(L.planes[c.plane].geom), xml_escape(c.geom),
-                         c.friction > 0.0 ? 3 : 1, num(c.friction), num(c.friction), stiff("", o.contact_timeconst));
+                         xml_escape(name), xml_escape(ground), xml_escape(c.geom), c.friction > 0.0 ? 3 : 1,
+                         num(c.friction), num(c.friction), stiff("", o.contact_timeconst));
+    };
+    for (const MjcfContact& c : L.contacts) {
+      const MjcfPlane& p = L.planes[c.plane];
+      if (p.boxes.empty()) pair(c, m.hinges[c.hinge].name, p.geom);
+      for (std::size_t i = 0; i < p.boxes.size(); ++i) pair(c, fmt::format("{}.{}", m.hinges[c.hinge].name, i), p.boxes[i].geom);
+    }
     out += "  </contact>\n";
   }
   if (!actuators.empty()) out += "  <actuator>\n" + actuators + "  </actuator>\n";

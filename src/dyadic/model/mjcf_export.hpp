@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "dyadic/ga/displacement.hpp"
+#include "dyadic/model/ground.hpp"
 #include "dyadic/model/model.hpp"
 
 namespace dyadic::model {
@@ -57,6 +58,11 @@ struct MjcfOptions {
   /// Joint limits as stiff as MuJoCo allows: <default><joint solreflimit="2*timestep 1"
   /// solimplimit="0.9999 0.9999 0.001">. Off: MuJoCo's default (solref 0.02 1, soft).
   bool stiff_limits = false;
+  /// A ground height profile under the contacts (planar models, contact normals along e2; the
+  /// scenario's `ground:`): instead of each plane, one box per segment (and one for each constant
+  /// end, 1000 m long), its top face on the segment lowered by contact_radius along the face's
+  /// normal, 1 m thick, with a <pair> for every contact sphere and box. Flat: the plane as without.
+  GroundProfile ground;
 };
 
 /// Zero (or tiny) principal moments are exported as max(I, kInertiaFloor * mass * 1 m^2), because
@@ -135,6 +141,15 @@ struct MjcfPlane {
   ga::Vec3 normal;
   double offset = 0.0;
   std::string geom;               ///< "ground", then "ground.2", "ground.3", ...
+  /// With a ground profile (MjcfOptions::ground): the boxes that replace the plane, one per
+  /// segment, left to right, named "<geom>.<i>" (i from 0).
+  struct Box {
+    std::string geom;
+    ga::Vec3 centre;              ///< our frame, world
+    ga::Vec3 tangent;             ///< our frame: the box's x axis along the segment (its z: the face normal)
+    double half_length = 0.0, half_thickness = 0.0;
+  };
+  std::vector<Box> boxes;
 };
 
 struct MjcfLayout {

@@ -28,6 +28,7 @@ model::MjcfOptions mjcf_options(const MujocoPlantOptions& o) {
   m.contacts = o.contacts;
   m.contact_timeconst = o.contact_timeconst;
   m.stiff_limits = true;
+  if (!o.ground.flat()) m.ground = o.ground;
   return m;
 }
 

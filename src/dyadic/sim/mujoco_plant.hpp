@@ -63,6 +63,9 @@ struct MujocoPlantOptions {
   /// is printed or written to MUJOCO_LOG.TXT.
   enum class OnWarning { stop, count };
   OnWarning on_warning = OnWarning::stop;
+  /// The ground's height profile (MjcfOptions::ground: one box per segment instead of the plane;
+  /// docs/mujoco-plant.md, "Ground profile"). Flat: the plane.
+  model::GroundProfile ground;
 };
 
 class MujocoPlant final : public Plant {

@@ -47,6 +47,12 @@ bool pin_bounded(const model::Dof& d) { return d.lower > -1.0 || d.upper < 1.0; 
 struct NativePlant::Impl final : OdeSystem {
   const model::Model& m;
   NativePlantOptions opt;
+  // A non-flat ground profile (opt.ground): its contacts, per dof the contact it belongs to (normal
+  // or tangent, else -1) and the slope under each contact's dofs at the state of the last solve.
+  bool terrain = false;
+  std::vector<model::GroundContact> gc;
+  std::vector<int> contact_of;
+  std::vector<double> slope;
   mechanics::Dynamics plain_dyn;
   // The dynamics in use: plain_dyn until the first external force or impulse, then one whose
   // Newton rows take them (built then, once: the extra b entries cost every solve something).
@@ -84,8 +90,45 @@ struct NativePlant::Impl final : OdeSystem {
     cache_u = u, cache_held = held, cache_sliding = sliding, cache_valid = true;
   }
   const mechanics::DynamicsResult& forward_y(std::span<const double> v) {  // scratch = unpack(v) already
-    if (!cache_hit(v)) dyn->forward(scratch, u, held, sliding, body_forces()), cache_store(v);
+    const std::span<const double> h = slopes(scratch);  // also on a hit: the slopes of the cached solve
+    if (!cache_hit(v)) dyn->forward(scratch, u, held, sliding, body_forces(), h), cache_store(v);
     return dyn->result();
+  }
+
+  // ---- the ground profile (opt.ground; without one every helper is the flat ground's)
+  double contact_x(const model::State& s, int k) const { return gc[k].x_offset + s.s[m.dofs[gc[k].tangent].index_in_kind]; }
+  // The slopes under the contacts at s (stored in `slope` for the forces of the solve that follows).
+  std::span<const double> slopes(const model::State& s) {
+    if (!terrain) return {};
+    for (int k = 0; k < static_cast<int>(gc.size()); ++k) slope[gc[k].normal] = slope[gc[k].tangent] = opt.ground.slope(contact_x(s, k));
+    return slope;
+  }
+  bool on_profile(int d) const { return terrain && contact_of[d] >= 0 && m.dofs[d].contact_normal; }
+  // The lower bound of dof d at s: a contact normal's surface, raised by h(x) under the contact.
+  double lower_of(const model::State& s, int d) const {
+    const model::Dof& dof = m.dofs[d];
+    if (!dof.contact_normal) return dof.lower;
+    return on_profile(d) ? dof.surface() + opt.ground.height(contact_x(s, contact_of[d])) : dof.surface();
+  }
+  // Normal force of a held bound or contact (>= 0 pushing at a lower bound) and the friction force
+  // of a tangential dof, from the last solve: on a profile f_a . n and f_a . t with n = (-h', 1),
+  // t = (1, h') normalised (the contact's slides carry no drive or passive force: ground_contacts).
+  double normal_force(int d) const {
+    if (!on_profile(d)) return dyn->constraint_force(d);
+    const double h = slope[d], fx = dyn->dof_force(gc[contact_of[d]].tangent), fy = dyn->dof_force(d);
+    return (fy - h * fx) / std::sqrt(1.0 + h * h);
+  }
+  double tangent_force(int t) const {
+    if (!terrain || contact_of[t] < 0) return dyn->constraint_force(t);
+    const double h = slope[t], fx = dyn->dof_force(t), fy = dyn->dof_force(gc[contact_of[t]].normal);
+    return (fx + h * fy) / std::sqrt(1.0 + h * h);
+  }
+  // Rate of dof d along the contact normal: n . (sdot'_t, sdot'_n) on a profile.
+  double normal_rate(const model::State& s, int d) const {
+    if (!on_profile(d)) return dof_rate(s, d);
+    const int t = gc[contact_of[d]].tangent;
+    const double h = opt.ground.slope(contact_x(s, contact_of[d]));
+    return (dof_rate(s, d) - h * dof_rate(s, t)) / std::sqrt(1.0 + h * h);
   }
   // y in mechanics::StateVector's layout; the offsets of its blocks for the right-hand side.
   mechanics::StateVector sv;
@@ -94,7 +137,8 @@ struct NativePlant::Impl final : OdeSystem {
   Impl(const model::Model& model, const NativePlantOptions& o)
       : m(model),
         opt(o),
-        plain_dyn(model),
+        terrain(!o.ground.flat()),
+        plain_dyn(model, lsq::Strategy::best, false, terrain),
         external_force(model.bodies.size()),
         external_impulse(model.bodies.size()),
         pos(model, mechanics::TaskKind::position),
@@ -115,6 +159,11 @@ struct NativePlant::Impl final : OdeSystem {
         side(model.dofs.size(), 0),
         sliding(model.dofs.size(), 0.0),
         sv(model) {
+    if (terrain) {
+      gc = model::ground_contacts(m);  // throws for a model whose contacts cannot follow a profile
+      contact_of.assign(m.dofs.size(), -1), slope.assign(m.dofs.size(), 0.0);
+      for (int k = 0; k < static_cast<int>(gc.size()); ++k) contact_of[gc[k].normal] = contact_of[gc[k].tangent] = k;
+    }
     const size_t N = m.bodies.size() - 1, L = m.num_link_spinors, nr = m.num_rotation_dofs, nt = m.num_translation_dofs();
     oR = 0, oX = oR + 4 * N, oS = oX + 3 * N, os = oS + 4 * L, ow = os + nt, oV = ow + 3 * N, oth = oV + 3 * N, osd = oth + nr;
     ny = osd + nt;
@@ -203,9 +252,9 @@ struct NativePlant::Impl final : OdeSystem {
       const int d = unilateral[k];
       const model::Dof& dof = m.dofs[d];
       const double q = mechanics::bound_coordinate(m, scratch, d);
-      const double lower = dof.contact_normal ? dof.surface() : dof.lower;
+      const double lower = lower_of(scratch, d);
       if (held[d]) {
-        const double f = dyn->constraint_force(d);
+        const double f = normal_force(d);
         g[2 * k] = side[d] < 0 ? f + kReleaseForce : 1.0;
         g[2 * k + 1] = side[d] > 0 ? -f + kReleaseForce : 1.0;
       } else {
@@ -219,14 +268,16 @@ struct NativePlant::Impl final : OdeSystem {
     const size_t base = 2 * unilateral.size();
     for (size_t k = 0; k < tangential.size(); ++k) {
       const int d = tangential[k];
-      if (held[d]) g[base + k] = m.dofs[d].friction * dyn->constraint_force(m.dofs[d].friction_normal) - std::abs(dyn->constraint_force(d));
+      if (held[d]) g[base + k] = m.dofs[d].friction * normal_force(m.dofs[d].friction_normal) - std::abs(tangent_force(d));
       else if (sliding[d] != 0.0) g[base + k] = sliding[d] * dof_rate(scratch, d);
       else g[base + k] = 1.0;
     }
   }
 
   // ---- projections onto the constraints (docs/plant.md)
-  double bound_value(int d) const { return side[d] < 0 ? m.dofs[d].lower : m.dofs[d].upper; }
+  double bound_value(const model::State& s, int d) const {
+    return side[d] < 0 ? (on_profile(d) ? lower_of(s, d) : m.dofs[d].lower) : m.dofs[d].upper;
+  }
 
   double position_residual(model::State& s) {
     kin.update(m, s);
@@ -241,12 +292,16 @@ struct NativePlant::Impl final : OdeSystem {
     for (int b = 1; b <= m.num_bodies(); ++b) s.R[b] = ga::normalized(s.R[b]);
     for (auto& S : s.link_spinor) S = ga::normalized(S);
     for (size_t d = 0; d < m.dofs.size(); ++d)
-      if (held[d] && side[d] != 0) snap(m, s, static_cast<int>(d), bound_value(static_cast<int>(d)));
+      if (held[d] && side[d] != 0) snap(m, s, static_cast<int>(d), bound_value(s, static_cast<int>(d)));
     const mechanics::Layout& L = pos.layout();
     for (int it = 0; it < iterations && position_residual(s) > opt.projection_tol; ++it) {  // Gauss-Newton on (5.13)
       std::fill(pos_v.d0.begin(), pos_v.d0.end(), kFree);
       for (size_t d = 0; d < m.dofs.size(); ++d)
         if (held[d]) pos_v.d0[L.col_dof(m, static_cast<int>(d))] = kHard;
+      // A contact sliding on a profile keeps its x too: moved by the projection, its snapped height
+      // would be off by h' dx, which on a steep ramp grows from projection to projection.
+      for (int k = 0; terrain && k < static_cast<int>(gc.size()); ++k)
+        if (held[gc[k].normal]) pos_v.d0[L.col_dof(m, gc[k].tangent)] = kHard;
       lsq::solve(pos_plan, pos_v.view(), pos_ws, z_pos);
       mechanics::apply_position_increment(m, L, z_pos, s);
     }
@@ -254,7 +309,8 @@ struct NativePlant::Impl final : OdeSystem {
   }
 
   // Least-squares projection of the velocities onto (5.16)-(5.17): nearest rates (D0 = 1) that
-  // satisfy the rows (D1 = 1e12); held dofs' rates pinned to zero.
+  // satisfy the rows (D1 = 1e12); held dofs' rates pinned to zero (a sliding contact's normal rate
+  // on a ground profile to h' times its tangential rate: it slides along the segment under it).
   void project_velocities(model::State& s) {
     kin.update(m, s);
     vel.fill(s, kin, vel_v.a, vel_v.b);
@@ -266,6 +322,15 @@ struct NativePlant::Impl final : OdeSystem {
         const int col = L.col_dof(m, static_cast<int>(d));
         vel_v.zd[col] = 0.0, vel_v.d0[col] = kHard;
       }
+    // A contact sliding on a profile: its point's velocity projected onto the segment's tangent
+    // (1, h') and both rates pinned there (as its position in project_state).
+    for (int k = 0; terrain && k < static_cast<int>(gc.size()); ++k) {
+      if (!held[gc[k].normal] || held[gc[k].tangent]) continue;
+      const double h = opt.ground.slope(contact_x(s, k));
+      const double v = (dof_rate(s, gc[k].tangent) + h * dof_rate(s, gc[k].normal)) / (1.0 + h * h);
+      const int ct = L.col_dof(m, gc[k].tangent), cn = L.col_dof(m, gc[k].normal);
+      vel_v.zd[ct] = v, vel_v.d0[ct] = kHard, vel_v.zd[cn] = h * v;
+    }
     lsq::solve(vel_plan, vel_v.view(), vel_ws, z_vel);
     mechanics::z_to_rates(m, L, z_vel, s);
   }
@@ -294,18 +359,27 @@ struct NativePlant::Impl final : OdeSystem {
   // force under sticking may only be the sticking's doing. Returns whether anything changed.
   bool release_pass() {
     bool changed = false;
+    int worst = -1;  // on a profile: only the contact furthest beyond its cone slides per pass
+    double worst_excess = 0.0, worst_ft = 0.0;
     for (int d : tangential) {
       if (!held[d]) continue;
-      const double ft = dyn->constraint_force(d), fn = dyn->constraint_force(m.dofs[d].friction_normal);
-      if (std::abs(ft) > m.dofs[d].friction * std::max(fn, 0.0) * (1 + 1e-12) + 1e-12) {
+      const double ft = tangent_force(d), fn = normal_force(m.dofs[d].friction_normal);
+      const double excess = std::abs(ft) - (m.dofs[d].friction * std::max(fn, 0.0) * (1 + 1e-12) + 1e-12);
+      if (excess > 0.0 && terrain) {
+        if (worst < 0 || excess > worst_excess) worst = d, worst_excess = excess, worst_ft = ft;
+      } else if (excess > 0.0) {
         held[d] = 0, sliding[d] = ft > 0 ? -1.0 : 1.0, changed = true;
         events_out.push_back({t, d, "slip", ft});
       }
     }
+    if (worst >= 0) {
+      held[worst] = 0, sliding[worst] = worst_ft > 0 ? -1.0 : 1.0, changed = true;
+      events_out.push_back({t, worst, "slip", worst_ft});
+    }
     if (changed) return true;
     for (int d : unilateral) {
       if (!held[d]) continue;
-      const double f = dyn->constraint_force(d);
+      const double f = normal_force(d);
       // Released only when it really pulls: a force at round-off level (a dof resting on its
       // bound with nothing pressing) stays held, else it would chatter between held and free.
       if ((side[d] < 0 && f < -kReleaseForce) || (side[d] > 0 && f > kReleaseForce)) {
@@ -324,7 +398,7 @@ struct NativePlant::Impl final : OdeSystem {
       if (sliding[d] != 0.0 && std::abs(dof_rate(s, d)) < 1e-12) sliding[d] = 0.0, held[d] = 1;
     for (int pass = 0; pass < 10; ++pass) {
       cache_valid = false;
-      dyn->forward(s, u, held, sliding, body_forces());
+      dyn->forward(s, u, held, sliding, body_forces(), slopes(s));
       if (!release_pass()) {  // dyn holds the solve of s with the final sets
         pack_to(s, cache_y), cache_u = u, cache_held = held, cache_sliding = sliding, cache_valid = true;
         break;
@@ -335,13 +409,13 @@ struct NativePlant::Impl final : OdeSystem {
   }
 
   void hold(model::State& s, int d, int which) {
-    const double approach = dof_rate(s, d);
+    const double approach = normal_rate(s, d);
     held[d] = 1, side[d] = which;
-    snap(m, s, d, bound_value(d));
+    snap(m, s, d, bound_value(s, d));
     for (int t : tangential)  // a contact made sticks first (the impact removes its sliding too)
       if (m.dofs[t].friction_normal == d) held[t] = 1, sliding[t] = 0.0;
     cache_valid = false;
-    add_jump(s, dyn->impulse(s, held));  // plastic impact
+    add_jump(s, dyn->impulse(s, held, {}, {}, slopes(s)));  // plastic impact
     events_out.push_back({t, d, which < 0 ? "lower bound reached" : "upper bound reached", approach});
     ++stats.events;
   }
@@ -358,7 +432,7 @@ struct NativePlant::Impl final : OdeSystem {
   // ---- external forces and impulses (Plant::set_external_force, apply_impulse)
   std::span<const Vec3> body_forces() const { return forced_dyn ? std::span<const Vec3>(external_force) : std::span<const Vec3>(); }
   void use_forced_dynamics() {
-    if (!forced_dyn) forced_dyn = std::make_unique<mechanics::Dynamics>(m, lsq::Strategy::best, true), dyn = forced_dyn.get();
+    if (!forced_dyn) forced_dyn = std::make_unique<mechanics::Dynamics>(m, lsq::Strategy::best, true, terrain), dyn = forced_dyn.get();
     cache_valid = false, forces_valid = false;
   }
 
@@ -373,7 +447,7 @@ struct NativePlant::Impl final : OdeSystem {
     std::fill(external_impulse.begin(), external_impulse.end(), Vec3{});
     external_impulse[body] = p;
     for (int pass = 0; pass < 10; ++pass) {
-      dyn->impulse(st, held, external_impulse, sliding);
+      dyn->impulse(st, held, external_impulse, sliding, slopes(st));
       if (!release_pass()) break;
     }
     add_jump(st, dyn->result());
@@ -401,7 +475,7 @@ struct NativePlant::Impl final : OdeSystem {
   void update_forces() {
     forces_valid = true;
     cache_valid = false;
-    dyn->forward(st, u, held, sliding, body_forces());
+    dyn->forward(st, u, held, sliding, body_forces(), slopes(st));
     for (size_t d = 0; d < m.dofs.size(); ++d) forces[d] = dyn->dof_force(static_cast<int>(d));
     for (size_t d = 0; d < m.dofs.size(); ++d) constraint[d] = held[d] ? dyn->constraint_force(static_cast<int>(d)) : 0.0;
   }
@@ -423,7 +497,7 @@ void NativePlant::reset(const model::State& state, double t) {
   p.cache_valid = false;
   for (int d : p.unilateral) {  // dofs starting on (or beyond) a bound are held there
     const model::Dof& dof = p.m.dofs[d];
-    const double q = mechanics::bound_coordinate(p.m, p.st, d), lower = dof.contact_normal ? dof.surface() : dof.lower;
+    const double q = mechanics::bound_coordinate(p.m, p.st, d), lower = p.lower_of(p.st, d);
     if (q <= lower + 1e-12) p.held[d] = 1, p.side[d] = -1;
     else if (q >= dof.upper - 1e-12) p.held[d] = 1, p.side[d] = 1;
   }

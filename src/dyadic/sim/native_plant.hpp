@@ -9,11 +9,13 @@
 //    integrator; plastic impacts as a momentum-conserving velocity jump;
 //  * disturbances: external forces in the bodies' Newton rows, external impulses as the impact's
 //    velocity jump with the impulse in those rows;
+//  * ground profile (NativePlantOptions::ground): the contacts' bounds and normals follow it;
 //  * integrator: Kutta-Merson (default) or RK4 (sim/integrator.hpp).
 #pragma once
 
 #include <memory>
 
+#include "dyadic/model/ground.hpp"
 #include "dyadic/sim/plant.hpp"
 
 namespace dyadic::sim {
@@ -27,6 +29,11 @@ struct NativePlantOptions {
   /// Integrator steps (accepted + rejected) one advance call may take before it fails with an error
   /// naming the time: a tolerance the integrator cannot meet ends the run instead of crawling.
   std::size_t max_steps = 100'000;
+  /// The ground's height profile (scenario `ground:`; docs/plant.md, "Ground profile"): every
+  /// contact's bound becomes s'_n >= lower + h(x) at the contact point's x, held contacts keep
+  /// n . a = 0 with n the profile's normal there, friction acts along its tangent. Flat (empty or
+  /// all h = 0): exactly the plant without a profile.
+  model::GroundProfile ground;
 };
 
 class NativePlant final : public Plant {

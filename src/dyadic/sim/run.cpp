@@ -311,7 +311,9 @@ bool plant_available(const std::string& backend) {
 std::unique_ptr<Plant> make_plant(const std::string& backend, const Scenario& sc) {
   if (backend == "native") {
 #ifdef DYADIC_HAVE_NATIVE_PLANT
-    return std::make_unique<NativePlant>(sc.model, sc.plant);
+    NativePlantOptions o = sc.plant;
+    o.ground = sc.ground;
+    return std::make_unique<NativePlant>(sc.model, o);
 #else
     throw std::runtime_error("the native plant is not part of this build (src/dyadic/sim/native_plant.cpp missing)");
 #endif
@@ -323,6 +325,7 @@ std::unique_ptr<Plant> make_plant(const std::string& backend, const Scenario& sc
     if (sc.mujoco.integrator) o.integrator = *sc.mujoco.integrator;
     if (!sc.mujoco.drop_hinges.empty()) o.drop_hinges = sc.mujoco.drop_hinges;
     if (sc.mujoco.contacts) o.contacts = *sc.mujoco.contacts;
+    o.ground = sc.ground;
     if (sc.mujoco.on_warning)
       o.on_warning = *sc.mujoco.on_warning == "count" ? MujocoPlantOptions::OnWarning::count : MujocoPlantOptions::OnWarning::stop;
     return std::make_unique<MujocoPlant>(sc.model, o);

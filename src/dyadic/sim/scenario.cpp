@@ -44,8 +44,8 @@ constexpr long long kMaxPeriods = 100'000'000;
 
 const std::vector<std::string> kTopKeys = {"name",    "version",         "model",   "controller_model",
                                            "duration", "sampling_period", "initial", "plant",
-                                           "actuator_limits", "measurement", "controller", "disturbances", "output",
-                                           "report"};
+                                           "actuator_limits", "measurement", "controller", "disturbances", "ground",
+                                           "output", "report"};
 const std::vector<std::string> kInitialKeys = {"position", "rate"};
 const std::vector<std::string> kPlantKeys = {"method",   "rtol",           "atol",  "max_step",
                                              "rk4_step", "projection_tol", "mujoco"};
@@ -56,6 +56,7 @@ const std::vector<std::string> kControllerKeys = {"type", "delay", "u", "gains"}
 const std::vector<std::string> kGainKeys = {"actuator", "dof", "kp", "kd", "q_ref"};
 const std::vector<std::string> kOutputKeys = {"csv_every"};
 const std::vector<std::string> kDisturbanceKeys = {"t", "body", "impulse", "force", "duration"};
+const std::vector<std::string> kGroundKeys = {"profile"};
 
 std::vector<std::string> dof_names(const Model& m) {
   std::vector<std::string> out;
@@ -99,6 +100,7 @@ class ScenarioLoader : public model::yaml::Reader {
   void read_measurement(const Field& f);
   void read_controller(const Field& f);
   void read_disturbances(const Field& f);
+  void read_ground(const Field& f);
   ga::Vec3 world_vector(const Field& f) const;
   void read_output(const Field& f);
 
@@ -183,6 +185,8 @@ Scenario ScenarioLoader::load(const YAML::Node& root) {
   sc_.controller.u.assign(n_act, 0.0);
   if (auto f = top.optional("controller")) read_controller(*f);
   if (auto f = top.optional("disturbances")) read_disturbances(*f);
+  if (auto f = top.optional("ground")) read_ground(*f);
+  sc_.measurement.ground = sc_.ground;  // the contact switches touch the real ground
   if (auto f = top.optional("output")) read_output(*f);
   if (auto f = top.optional("report")) sc_.report = read_report_info(*this, *f);
   return std::move(sc_);
@@ -444,6 +448,35 @@ ga::Vec3 ScenarioLoader::world_vector(const Field& f) const {
   ga::Vec3 v;
   for (std::size_t k = 0; k < n; ++k) v[static_cast<int>(k)] = number(items[k]);
   return v;
+}
+
+// `ground: {profile: [[x0, h0], [x1, h1], ...]}`: x strictly increasing, at least 2 points.
+void ScenarioLoader::read_ground(const Field& f) {
+  const Map m(*this, f, "a ground", kGroundKeys);
+  const Field pf = m.required("profile");
+  if (!pf.node.IsSequence()) fail(pf, fmt::format("expected a list of points [x, h], got {}", model::yaml::type_name(pf.node)));
+  const std::vector<Field> points = list(pf);
+  model::GroundProfile g;
+  for (const Field& p : points) {
+    if (!p.node.IsSequence() || p.node.size() != 2)
+      fail(p, fmt::format("expected a point [x, h] (2 numbers [m]), got {}",
+                          p.node.IsSequence() ? fmt::format("{} number{}", p.node.size(), p.node.size() == 1 ? "" : "s")
+                                              : std::string(model::yaml::type_name(p.node))));
+    const std::vector<Field> xh = list(p);
+    g.x.push_back(number(xh[0]));
+    g.h.push_back(number(xh[1]));
+  }
+  int where = -1;
+  const std::string problem = model::ground_profile_problem(g.x, g.h, where);
+  if (!problem.empty()) fail(where < 0 ? pf : list(points[where])[0], problem);
+  if (!g.flat()) {
+    try {
+      (void)model::ground_contacts(sc_.model);
+    } catch (const std::invalid_argument& e) {
+      fail(f, e.what());
+    }
+  }
+  sc_.ground = std::move(g);
 }
 
 void ScenarioLoader::read_disturbances(const Field& f) {

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "dyadic/model/ground.hpp"
 #include "dyadic/model/model.hpp"
 #include "dyadic/model/yaml_fields.hpp"
 #include "dyadic/sim/basic_controllers.hpp"
@@ -99,6 +100,10 @@ struct Scenario {
   ControllerSpec controller;              ///< `controller:` (default zero)
   /// `disturbances:` in file order (0 <= t < duration; the controller is told nothing of them).
   std::vector<Disturbance> disturbances;
+  /// `ground.profile`: the ground's height profile under the contacts (both plants; the contact
+  /// switches of `measurement`; the walk metrics). Flat (empty) by default; the controller is told
+  /// nothing of it.
+  model::GroundProfile ground;
   int csv_every = 1;                      ///< `output.csv_every`: a time-series row every N samples
   std::optional<ReportInfo> report;       ///< `report:` (for `dyadic report`; absent: none)
 };

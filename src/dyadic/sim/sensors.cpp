@@ -102,6 +102,9 @@ Sensors::Sensors(const model::Model& model, SensorOptions options)
         !std::isfinite(options_.sigma_qdot[i]))
       throw std::invalid_argument("Sensors: sigmas must be finite and >= 0");
   contact_dofs_ = model.contact_dofs();
+  if (!options_.ground.flat())
+    for (const model::GroundContact& c : model::ground_contacts(model))  // in contact_dofs order
+      contact_x_offset_.push_back(c.x_offset), contact_tangent_.push_back(c.tangent);
   y_.q.resize(n);
   y_.qdot.resize(n);
   y_.contact.resize(contact_dofs_.size());
@@ -127,7 +130,10 @@ const Measurement& Sensors::measure(double t, const model::State& state, std::sp
   }
   for (std::size_t c = 0; c < contact_dofs_.size(); ++c) {
     const int d = contact_dofs_[c];
-    const bool touching = state.s[model_.dofs[d].index_in_kind] <= model_.dofs[d].lower + options_.contact_tolerance;
+    double surface = model_.dofs[d].lower;
+    if (!contact_tangent_.empty())
+      surface += options_.ground.height(contact_x_offset_[c] + state.s[model_.dofs[contact_tangent_[c]].index_in_kind]);
+    const bool touching = state.s[model_.dofs[d].index_in_kind] <= surface + options_.contact_tolerance;
     const bool is_held = !held.empty() && held[d] != 0;
     const char raw = touching || is_held ? 1 : 0;
     // Debounce: the switch follows the contact once it has read the other way n times running.

@@ -9,7 +9,8 @@
 //  * qdot of a dof: theta' (rotations) or sdot' (slides), the state's hinge rates;
 //  * contact switches (6.19): one per contact normal dof of the model (Model::dofs order), 1 if
 //    s' <= lower + contact_tolerance (the contact surface is the dof's lower bound, 0 unless the
-//    model says otherwise) or if the plant reports the dof held, else 0; with contact_debounce
+//    model says otherwise; raised by h(x) under the contact point on a ground profile, a switch on
+//    the foot that touches the real ground) or if the plant reports the dof held, else 0; with contact_debounce
 //    n > 1 a switch changes only after n consecutive samples have read the other way (the first
 //    sample after a reset is taken as read);
 //  * noise: q and qdot of every measured dof get independent Gaussian noise N(0, sigma^2) with the
@@ -24,6 +25,7 @@
 #include <vector>
 
 #include "dyadic/mechanics/bounds.hpp"
+#include "dyadic/model/ground.hpp"
 #include "dyadic/model/model.hpp"
 #include "dyadic/sim/controller.hpp"
 
@@ -70,6 +72,9 @@ struct SensorOptions {
   /// consecutive samples (1: every sample as read). A soft plant's contacts chatter (MuJoCo's
   /// loaded foot leaves the ground by micrometres every other sample); a debounced switch does not.
   int contact_debounce = 1;
+  /// The ground profile the contacts touch (scenario `ground:`; flat by default). Only the
+  /// switches use it: the measured q and qdot are the hinge coordinates, whatever the ground.
+  model::GroundProfile ground;
 };
 
 class Sensors {
@@ -95,6 +100,8 @@ class Sensors {
   const model::Model& model_;
   SensorOptions options_;
   std::vector<int> contact_dofs_;
+  std::vector<double> contact_x_offset_;  ///< per contact on a non-flat ground: x of s'_t = 0
+  std::vector<int> contact_tangent_;      ///< per contact on a non-flat ground: its tangential dof
   DofTracker truth_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_;

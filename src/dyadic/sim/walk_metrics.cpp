@@ -45,6 +45,11 @@ WalkRecorder::WalkRecorder(const model::Model& model, WalkOptions options)
         if (model.dofs[d].contact_normal) it->normals.push_back(d), normals_.push_back(d);
   }
   if (feet_.empty()) throw std::invalid_argument("WalkRecorder: the model '" + model.name + "' has no contact hinge");
+  terrain_ = !opt_.ground.flat();
+  if (terrain_) {
+    contact_of_.resize(model.dofs.size());
+    for (const model::GroundContact& c : model::ground_contacts(model)) contact_of_[c.normal] = c;
+  }
   const auto is_foot = [&](int b) {
     return std::any_of(feet_.begin(), feet_.end(), [&](const Foot& f) { return f.body == b; });
   };
@@ -75,22 +80,29 @@ std::vector<int> WalkRecorder::feet() const {
   return b;
 }
 
+double WalkRecorder::contact_height(const model::State& st, int d) const {
+  const double above = dof_coordinate(model_, st, d) - model_.dofs[d].surface();
+  if (!terrain_ || contact_of_[d].normal < 0) return above;
+  const model::GroundContact& c = contact_of_[d];
+  return above - opt_.ground.height(c.x_offset + st.s[model_.dofs[c.tangent].index_in_kind]);
+}
+
 bool WalkRecorder::on_ground(const Sample& s, int d) const {
   if (static_cast<std::size_t>(d) < s.held.size() && s.held[d]) return true;
-  return dof_coordinate(model_, *s.state, d) - model_.dofs[d].surface() <= opt_.contact_tolerance;
+  return contact_height(*s.state, d) <= opt_.contact_tolerance;
 }
 
 std::string WalkRecorder::fall_cause(const model::State& st) {
-  if (height(st.X[torso_]) < opt_.fall_height * h0_) return "torso low";
+  if (clearance(st.X[torso_]) < opt_.fall_height * h0_) return "torso low";
   // The angle between the torso's initially upward axis and up: planar, |pitch - pitch_0| with
   // pitch = 2 atan2(b3, a) (docs/notation.md); spatial, the tilt whatever the heading.
   const ga::Vec3 w = ga::rotate(st.R[torso_], torso_up_);
   if (std::atan2(ga::norm(ga::cross(up_, w)), ga::dot(up_, w)) > opt_.fall_tilt) return "torso tilted";
   for (int b : bodies_)
-    if (height(st.X[b]) < 0.0) return model_.bodies[b].name + " on the ground";
+    if (clearance(st.X[b]) < 0.0) return model_.bodies[b].name + " on the ground";
   if (!joints_.empty()) kin_.update(model_, st);
   for (const auto& [a, j] : joints_)
-    if (height(kin_.frame(a, j).s) < 0.0) return model_.hinges[a].name + " on the ground";
+    if (clearance(kin_.frame(a, j).s) < 0.0) return model_.hinges[a].name + " on the ground";
   return {};
 }
 
@@ -103,7 +115,7 @@ void WalkRecorder::on_sample(const Sample& s) {
   const bool first = !started_;
   if (first) {
     started_ = true;
-    x0_ = x, h0_ = height(st.X[torso_]);
+    x0_ = x, h0_ = clearance(st.X[torso_]);
     torso_up_ = ga::rotate_inverse(st.R[torso_], up_);
   } else {
     // u is held over [t_k-1, t_k): the power at t_k-1 times the hold (the last sample ends the run).
@@ -123,7 +135,7 @@ void WalkRecorder::on_sample(const Sample& s) {
     f.down = down;
   }
   for (int d : normals_)
-    max_penetration_ = std::max(max_penetration_, model_.dofs[d].surface() - dof_coordinate(model_, st, d));
+    max_penetration_ = std::max(max_penetration_, -contact_height(st, d));
 
   // Mechanical power of the actuators: |u_p sum_drives c qdot_d| each (what a motor spends, whether
   // it drives or brakes).

@@ -12,6 +12,9 @@
 //    joint point between two such bodies (an inner frame origin of their hinge, mechanics::Kinematics)
 //    is below the ground (height <= 0 along -gravity). A joint with a foot is a point of the foot:
 //    the biped's ankle sits at the heel's height.
+//  * a ground profile (WalkOptions::ground, planar): every height is measured from the ground
+//    under the point, h(x): a contact point's height s' - lower - h(x), a body centre's or joint's
+//    y - h(x), the torso's (y - h(x)) against its value at t = 0.
 #pragma once
 
 #include <nlohmann/json_fwd.hpp>
@@ -24,6 +27,7 @@
 
 #include "dyadic/ga/spinor.hpp"
 #include "dyadic/mechanics/kinematics.hpp"
+#include "dyadic/model/ground.hpp"
 #include "dyadic/model/model.hpp"
 #include "dyadic/sim/run.hpp"
 
@@ -37,6 +41,8 @@ struct WalkOptions {
   double settle = 5.0;            ///< mean_velocity, step_length, step_frequency: after this time [s]
   /// A foot that comes down after less time than this in the air bounced: not a new strike [s].
   double min_swing = 0.1;
+  /// The ground's height profile (scenario `ground:`); flat by default.
+  model::GroundProfile ground;
 };
 
 struct WalkMetrics {
@@ -86,6 +92,10 @@ class WalkRecorder final : public RunObserver {
   };
   bool on_ground(const Sample& s, int dof) const;
   double height(const ga::Vec3& p) const { return ga::dot(p, up_); }
+  /// Height of p above the ground under it (the profile's h(p.x) subtracted when it is not flat).
+  double clearance(const ga::Vec3& p) const { return terrain_ ? height(p) - opt_.ground.height(p.x) : height(p); }
+  /// Height of contact normal d's point above its surface (and the ground profile under it).
+  double contact_height(const model::State& st, int d) const;
   /// The first fall criterion that holds at this sample, or empty.
   std::string fall_cause(const model::State& st);
 
@@ -97,6 +107,8 @@ class WalkRecorder final : public RunObserver {
   double mass_ = 0.0, g_ = 0.0;              ///< total moving mass, |gravity|
   std::vector<Foot> feet_;
   std::vector<int> normals_;                 ///< every contact normal dof
+  bool terrain_ = false;                     ///< a non-flat ground profile
+  std::vector<model::GroundContact> contact_of_;  ///< per dof (terrain): its contact (normal = -1: none)
   std::vector<int> bodies_;                  ///< non-foot moving bodies (their centres are checked)
   std::vector<std::pair<int, int>> joints_;  ///< (hinge, frame) of the joint points checked
 

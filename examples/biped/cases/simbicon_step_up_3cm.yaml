@@ -1,0 +1,29 @@
+# Terrain (issue 12): simbicon.yaml (the SIMBICON baseline, native plant, 1 kHz, from the standing
+# start of walk_0.5.yaml at x = 0) over a 3 cm step up at x = 2 m (a 1 cm long ramp).
+# Results: docs/biped.md, "Terrain".
+name: simbicon_step_up_3cm
+version: 1
+model: ../biped.yaml
+
+duration: 30                        # [s]
+sampling_period: 0.001              # [s] 1 kHz
+
+initial:
+  ball_r.2.t1: 0.2                  # foot centres at x = 0
+  ball_l.2.t1: 0.2
+  knee_r: 0.1
+  knee_l: 0.1
+  ankle_r: -0.15
+  ankle_l: -0.15
+  hip_r: 0.05
+  hip_l: 0.05
+  elbow_1: -0.2
+  elbow_2: -0.2
+
+output: {csv_every: 10}             # a time-series row every 10 ms
+
+ground:                             # docs/scenario-format.md, "ground"; the controller is told nothing of it
+  profile: [[2.0, 0], [2.01, 0.03]]
+
+controller:
+  type: simbicon                    # the defaults (SimbiconOptions::walk)

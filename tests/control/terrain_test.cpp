@@ -1,0 +1,90 @@
+// Terrain (issue 12): the biped over the scenario `ground:` profiles of examples/biped/cases — a
+// 3 cm step up and down walked over by the hierarchical controller, a 5 % slope up and down by
+// the SIMBICON baseline (the other cases, and why they fail: docs/biped.md, "Terrain"). Neither
+// controller is told anything of the ground.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "dyadic/control/scenario_controllers.hpp"
+#include "dyadic/sim/run.hpp"
+#include "dyadic/sim/walk_metrics.hpp"
+
+namespace {
+
+using namespace dyadic;
+const std::string kExamples = DYADIC_EXAMPLES_DIR;
+
+struct Walked {
+  sim::WalkMetrics walk;
+  sim::RunSummary run;
+};
+
+// The case's first `seconds` on the native plant, scored on its ground.
+Walked walk_case(const std::string& name, double seconds) {
+  sim::Scenario sc = control::load_scenario_file(kExamples + "/biped/cases/" + name + ".yaml");
+  sc.periods = sim::sampling_periods(seconds, sc.sampling_period);
+  auto plant = sim::make_plant("native", sc);
+  auto c = sim::make_controller(sc);
+  sim::Sensors sensors(sc.model, sc.measurement);
+  sim::WalkOptions o;
+  o.ground = sc.ground;
+  sim::WalkRecorder walk(sc.model, o);
+  Walked w{{}, sim::run(*plant, *c, sensors, sim::initial_state(sc), sim::run_setup(sc), &walk)};
+  if (!w.run.completed) walk.plant_failed(w.run.ended_t);
+  w.walk = walk.metrics();
+  return w;
+}
+
+// The four contact points (x, height) at the end of a run: x = s'_t - 0.1 (examples/biped/biped.yaml).
+struct Feet {
+  double min_x = 1e9, min_y = 1e9;
+};
+Feet feet(const sim::Scenario& sc, const sim::RunSummary& r) {
+  Feet f;
+  for (const char* c : {"ball_r", "heel_r", "ball_l", "heel_l"}) {
+    f.min_x = std::min(f.min_x, r.final_q[sc.model.dof_index(std::string(c) + ".2.t1")] - 0.1);
+    f.min_y = std::min(f.min_y, r.final_q[sc.model.dof_index(std::string(c) + ".2.t2")]);
+  }
+  return f;
+}
+
+}  // namespace
+
+// The issue's test: a step up of 3 cm (a 1 cm ramp at x = 2 m) is walked over — by the
+// hierarchical controller (the SIMBICON baseline trips on it: docs/biped.md). After 10 s: no
+// fall, both feet beyond the step and none of their points below its top (measured: 19.9 m over
+// the 30 s of the case, 29 strikes).
+TEST(BipedTerrain, AStepUpOfThreeCentimetresIsWalkedOver) {
+  const Walked w = walk_case("step_up_3cm", 10.0);
+  EXPECT_TRUE(w.run.completed);
+  EXPECT_FALSE(w.walk.fell) << w.walk.fall_cause << " at " << w.walk.t_fall.value_or(-1);
+  EXPECT_GE(w.walk.steps, 8);
+  const Feet f = feet(control::load_scenario_file(kExamples + "/biped/cases/step_up_3cm.yaml"), w.run);
+  EXPECT_GT(f.min_x, 2.01);
+  EXPECT_GT(f.min_y, 0.03 - 1e-9);
+  EXPECT_LT(w.walk.max_penetration, 1e-9);
+}
+
+TEST(BipedTerrain, AStepDownOfThreeCentimetresIsWalkedOver) {
+  const Walked w = walk_case("step_down_3cm", 10.0);
+  EXPECT_FALSE(w.walk.fell) << w.walk.fall_cause << " at " << w.walk.t_fall.value_or(-1);
+  EXPECT_GE(w.walk.steps, 8);
+  const Feet f = feet(control::load_scenario_file(kExamples + "/biped/cases/step_down_3cm.yaml"), w.run);
+  EXPECT_GT(f.min_x, 2.01);
+  EXPECT_NEAR(f.min_y, -0.03, 1e-9);  // the stance foot on the lower level
+}
+
+// The 5 % slopes (from x = 2 m on): the SIMBICON baseline walks up and down them (measured over
+// the 30 s of the cases: 23.0 m up, 30.8 m down, no fall; the hierarchical controller stops at
+// the foot of the slope up and runs away down the slope down).
+TEST(BipedTerrain, TheSimbiconBaselineWalksUpAndDownAFivePercentSlope) {
+  for (const char* c : {"simbicon_slope_up_5pct", "simbicon_slope_down_5pct"}) {
+    const Walked w = walk_case(c, 10.0);
+    EXPECT_TRUE(w.run.completed) << c;
+    EXPECT_FALSE(w.walk.fell) << c << ": " << w.walk.fall_cause << " at " << w.walk.t_fall.value_or(-1);
+    EXPECT_GT(w.walk.distance, 5.0) << c;  // 3 m and more on the slope
+    EXPECT_LT(w.walk.max_penetration, 1e-9) << c;
+  }
+}
