@@ -4,7 +4,8 @@
 // cart-pole report (section 6.1.3): the runs of examples/cartpole/report.yaml — the scenario files
 // of cases nominal and 1-10 (examples/cartpole/cases), the baseline (Åström–Furuta, two tunings)
 // from starts A and B, cases nominal and 4 on the MuJoCo plant — and the robustness sweeps
-// (parameter error, sampling period) of every controller. The titles, the thesis' statements,
+// (parameter error, sampling period) of every controller, and the out-of-sample robustness table
+// (dyadic::report::cartpole, report set; `dyadic robustness` runs either set). The titles, the thesis' statements,
 // numbers and tolerances are the case files' `report:` blocks; the agreement rule and the per-case
 // rows the library dyadic::report (src/dyadic/report/). The biped report (section 6.2.3) is
 // report_biped.cpp.
@@ -29,6 +30,7 @@
 #include "dyadic/control/cartpole_min_time.hpp"
 #include "dyadic/control/scenario_controllers.hpp"
 #include "dyadic/report/agreement.hpp"
+#include "dyadic/report/cartpole_robustness.hpp"
 #include "dyadic/report/rows.hpp"
 #include "dyadic/report/run_list.hpp"
 #include "dyadic/sim/run.hpp"
@@ -173,6 +175,38 @@ json cycle_timing(const std::string& cases_dir) {
           {"note", "steady_clock around each node (includes the clock's cost), fastest of 50 rounds over 200 samples; bench_control is the benchmark"}};
 }
 
+namespace rb = dyadic::report::cartpole;
+
+// The case-7 noise (6.17) and the run length of every robustness run.
+rb::Setup robustness_setup(const std::string& cases_dir, int jobs) {
+  const sim::Scenario c7 = report::load_case(cases_dir, "case7");
+  return {.noise_sigma_q = c7.measurement.sigma_q, .noise_sigma_qdot = c7.measurement.sigma_qdot, .duration = 20.0, .jobs = jobs};
+}
+
+// The out-of-sample robustness table (not with --quick) (issue 11 item 3) of ours and both baseline tunings
+// on the report set of cartpole_robustness.hpp, disjoint from the weight search's tuning set.
+json robustness_table(const std::string& cases_dir, int jobs) {
+  const rb::Setup setup = robustness_setup(cases_dir, jobs);
+  json by = json::object();
+  for (const auto& [name, file] : std::vector<std::pair<std::string, std::string>>{
+           {"hierarchical", "nominal"}, {"af_fragile", "af_fragile_A"}, {"af_robust", "af_robust_A"}}) {
+    const auto t0 = std::chrono::steady_clock::now();
+    by[name] = rb::report_set(report::load_case(cases_dir, file), setup,
+                              [&](const std::string& m) { fmt::print(stderr, "robustness {:<13} {}\n", name, m); });
+    fmt::print(stderr, "robustness {:<13} done in {:.0f} s\n", name,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return {{"set", "report"},
+          {"description",
+           "starts A (x = 1 m) and B (x = 0) hanging at rest: model-error thresholds for the 8 sign combinations of (m1, "
+           "m2, l) each (1 +- e) (0.05 grid to the first failure, then 3 bisections), sampling-period threshold (0.01 s "
+           "grid, 3 bisections), the case-7 noise with seeds 1-20; 100 random starts (seed 1: x in [-3, 3] m, angle "
+           "from upright in [-pi, pi), xdot in [-1, 1] m/s, phidot in [-3, 3] rad/s); every run 20 s on the native "
+           "plant, success = up and held the last 5 s"},
+          {"duration", setup.duration},
+          {"controllers", by}};
+}
+
 int run_cartpole_report(const ReportOptions& o) {
   const std::string cases_dir = report::cases_dir(o);
   const fs::path out(o.out);
@@ -293,6 +327,7 @@ int run_cartpole_report(const ReportOptions& o) {
   rep["sweeps"] = {{"parameter_error", par}, {"sampling", samp}};
   rep["thresholds"] = thr;
   rep["thesis_thresholds"] = {{"max_parameter_error", "< 0.5"}, {"max_period", "< 0.07"}};
+  if (!o.quick) rep["robustness"] = robustness_table(cases_dir, o.jobs);
 
   // Our weights of the demanded accelerations (the thesis' Fig. 6.5 is missing).
   const control::CartpoleLaws laws = control::CartpoleControllerOptions::default_laws();
@@ -325,8 +360,9 @@ Command add_report_command(CLI::App& app) {
   cmd->footer(
       "dyadic report cartpole --out DIR runs the thesis' cart-pole cases nominal and 1-10 (examples/cartpole/cases),\n"
       "the Åström–Furuta baseline (fragile and robust tunings) from starts A and B, cases nominal and 4 on the\n"
-      "MuJoCo plant, and the robustness sweeps (parameter error 0..0.9, sampling period 0.01..0.15 s) of every\n"
-      "controller.\n"
+      "MuJoCo plant, the robustness sweeps (parameter error 0..0.9, sampling period 0.01..0.15 s) of every\n"
+      "controller and, except with --quick, the out-of-sample robustness table (starts A and B, the 8 sign\n"
+      "combinations of the model error, sampling period, 20 noise seeds, 100 random starts; --jobs threads).\n"
       "dyadic report biped --out DIR runs the biped cases stand, walk_0.1, walk_0.5, walk_1.0, walk_1.2 and\n"
       "schedule (examples/biped/cases) and passive (no controller: the fall detection's reference) on the native\n"
       "plant and walk_0.5 on the MuJoCo plant; --full adds sweeps of walk_0.5 (demanded velocity, the controller's\n"
@@ -342,12 +378,48 @@ Command add_report_command(CLI::App& app) {
       ->type_name("DIR");
   cmd->add_flag("--no-plots", o->no_plots, "write report.json and the CSV files only (no Python)");
   cmd->add_flag("--full", o->full, "biped: also the sweeps (velocity, mass error, sampling period, noise)");
+  cmd->add_option("--jobs", o->jobs, "cartpole: threads of the robustness table (default 2)")
+      ->check(CLI::Range(1, 64));
   cmd->add_flag("--quick", o->quick,
                 "for tests: cartpole a shorter parameter-error sweep (0..0.45); biped every run at most 1.5 s");
   return {cmd, [o] {
             if (o->full && o->what == "cartpole")
               throw std::invalid_argument("report cartpole: --full is for the biped (the cart-pole report always runs its sweeps)");
             return run_report(*o);
+          }};
+}
+
+Command add_robustness_command(CLI::App& app) {
+  struct Opts {
+    std::string scenario, set = "tuning", out;
+    int jobs = 1;
+  };
+  auto o = std::make_shared<Opts>();
+  CLI::App* cmd = app.add_subcommand("robustness", "run a cart-pole scenario's controller on the tuning or report set of conditions");
+  cmd->footer(
+      "dyadic robustness SCENARIO --set tuning runs the scenario's controller (its weights, its laws) on the weight\n"
+      "search's tuning set (python/cartpole_search.py) and prints its score and runs as JSON; --set report on the\n"
+      "report's set (dyadic report cartpole --full). The two sets are disjoint (docs/cartpole.md, \"Robustness\";\n"
+      "src/dyadic/report/cartpole_robustness.hpp). The noise is case 7's (examples/cartpole/cases/case7.yaml).");
+  cmd->add_option("SCENARIO", o->scenario, "a cart-pole scenario file (its start, period and noise are replaced)")->required();
+  cmd->add_option("--set", o->set, "tuning | report")->check(CLI::IsMember({"tuning", "report"}));
+  cmd->add_option("--out", o->out, "write the JSON here instead of stdout")->type_name("FILE");
+  cmd->add_option("--jobs", o->jobs, "threads (default 1)")->check(CLI::Range(1, 64));
+  return {cmd, [o] {
+            const sim::Scenario base = control::load_scenario_file(o->scenario);
+            const std::string cases = std::string(DYADIC_EXAMPLES_DIR) + "/cartpole/cases";
+            const rb::Setup setup = robustness_setup(cases, o->jobs);
+            json j = o->set == "tuning" ? rb::tuning_set(base, setup)
+                                        : rb::report_set(base, setup, [](const std::string& m) { fmt::print(stderr, "{}\n", m); });
+            j["set"] = o->set, j["scenario"] = o->scenario;
+            if (o->out.empty()) {
+              fmt::print("{}\n", j.dump(1));
+            } else {
+              std::ofstream f = open_for_writing(o->out);
+              f << j.dump(1) << "\n";
+              close_written(f, o->out);
+            }
+            return 0;
           }};
 }
 

@@ -24,6 +24,7 @@ Command add_export_mjcf_command(CLI::App& app);  ///< `dyadic export-mjcf` (cmd_
 Command add_simulate_command(CLI::App& app);     ///< `dyadic simulate` (cmd_simulate.cpp)
 Command add_controller_command(CLI::App& app);   ///< `dyadic controller show` (cmd_controller.cpp)
 Command add_report_command(CLI::App& app);       ///< `dyadic report cartpole` (cmd_report.cpp)
+Command add_robustness_command(CLI::App& app);   ///< `dyadic robustness` (cmd_report.cpp)
 
 // The three constraint tasks of a model as the command line names them (cmd_model.cpp).
 /// "pos", "vel", "dyn" (mechanics::to_string).

@@ -25,6 +25,7 @@ struct ReportOptions {
   std::string what, out;
   std::string cases_dir;  ///< empty: examples/<what>/cases
   bool no_plots = false, quick = false, full = false;
+  int jobs = 2;           ///< cartpole: threads of the robustness table
 };
 
 /// o.cases_dir or the benchmark's examples directory.

@@ -87,7 +87,7 @@ def check_report(report):
         groups = case.get("groups")
         if groups is not None and not (isinstance(groups, list) and all(isinstance(g, str) for g in groups)):
             return f'cases[{i}] "groups" is not a list of strings'
-    for key in ("sweeps", "thresholds", "thesis_thresholds", "weights_design", "cycle_benchmark"):
+    for key in ("sweeps", "thresholds", "thesis_thresholds", "weights_design", "cycle_benchmark", "robustness"):
         if report.get(key) is not None and not isinstance(report[key], dict):
             return f'"{key}" is not an object'
     weights = report.get("weights_design")
@@ -443,6 +443,128 @@ def threshold_blocks(report):
             ("table", ["controller", "max parameter error", "max sampling period [s]"], rows)]
 
 
+def robustness_rows(report):
+    """The out-of-sample robustness table (report.json "robustness", not with --quick): per controller the
+    rows A and B (model-error and period thresholds with their brackets, nominal time, the 20 noise
+    seeds) and the 100 random starts. [] without it."""
+    rob = report.get("robustness")
+    if not isinstance(rob, dict) or not isinstance(rob.get("controllers"), dict):
+        return []
+    rows = []
+    for c, r in rob["controllers"].items():
+        name = CONTROLLER_TITLES.get(c, c)
+        for s, v in (r.get("starts") or {}).items():
+            errs = v.get("errors") or []
+            worst = min(errs, key=lambda e: number(e.get("threshold")), default={})
+            wd = next((e for e in errs if e.get("signs") == "m1-m2+l+"), {})
+            per = v.get("period") or {}
+            noise = v.get("noise") or {}
+            band = noise.get("in_band_last_5s") or {}
+            nominal = v.get("nominal") or {}
+            rows.append([name, s, bracket(wd), f"{bracket(worst)} ({worst.get('signs', '—')})", bracket(per, 3),
+                         fmt(nominal.get("time_to_upright")) if nominal.get("success") else "fails",
+                         f"{round(100 * number(noise.get('success_rate')))} %",
+                         f"{pct(band.get('median'))} ({pct(band.get('min'))}-{pct(band.get('max'))})", "", ""])
+        rnd = r.get("random") or {}
+        t = rnd.get("time_to_upright") or {}
+        rows.append([name, f"{rnd.get('n', '?')} random", "", "", "", "", "", "",
+                     f"{round(100 * number(rnd.get('success_rate')))} %",
+                     f"{fmt(t.get('median'))} [{fmt(t.get('q1'))}, {fmt(t.get('q3'))}] ({fmt(t.get('min'))}-{fmt(t.get('max'))})"])
+    return rows
+
+
+ROBUSTNESS_HEADER = ["controller", "start", "model error, worst direction m1-m2+l+ [bracket]",
+                     "model error, min over the 8 signs [bracket] (signs)", "sampling period [s] [bracket]",
+                     "time to upright [s]", "noise: success (20 seeds)", "noise: % in ±10° last 5 s, median (min-max)",
+                     "random starts: success", "random: time to upright [s], median [IQR] (min-max)"]
+
+
+def bracket(t, digits=2):
+    """A threshold with its bracket: "0.75 [0.75, 0.76)"; "≥ 0.95" when every grid point succeeded."""
+    v, f = t.get("threshold"), t.get("failed_at")
+    if not isinstance(v, (int, float)):
+        return "—"
+    d = digits + 2
+    return f"{v:.{d}g}".rstrip("0").rstrip(".") + (f" [{v:.{d}g}, {f:.{d}g})" if isinstance(f, (int, float)) else " (all)")
+
+
+def pct(v):
+    return f"{100 * v:.0f}" if isinstance(v, (int, float)) else "—"
+
+
+def sign_rows(report):
+    rob = report.get("robustness") or {}
+    rows = []
+    for c, r in (rob.get("controllers") or {}).items():
+        for s, v in (r.get("starts") or {}).items():
+            rows.append([CONTROLLER_TITLES.get(c, c), s] + [bracket(e) for e in v.get("errors") or []])
+    return rows
+
+
+def sign_header(report):
+    for r in ((report.get("robustness") or {}).get("controllers") or {}).values():
+        for v in (r.get("starts") or {}).values():
+            return ["controller", "start"] + [e.get("signs", "?") for e in v.get("errors") or []]
+    return ["controller", "start"]
+
+
+def item4_rows(report):
+    """Issue 11 item 4's targets for ours, from the robustness table: measured value and met / not."""
+    rob = (report.get("robustness") or {}).get("controllers") or {}
+    ours, robust = rob.get("hierarchical"), rob.get("af_robust")
+    if not ours:
+        return []
+    starts = ours.get("starts") or {}
+    t_min = report.get("min_time")
+    rows = []
+
+    def row(target, values, met):
+        rows.append([target, values, "yes" if met else "**no**"])
+
+    wd = [next((e["threshold"] for e in v.get("errors", []) if e.get("signs") == "m1-m2+l+"), 0) for v in starts.values()]
+    mins = [v.get("min_error", 0) for v in starts.values()]
+    row("model error ≥ 0.9 (worst direction m1-m2+l+, A and B)", " / ".join(f"{x:.4g}" for x in wd), min(wd) >= 0.9)
+    row("model error ≥ 0.9 (every sign combination, A and B)", " / ".join(f"{x:.4g}" for x in mins), min(mins) >= 0.9)
+    per = [(v.get("period") or {}).get("threshold", 0) for v in starts.values()]
+    row("sampling period ≥ 0.14 s (A and B)", " / ".join(f"{x:.4g}" for x in per), min(per) >= 0.14 - 1e-9)
+    times = [(v.get("nominal") or {}).get("time_to_upright") for v in starts.values()]
+    ok_t = all(isinstance(t, (int, float)) for t in times)
+    lim = 1.35 if not isinstance(t_min, (int, float)) else min(1.35, 1.2 * t_min)
+    row(f"swing-up from A and B ≤ {lim:.3f} s (1.35 s, 1.2 × the minimum time)",
+        " / ".join(fmt(t) for t in times), ok_t and max(times) <= lim)
+    band = [(v.get("noise") or {}).get("in_band_last_5s") or {} for v in starts.values()]
+    row("case-7 noise: ≥ 99 % of the last 5 s in ±10° (every seed, A and B)",
+        " / ".join(f"median {pct(b.get('median'))} %, min {pct(b.get('min'))} %" for b in band),
+        all(isinstance(b.get("min"), (int, float)) and b["min"] >= 0.99 for b in band))
+    if robust:
+        rs = robust.get("starts") or {}
+        ahead = []
+        for s in starts:
+            o, r = starts[s], rs.get(s) or {}
+            ahead.append(o.get("min_error", 0) >= r.get("min_error", 0))
+            ahead.append((o.get("period") or {}).get("threshold", 0) >= (r.get("period") or {}).get("threshold", 0))
+            ahead.append(number((o.get("noise") or {}).get("success_rate")) >= number((r.get("noise") or {}).get("success_rate")))
+        ahead.append(number((ours.get("random") or {}).get("success_rate")) >= number((robust.get("random") or {}).get("success_rate")))
+        row("ahead of (or level with) the robust baseline on every row (min error, period, noise success, random starts)",
+            f"{sum(ahead)} of {len(ahead)} comparisons", all(ahead))
+    return rows
+
+
+def robustness_blocks(report):
+    rows = robustness_rows(report)
+    if not rows:
+        return []
+    rob = report["robustness"]
+    return [("h", 2, "Out-of-sample robustness"),
+            ("p", (rob.get("description") or "") + ". The weight search (python/cartpole_search.py) tunes on a "
+                  "disjoint set (docs/cartpole.md)."),
+            ("table", ROBUSTNESS_HEADER, rows),
+            ("p", "Model-error thresholds per sign combination of (m1, m2, l), [last success, first failure):"),
+            ("table", sign_header(report), sign_rows(report)),
+            ("h", 2, "Issue 11 item 4: the targets for ours"),
+            ("table", ["target", "ours (A / B)", "met"], item4_rows(report))]
+
+
 def benchmark_blocks(report):
     bench = report.get("cycle_benchmark")
     if not bench:
@@ -527,7 +649,23 @@ def doc_table(cases):
     return "\n".join(lines)
 
 
-def write_doc_table(path, cases):
+ROB_BEGIN = "<!-- robustness table: generated by `python3 python/report_cartpole.py DIR --doc-table FILE`; do not edit -->"
+ROB_END = "<!-- end of the generated robustness table -->"
+
+
+def md_table(header, rows):
+    return "\n".join(["| " + " | ".join(header) + " |", "|" + "---|" * len(header)] +
+                      ["| " + " | ".join(md_cell(x) for x in r) + " |" for r in rows])
+
+
+def robustness_doc(report):
+    return "\n\n".join([md_table(ROBUSTNESS_HEADER, robustness_rows(report)),
+                         "Model-error thresholds per sign combination, [last success, first failure):",
+                         md_table(sign_header(report), sign_rows(report)),
+                         "Issue 11 item 4, ours:", md_table(["target", "ours (A / B)", "met"], item4_rows(report))])
+
+
+def write_doc_table(path, cases, report=None):
     """Replaces the text between DOC_BEGIN and DOC_END in `path` by doc_table(cases)."""
     try:
         text = open(path, encoding="utf-8").read()
@@ -538,6 +676,11 @@ def write_doc_table(path, cases):
         fail(f"--doc-table {path}: the markers of the generated table are missing (a line '{DOC_BEGIN}' and, "
              f"after it, a line '{DOC_END}')")
     text = text[:begin + len(DOC_BEGIN)] + "\n" + doc_table(cases) + "\n" + text[end:]
+    if report is not None and robustness_rows(report):
+        begin, end = text.find(ROB_BEGIN), text.find(ROB_END)
+        if begin < 0 or end < begin:
+            fail(f"--doc-table {path}: the markers of the robustness table are missing ('{ROB_BEGIN}' and '{ROB_END}')")
+        text = text[:begin + len(ROB_BEGIN)] + "\n" + robustness_doc(report) + "\n" + text[end:]
     with open(path, "w", encoding="utf-8") as f:
         f.write(text)
     print(f"{PROG}: wrote the results table into {path}")
@@ -585,13 +728,13 @@ def main(argv):
 
     title = report.get("title") or "Cart-pole benchmark"
     blocks = [("p", "Produced by:"), ("code", report.get("command") or f"dyadic report cartpole --out {out}")]
-    blocks += summary_blocks(report, cases) + threshold_blocks(report) + benchmark_blocks(report)
+    blocks += summary_blocks(report, cases) + threshold_blocks(report) + robustness_blocks(report) + benchmark_blocks(report)
     blocks += figure_blocks(report, cases, made)
     write_report(out, title, blocks)
     print(f"{PROG}: wrote {os.path.join(out, 'report.md')}, report.html and "
           f"{len(os.listdir(figures))} figures in {figures}")
     if doc:
-        write_doc_table(doc, cases)
+        write_doc_table(doc, cases, report)
 
 
 if __name__ == "__main__":

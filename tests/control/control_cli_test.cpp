@@ -209,6 +209,9 @@ TEST_F(ControlCli, ReportUsageErrors) {
   const auto f = run("report cartpole --out rep --full --no-plots");
   EXPECT_EQ(f.exit_code, 1) << f.err;
   EXPECT_EQ(f.err, "error: report cartpole: --full is for the biped (the cart-pole report always runs its sweeps)\n");
+  const auto j = run("report cartpole --out rep --jobs 0 --no-plots");
+  EXPECT_EQ(j.exit_code, 2) << j.err;
+  EXPECT_NE(j.err.find("--jobs"), std::string::npos) << j.err;
   const auto h = run("report --help");
   EXPECT_EQ(h.exit_code, 0);
   for (const char* s : {"cartpole | biped", "--full", "--quick", "dyadic report biped --out DIR"})

@@ -15,6 +15,12 @@ add_test(NAME control.report_cartpole_script
          COMMAND /usr/bin/python3 -m unittest ${CMAKE_CURRENT_SOURCE_DIR}/python/test_report_cartpole.py
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# The cart-pole weight search (python/cartpole_search.py): the same seed gives the same output.
+add_test(NAME control.cartpole_search_script
+         COMMAND /usr/bin/python3 -m unittest ${CMAKE_CURRENT_SOURCE_DIR}/python/test_cartpole_search.py
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(control.cartpole_search_script PROPERTIES ENVIRONMENT "DYADIC_EXE=$<TARGET_FILE:dyadic>")
+
 # The biped report script (python/report_biped.py) on synthetic results.
 add_test(NAME control.report_biped_script
          COMMAND /usr/bin/python3 -m unittest ${CMAKE_CURRENT_SOURCE_DIR}/python/test_report_biped.py
