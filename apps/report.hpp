@@ -25,6 +25,7 @@ struct ReportOptions {
   std::string what, out;
   std::string cases_dir;  ///< empty: examples/<what>/cases
   bool no_plots = false, quick = false, full = false, compare = false;
+  int jobs = 2;           ///< cartpole: threads of the robustness table
 };
 
 /// report biped --compare: the hierarchical controller and the SIMBICON baseline side by side,
