@@ -1,7 +1,7 @@
 // dyadic report biped --compare: the hierarchical controller (walk_0.5) and the SIMBICON baseline
 // (simbicon, 1 kHz) side by side on the same robot (issue "the biped beyond the thesis"): every
 // threshold by bisection from the scenario's nominal value (report::find_threshold), the nominal
-// run's cost of transport and a run to 1000 foot strikes. The two columns run on two threads.
+// run's cost of transport, a run to 1000 foot strikes and the terrain cases (docs/biped.md). The two columns run on two threads.
 //
 // A run "walks" when it does not fall over its duration and takes at least 5 strikes. The model
 // error changes the plant (every mass and inertia times 1 + e) while the controller keeps the
@@ -34,6 +34,7 @@ constexpr double kPushAt = 5.0, kPushFor = 0.1, kPushAfter = 5.0;  // s
 struct Column {
   std::string name, scenario;
   bool simbicon = false;
+  std::string terrain_prefix;  ///< the terrain cases are <prefix>step_up_3cm.yaml, ...
 };
 
 sim::WalkMetrics walk_of(const sim::Scenario& sc) {
@@ -130,6 +131,18 @@ json column(const Column& c, const std::string& dir, bool quick) {
     sc.measurement.sigma_qdot.assign(n, 10.0 * s);
   }));
   col["thresholds"] = rows;
+  // The terrain cases (the ground profile from x = 2 m; the controller is told nothing).
+  json terrain = json::object();
+  for (const char* t : {"step_up_3cm", "step_down_3cm", "slope_up_5pct", "slope_down_5pct"}) {
+    sim::Scenario sc = load_case(dir, c.terrain_prefix + t);
+    if (quick) set_duration(sc, 3.0);
+    const sim::WalkMetrics w = walk_of(sc);
+    fmt::print(stderr, "compare {:<9} {:<22} {}\n", c.name, t,
+               w.fell ? fmt::format("fell at {:.2f} s", w.t_fall.value_or(-1.0)) : fmt::format("no fall, {} strikes", w.steps));
+    terrain[t] = {{"scenario", sc.file}, {"duration", sc.duration}, {"fell", w.fell}, {"t_fall", dyadic::report::optional_number(w.t_fall)},
+                  {"steps", w.steps}, {"distance", w.distance}};
+  }
+  col["terrain"] = terrain;
   // To 1000 strikes at the nominal step frequency (with 10 % and 5 s to spare).
   const double f = nominal.step_frequency.value_or(0.0);
   if (f > 0 && !quick) {
@@ -150,7 +163,7 @@ json column(const Column& c, const std::string& dir, bool quick) {
 }  // namespace
 
 json compare_biped_controllers(const std::string& dir, bool quick) {
-  const Column hier{"ours", "walk_0.5", false}, simb{"simbicon", "simbicon", true};
+  const Column hier{"ours", "walk_0.5", false, ""}, simb{"simbicon", "simbicon", true, "simbicon_"};
   auto other = std::async(std::launch::async, [&] { return column(simb, dir, quick); });
   json ours = column(hier, dir, quick);
   json j;

@@ -630,6 +630,22 @@ def comparison_blocks(report):
         return (f"{r.get('steps')} strikes in {fmt(r.get('duration'), 0)} s"
                 + (f", fell at {fmt(r.get('t_fall'), 1)} s" if r.get("fell") else ", no fall"))
     rows.append(["run to 1000 strikes", long_run(ours), long_run(base)])
+    def terrain(col, key):
+        r = (col.get("terrain") or {}).get(key)
+        if not isinstance(r, dict):
+            return None, "—"
+        ok = not r.get("fell") and (r.get("distance") or 0) > 3.0  # past the terrain at x = 2 m
+        text = (f"fell at {fmt(r.get('t_fall'), 2)} s" if r.get("fell") else "no fall") + \
+            f", {fmt(r.get('distance'), 1)} m in {fmt(r.get('duration'), 0)} s"
+        return ok, text
+    for key, label in (("step_up_3cm", "step up 3 cm"), ("step_down_3cm", "step down 3 cm"),
+                       ("slope_up_5pct", "slope up 5 %"), ("slope_down_5pct", "slope down 5 %")):
+        (a_ok, a), (b_ok, b) = terrain(ours, key), terrain(base, key)
+        if a == "—" and b == "—":
+            continue
+        rows.append([label, a, b])
+        if b_ok and not a_ok:
+            worse.append(f"{label}: {a} against {b}")
     lo, lb = ours.get("long_run") or {}, base.get("long_run") or {}
     if lo and lb and (lo.get("steps") or 0) < min(1000, lb.get("steps") or 0):
         worse.append(f"the long run: {long_run(ours)} against {long_run(base)}")

@@ -231,6 +231,10 @@ TEST_F(ControlCli, ReportBipedCompareHasBothControllersAndEveryThreshold) {
     want.insert(want.end(), common.begin(), common.end());
     EXPECT_EQ(whats, want) << c;
     EXPECT_TRUE(cols[c]["long_run"].is_null());
+    for (const char* t : {"step_up_3cm", "step_down_3cm", "slope_up_5pct", "slope_down_5pct"})
+      EXPECT_TRUE(cols[c]["terrain"].contains(t)) << c << " " << t;
+    EXPECT_NE(cols[c]["terrain"]["slope_up_5pct"]["scenario"].get<std::string>().find(c == 0 ? "/slope_up_5pct.yaml" : "/simbicon_slope_up_5pct.yaml"),
+              std::string::npos);
   }
   EXPECT_NE(r.err.find("compare ours"), std::string::npos) << r.err;  // progress per trial
   EXPECT_NE(r.err.find("compare simbicon"), std::string::npos) << r.err;

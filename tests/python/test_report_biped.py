@@ -88,14 +88,18 @@ COMPARISON = {
                         threshold("demanded velocity down", "m/s", 0.5, 0.075, 0.05, -0.5, {"mean_velocity": 0.08}),
                         threshold("push backward", "N s", 0.0, -85.0, -87.5, -400.0),
                         threshold("push forward", "N s", 0.0, 42.5, 45.0, 400.0)],
-         "long_run": {"duration": 1380, "steps": 1104, "fell": False, "t_fall": None}},
+         "long_run": {"duration": 1380, "steps": 1104, "fell": False, "t_fall": None},
+         "terrain": {"slope_up_5pct": {"fell": False, "t_fall": None, "distance": 2.4, "duration": 30, "steps": 4},
+                     "step_up_3cm": {"fell": False, "t_fall": None, "distance": 13.2, "duration": 30, "steps": 20}}},
         {"name": "simbicon", "sampling_period": 0.001,
          "nominal": {"walks": True, "steps": 82, "mean_velocity": 0.9, "cost_of_transport": 0.62},
          "thresholds": [threshold("torso lean up", "rad", 0.0, 0.125, 0.13125, 0.5, {"mean_velocity": 1.12}),
                         threshold("torso lean down", "rad", 0.0, -0.08125, -0.0875, -0.5, {"mean_velocity": 0.79}),
                         threshold("push backward", "N s", 0.0, -120.0, -122.5, -400.0),
                         threshold("push forward", "N s", 0.0, 35.0, 37.5, 400.0)],
-         "long_run": {"duration": 410, "steps": 1123, "fell": False, "t_fall": None}}]}
+         "long_run": {"duration": 410, "steps": 1123, "fell": False, "t_fall": None},
+         "terrain": {"slope_up_5pct": {"fell": False, "t_fall": None, "distance": 23.0, "duration": 30, "steps": 90},
+                     "step_up_3cm": {"fell": True, "t_fall": 3.83, "distance": 2.7, "duration": 30, "steps": 5}}}]}
 
 
 class ReportBipedTest(unittest.TestCase):
@@ -160,6 +164,9 @@ class ReportBipedTest(unittest.TestCase):
             self.assertNotIn("velocity range", worse, name)            # ours' range is the wider
             self.assertNotIn("push forward", worse, name)              # ours survives more forward
             self.assertNotIn("cost of transport", worse, name)         # and costs less
+            self.assertIn("slope up 5 %: no fall, 2.4 m in 30 s", worse, name)  # stopped at the slope's foot
+            self.assertNotIn("step up", worse, name)                   # SIMBICON trips there
+            self.assertIn("fell at 3.83 s, 2.7 m in 30 s", text, name)
         with open(os.path.join(self.dir, "report.html")) as f:
             page = f.read()
         self.assertIn('<img src="figures/sticks_walk_0.5.png"', page)
