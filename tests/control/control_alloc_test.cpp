@@ -89,6 +89,32 @@ TEST(Allocation, ABipedControlCycleAllocatesNothing) {
   for (double x : u) EXPECT_TRUE(std::isfinite(x));
 }
 
+// The closed loop of walk_0.5's first step (the window bench_biped replays): the dynamical
+// constraints hold force floors and cap friction there (re-solves in their second workspace, the
+// capped joint rows refilled alone), which the synthetic measurements above need not reach.
+TEST(Allocation, ABipedClosedLoopStepAllocatesNothing) {
+  using namespace dyadic;
+  const sim::Scenario sc = control::load_scenario_file(std::string(DYADIC_EXAMPLES_DIR) + "/biped/cases/walk_0.5.yaml");
+  auto plant = sim::make_plant("native", sc);
+  plant->reset(sim::initial_state(sc), 0.0);
+  sim::Sensors sensors(sc.model, sc.measurement);
+  sensors.reset(plant->state());
+  auto c = sim::make_controller(sc);
+  std::vector<double> u(sc.model.actuators.size());
+  long in_cycles = 0;
+  for (int k = 0; k < 80; ++k) {
+    const double t = k * sc.sampling_period;
+    const sim::Measurement y = sensors.measure(t, plant->state(), plant->dof_held());
+    const long before = g_news.load();
+    c->step(t, y, u);
+    if (k > 0) in_cycles += g_news.load() - before;  // the first cycle builds the estimate
+    plant->set_input(u);
+    plant->advance(t + sc.sampling_period);
+  }
+  EXPECT_EQ(in_cycles, 0);
+  for (double x : u) EXPECT_TRUE(std::isfinite(x));
+}
+
 TEST(Allocation, ASimbiconCycleAllocatesNothing) {
   using namespace dyadic;
   const sim::Scenario sc = control::load_scenario_file(std::string(DYADIC_EXAMPLES_DIR) + "/biped/cases/simbicon.yaml");

@@ -342,5 +342,57 @@ TEST(Tasks, AFourBarAtItsDeadPointLeavesTheUndeterminedRateAtItsDemand) {
   }
 }
 
+// Kinematics::update_positions gives update's frames, axes and arms bit for bit, and the positional
+// and velocity tasks filled from it are the tasks filled from update (they read no rates).
+TEST(Tasks, PositionsOnlyKinematicsFillThePositionalAndVelocityTasksAlike) {
+  std::mt19937_64 rng(23);
+  for (const auto& [name, m] : testing::example_models()) {
+    for (int trial = 0; trial < 3; ++trial) {
+      const model::State s = testing::random_state(m, rng);
+      Kinematics full(m), pos(m);
+      full.update(m, s);
+      pos.update(m, testing::random_state(m, rng));  // stale rates from another state
+      pos.update_positions(m, s);
+      for (int a = 0; a < m.num_hinges(); ++a)
+        for (int j = 0; j <= static_cast<int>(m.hinges[a].links.size()); ++j) {
+          const LinkFrame &x = full.frame(a, j), &y = pos.frame(a, j);
+          EXPECT_TRUE(x.S.a == y.S.a && x.S.b == y.S.b && x.s == y.s) << name << " hinge " << a << " frame " << j;
+        }
+      for (size_t d = 0; d < m.dofs.size(); ++d)
+        EXPECT_TRUE(full.axis(d) == pos.axis(d) && full.arm(d) == pos.arm(d)) << name << " dof " << d;
+      for (TaskKind k : {TaskKind::position, TaskKind::velocity}) {
+        const Task task(m, k);
+        std::vector<double> a1(task.pattern().nnz()), b1(task.m(), 0.0), a2(a1.size()), b2(b1.size(), 0.0);
+        task.fill(s, full, a1, b1), task.fill(s, pos, a2, b2);
+        EXPECT_EQ(a1, a2) << name << " " << to_string(k);
+        EXPECT_EQ(b1, b2) << name << " " << to_string(k);
+      }
+    }
+  }
+}
+
+// Task::fill_joint_row writes what fill writes for that row: after a change of `sliding` at one
+// dof, refilling its row alone gives the values of a whole fill.
+TEST(Tasks, OneJointRowRefilledAfterASlidingChangeIsTheWholeFill) {
+  std::mt19937_64 rng(29);
+  for (const auto& [name, m] : testing::example_models()) {
+    const Task task(m, TaskKind::dynamics);
+    const model::State s = testing::random_state(m, rng);
+    Kinematics kin(m);
+    kin.update(m, s);
+    std::vector<double> sliding(m.dofs.size(), 0.0);
+    std::vector<double> a(task.pattern().nnz(), 0.0), b(task.m(), 0.0);
+    task.fill(s, kin, a, b, sliding);
+    for (size_t d = 0; d < m.dofs.size(); ++d) {
+      sliding[d] = d % 2 ? 1.0 : -0.8;
+      std::vector<double> a_full(a.size(), 0.0), b_full(b.size(), 0.0);
+      task.fill(s, kin, a_full, b_full, sliding);
+      task.fill_joint_row(static_cast<int>(d), s, kin, a, b, sliding);
+      EXPECT_EQ(a, a_full) << name << " dof " << m.dofs[d].name;
+      EXPECT_EQ(b, b_full) << name << " dof " << m.dofs[d].name;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace dyadic::mechanics

@@ -67,7 +67,7 @@ void ConstraintFit::bind(const Signals& s) {
 
 void ConstraintFit::evaluate(Signals& sig) {
   sv_.unpack(sig[in_], s_);
-  kin_.update(m_, s_);
+  kin_.update_positions(m_, s_);  // the positional and velocity tasks read no rates
   lsq::ProblemData& v = lsq_.values();
   task_.fill(s_, kin_, v.a, v.b);
   if (!switched_.empty()) {

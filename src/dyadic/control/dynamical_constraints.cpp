@@ -179,13 +179,11 @@ void DynamicalConstraints::evaluate(Signals& sig) {
         sliding_[t] = -o_.friction_margin * (f_t > 0 ? 1.0 : -1.0);  // f_t + mu sigma f_n = 0
         cap_held_[i] = held = refill = true;
       }
-      if (refill) {
-        task_.fill(*st, *kin, v.a, v.b, sliding_);
+      if (refill)  // sliding_ changed at the capped dofs only: their joint rows are the rows that read it
         for (size_t i = 0; i < cap_dof_.size(); ++i)
-          if (cap_held_[i]) v.d1[task_.joint_row(cap_dof_[i])] = o_.d1;
-      }
+          if (cap_held_[i]) task_.fill_joint_row(cap_dof_[i], *st, *kin, v.a, v.b, sliding_), v.d1[task_.joint_row(cap_dof_[i])] = o_.d1;
       if (!held) break;
-      lsq_.solve();
+      lsq_.resolve();  // other zero weights than the first solve's: kept out of its replay record
     }
   }
   const auto z = lsq_.z();

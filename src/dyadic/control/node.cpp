@@ -24,7 +24,7 @@ void FunctionNode::bind(const Signals& signals) {
 }
 
 LsqTask::LsqTask(lsq::Pattern pattern, lsq::Strategy strategy)
-    : pattern_(std::move(pattern)), plan_(lsq::analyze(pattern_, {strategy})), ws_(plan_), z_(pattern_.cols()) {
+    : pattern_(std::move(pattern)), plan_(lsq::analyze(pattern_, {strategy})), ws_(plan_), ws_resolve_(plan_), z_(pattern_.cols()) {
   values_.a.assign(pattern_.nnz(), 0.0);
   values_.b.assign(pattern_.rows(), 0.0);
   values_.d1.assign(pattern_.rows(), 1.0);
@@ -34,7 +34,9 @@ LsqTask::LsqTask(lsq::Pattern pattern, lsq::Strategy strategy)
 
 double LsqTask::solve() { return lsq::solve(plan_, values_.view(), ws_, z_); }
 
-double LsqTask::solve(const lsq::ProblemValues& values, std::span<double> z) { return lsq::solve(plan_, values, ws_, z); }
+double LsqTask::resolve() { return lsq::solve(plan_, values_.view(), ws_resolve_, z_); }
+
+double LsqTask::solve(const lsq::ProblemValues& values, std::span<double> z) { return lsq::solve(plan_, values, ws_resolve_, z); }
 
 ImplicitInfo LsqTask::info() const { return {pattern_.cols(), pattern_.rows(), pattern_.nnz(), static_cast<long long>(plan_.total().total())}; }
 

@@ -88,14 +88,20 @@ class LsqTask {
   std::span<const double> z() const { return z_; }
   /// Solves with the current values; returns J at the minimum. No allocation.
   double solve();
-  /// Solves another set of values of the same pattern into z (n). No allocation.
+  /// The same (same z, same J) in a second workspace, for the re-solves of a cycle whose weights
+  /// are zero elsewhere than the first solve's: a workspace replays only the steps that did work
+  /// in its last full run while the zeros stay where they were (lsq::solve), so keeping the
+  /// re-solves out of the first workspace lets the first solve replay from cycle to cycle.
+  double resolve();
+  /// Solves another set of values of the same pattern into z (n), in the second workspace. No
+  /// allocation.
   double solve(const lsq::ProblemValues& values, std::span<double> z);
   ImplicitInfo info() const;
 
  private:
   lsq::Pattern pattern_;
   lsq::Plan plan_;
-  lsq::Workspace ws_;
+  lsq::Workspace ws_, ws_resolve_;
   lsq::ProblemData values_;
   std::vector<double> z_;
 };

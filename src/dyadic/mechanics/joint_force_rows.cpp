@@ -24,53 +24,57 @@ void actuator_entries(const model::Model&, const Layout& L, int dof, RowSink& si
 void joint_force_rows(const model::Model& m, const Layout& L, const model::State& st, const Kinematics& kin,
                       std::span<const double> rest_a, std::span<const double> rest_b, std::span<const double> sliding,
                       RowSink& sink, int& row) {
-  for (int d = 0; d < static_cast<int>(m.dofs.size()); ++d, ++row) {
-    const model::Dof& dof = m.dofs[d];
-    const model::Hinge& h = m.hinges[dof.hinge];
-    const model::Link& link = h.links[dof.link];
-    const Vec3& e = kin.axis(d);
-    if (dof.kind == model::DofKind::rotation) {  // (3.73): tau_a . b + f_a . (b x (s_a - ^js_a))
-      for (int k = 0; k < L.nr; ++k) {
-        const double v = e[L.rot_comp[k]];
-        if (!(L.constant_axis[d] && v == 0.0)) sink.add(row, L.col_torque(dof.hinge, k), v);
+  for (int d = 0; d < static_cast<int>(m.dofs.size()); ++d, ++row) joint_force_row(m, L, st, kin, rest_a, rest_b, sliding, d, sink, row);
+}
+
+void joint_force_row(const model::Model& m, const Layout& L, const model::State& st, const Kinematics& kin,
+                     std::span<const double> rest_a, std::span<const double> rest_b, std::span<const double> sliding, int d,
+                     RowSink& sink, int row) {
+  const model::Dof& dof = m.dofs[d];
+  const model::Hinge& h = m.hinges[dof.hinge];
+  const model::Link& link = h.links[dof.link];
+  const Vec3& e = kin.axis(d);
+  if (dof.kind == model::DofKind::rotation) {  // (3.73): tau_a . b + f_a . (b x (s_a - ^js_a))
+    for (int k = 0; k < L.nr; ++k) {
+      const double v = e[L.rot_comp[k]];
+      if (!(L.constant_axis[d] && v == 0.0)) sink.add(row, L.col_torque(dof.hinge, k), v);
+    }
+    if (dof.link > 0) {
+      const Vec3 lever = cross(e, kin.arm(d));
+      for (int c = 0; c < L.nt; ++c) sink.add(row, L.col_force(dof.hinge, c), lever[L.trans_comp[c]]);
+    }
+    actuator_entries(m, L, d, sink, row);
+    if (has_passive(dof)) {
+      const double rate = st.theta[dof.index_in_kind];
+      double q = 0.0;  // 2 sin((phi - rest)/2) of a pin, from its spinor and the rest spinor
+      if (link.rotation == model::RotationKind::pin) {
+        const ga::Spinor& S = st.link_spinor[link.spinor];
+        q = 2.0 * (ga::dot(S.b, dof.axis) * rest_a[dof.index_in_kind] - S.a * rest_b[dof.index_in_kind]);
       }
-      if (dof.link > 0) {
-        const Vec3 lever = cross(e, kin.arm(d));
-        for (int c = 0; c < L.nt; ++c) sink.add(row, L.col_force(dof.hinge, c), lever[L.trans_comp[c]]);
-      }
-      actuator_entries(m, L, d, sink, row);
-      if (has_passive(dof)) {
-        const double rate = st.theta[dof.index_in_kind];
-        double q = 0.0;  // 2 sin((phi - rest)/2) of a pin, from its spinor and the rest spinor
-        if (link.rotation == model::RotationKind::pin) {
-          const ga::Spinor& S = st.link_spinor[link.spinor];
-          q = 2.0 * (ga::dot(S.b, dof.axis) * rest_a[dof.index_in_kind] - S.a * rest_b[dof.index_in_kind]);
-        }
-        const double tau_p = -dof.stiffness * q - dof.damping * rate - dof.coulomb * sgn(rate);
-        sink.rhs(row, -tau_p);
-      }
-    } else if (dof.friction > 0.0 && dof.friction_normal >= 0) {
-      // Tangential contact dof: f_a . (s_t + mu sgn(v) s_n), every component in the pattern since
-      // the sliding term couples the normal direction in (Coulomb friction while sliding).
-      const double sigma = sliding.empty() ? 0.0 : sliding[d];
-      const Vec3 w = e + (dof.friction * sigma) * kin.axis(dof.friction_normal);
-      for (int c = 0; c < L.nt; ++c) sink.add(row, L.col_force(dof.hinge, c), w[L.trans_comp[c]]);
-      actuator_entries(m, L, d, sink, row);
-      if (has_passive(dof)) {
-        const int i = dof.index_in_kind;
-        sink.rhs(row, dof.stiffness * (st.s[i] - dof.rest) + dof.damping * st.sdot[i] + dof.coulomb * sgn(st.sdot[i]));
-      }
-    } else {  // (3.74): f_a . s_ajk
-      for (int c = 0; c < L.nt; ++c) {
-        const double v = e[L.trans_comp[c]];
-        if (!(L.constant_axis[d] && v == 0.0)) sink.add(row, L.col_force(dof.hinge, c), v);
-      }
-      actuator_entries(m, L, d, sink, row);
-      if (has_passive(dof)) {
-        const int i = dof.index_in_kind;
-        const double f_p = -dof.stiffness * (st.s[i] - dof.rest) - dof.damping * st.sdot[i] - dof.coulomb * sgn(st.sdot[i]);
-        sink.rhs(row, -f_p);
-      }
+      const double tau_p = -dof.stiffness * q - dof.damping * rate - dof.coulomb * sgn(rate);
+      sink.rhs(row, -tau_p);
+    }
+  } else if (dof.friction > 0.0 && dof.friction_normal >= 0) {
+    // Tangential contact dof: f_a . (s_t + mu sgn(v) s_n), every component in the pattern since
+    // the sliding term couples the normal direction in (Coulomb friction while sliding).
+    const double sigma = sliding.empty() ? 0.0 : sliding[d];
+    const Vec3 w = e + (dof.friction * sigma) * kin.axis(dof.friction_normal);
+    for (int c = 0; c < L.nt; ++c) sink.add(row, L.col_force(dof.hinge, c), w[L.trans_comp[c]]);
+    actuator_entries(m, L, d, sink, row);
+    if (has_passive(dof)) {
+      const int i = dof.index_in_kind;
+      sink.rhs(row, dof.stiffness * (st.s[i] - dof.rest) + dof.damping * st.sdot[i] + dof.coulomb * sgn(st.sdot[i]));
+    }
+  } else {  // (3.74): f_a . s_ajk
+    for (int c = 0; c < L.nt; ++c) {
+      const double v = e[L.trans_comp[c]];
+      if (!(L.constant_axis[d] && v == 0.0)) sink.add(row, L.col_force(dof.hinge, c), v);
+    }
+    actuator_entries(m, L, d, sink, row);
+    if (has_passive(dof)) {
+      const int i = dof.index_in_kind;
+      const double f_p = -dof.stiffness * (st.s[i] - dof.rest) - dof.damping * st.sdot[i] - dof.coulomb * sgn(st.sdot[i]);
+      sink.rhs(row, -f_p);
     }
   }
 }

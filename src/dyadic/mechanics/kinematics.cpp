@@ -11,12 +11,18 @@ Kinematics::Kinematics(const model::Model& model) : axis_(model.dofs.size()), ar
   frames_.resize(total);
 }
 
-void Kinematics::update(const model::Model& model, const model::State& st) {
+void Kinematics::update(const model::Model& model, const model::State& st) { recurse<true>(model, st); }
+
+void Kinematics::update_positions(const model::Model& model, const model::State& st) { recurse<false>(model, st); }
+
+template <bool Rates>
+void Kinematics::recurse(const model::Model& model, const model::State& st) {
   for (int a = 0; a < model.num_hinges(); ++a) {
     const model::Hinge& hinge = model.hinges[a];
     const int n = static_cast<int>(hinge.links.size());
     LinkFrame* F = frames_.data() + first_[a];
-    F[n] = {st.R[hinge.alpha], st.X[hinge.alpha], st.omega[hinge.alpha], {}, {}};  // j = n_a + 1
+    if constexpr (Rates) F[n] = {st.R[hinge.alpha], st.X[hinge.alpha], st.omega[hinge.alpha], {}, {}};  // j = n_a + 1
+    else F[n].S = st.R[hinge.alpha], F[n].s = st.X[hinge.alpha];
     for (int j = n - 1; j >= 0; --j) {
       const model::Link& link = hinge.links[j];
       const LinkFrame& P = F[j + 1];
@@ -26,22 +32,24 @@ void Kinematics::update(const model::Model& model, const model::State& st) {
         const int i = dof.index_in_kind;
         offset += st.s[i] * dof.axis;
         axis_[d] = ga::rotate(P.S, dof.axis);  // (5.10)
-        rate += st.sdot[i] * axis_[d];
+        if constexpr (Rates) rate += st.sdot[i] * axis_[d];
       }
       const Vec3 dj = ga::rotate(P.S, offset);  // ^{j+1}S_a s'_aj
       Vec3 w;  // theta'_aj in world: sum_k theta'_ajk b_ajk (3.53)
       for (int d : link.rotation_dofs) {
         const model::Dof& dof = model.dofs[d];
         axis_[d] = ga::rotate(P.S, dof.axis);  // (5.9)
-        w += st.theta[dof.index_in_kind] * axis_[d];
+        if constexpr (Rates) w += st.theta[dof.index_in_kind] * axis_[d];
       }
       const ga::Spinor Sp = link.rotation == model::RotationKind::fixed ? link.fixed_rotation : st.link_spinor[link.spinor];
       LinkFrame& C = F[j];
       C.S = Sp * P.S;                                            // (5.4)
       C.s = P.s + dj;                                            // (5.5)
-      C.theta = P.theta + w;                                     // (5.6)
-      C.g = P.g + cross(P.theta, w);                             // (5.7)
-      C.h = P.h + cross(P.g, dj) + cross(P.theta, cross(P.theta, dj) + 2.0 * rate);  // (5.8)
+      if constexpr (Rates) {
+        C.theta = P.theta + w;                                   // (5.6)
+        C.g = P.g + cross(P.theta, w);                           // (5.7)
+        C.h = P.h + cross(P.g, dj) + cross(P.theta, cross(P.theta, dj) + 2.0 * rate);  // (5.8)
+      }
     }
     for (int j = 0; j < n; ++j)
       for (int d : hinge.links[j].rotation_dofs) arm_[d] = F[0].s - F[j].s;

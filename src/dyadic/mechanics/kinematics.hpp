@@ -27,6 +27,10 @@ class Kinematics {
   /// Evaluates (5.4)-(5.10) for `state` (body poses and velocities of the alpha bodies, link
   /// spinors, slide positions and all hinge rates).
   void update(const model::Model& model, const model::State& state);
+  /// The positional part of update alone: ^jS_a, ^js_a, the axes and the arms, the same numbers
+  /// as update's (theta, g and h keep the values of the last update). All the positional and the
+  /// velocity task read (their fill); the dynamical task needs update.
+  void update_positions(const model::Model& model, const model::State& state);
 
   /// Frame j of hinge a, j = 0 .. n_a: frame(a, 0) is ^1S_a, ^1s_a (the end of the chain, S_a and
   /// s_a of (3.33), (3.34)); frame(a, n_a) is body alpha. Link j (0-based) maps frame j + 1 to j.
@@ -38,6 +42,9 @@ class Kinematics {
   const ga::Vec3& arm(int dof) const { return arm_[dof]; }
 
  private:
+  template <bool Rates>
+  void recurse(const model::Model& model, const model::State& state);
+
   std::vector<int> first_;
   std::vector<LinkFrame> frames_;
   std::vector<ga::Vec3> axis_, arm_;

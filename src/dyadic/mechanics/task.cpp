@@ -1,5 +1,6 @@
 #include "dyadic/mechanics/task.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -122,6 +123,11 @@ Task::Task(const model::Model& model, TaskKind kind, bool body_forces)
   if (pattern_.nnz() != static_cast<int>(rec.rows.size())) throw std::logic_error("task: duplicate entries");
   slot_.resize(rec.rows.size());
   for (size_t e = 0; e < rec.rows.size(); ++e) slot_[e] = pattern_.find(rec.rows[e], rec.cols[e]);
+  if (kind == TaskKind::dynamics) {  // the joint rows come last, each row's entries in a run
+    joint_emit_.assign(m.dofs.size(), static_cast<int>(rec.rows.size()));
+    for (int e = static_cast<int>(rec.rows.size()) - 1; e >= 0 && rec.rows[e] >= joint_row(0); --e) joint_emit_[rec.rows[e] - joint_row(0)] = e;
+    for (int d = static_cast<int>(m.dofs.size()) - 2; d >= 0; --d) joint_emit_[d] = std::min(joint_emit_[d], joint_emit_[d + 1]);
+  }
 
   // Names for reports and exports.
   col_names_.resize(L.n);
@@ -178,6 +184,13 @@ void z_to_rates(const model::Model& m, const Layout& L, std::span<const double> 
     const model::Dof& dof = m.dofs[d];
     (dof.kind == model::DofKind::rotation ? s.theta : s.sdot)[dof.index_in_kind] = z[L.col_dof(m, static_cast<int>(d))];
   }
+}
+
+void Task::fill_joint_row(int dof, const model::State& state, const Kinematics& kin, std::span<double> a, std::span<double> b,
+                          std::span<const double> sliding) const {
+  if (kind_ != TaskKind::dynamics) throw std::logic_error("task: joint rows are rows of the dynamical task");
+  detail::RowSink sink(slot_, a, b, joint_emit_[dof]);
+  detail::joint_force_row(*model_, layout_, state, kin, rest_a_, rest_b_, sliding, dof, sink, joint_row(dof));
 }
 
 void Task::fill(const model::State& state, const Kinematics& kin, std::span<double> a, std::span<double> b,

@@ -93,6 +93,11 @@ class Task {
   void fill(const model::State& state, const Kinematics& kin, std::span<double> a, std::span<double> b,
             std::span<const double> sliding = {}, std::span<const ga::Vec3> body_force = {}) const;
 
+  /// Dynamics: A's entries and b of the joint-force row of dof d alone, as fill writes them (the
+  /// rows of a change of `sliding` at d: no other row reads sliding[d]). Allocates nothing.
+  void fill_joint_row(int dof, const model::State& state, const Kinematics& kin, std::span<double> a, std::span<double> b,
+                      std::span<const double> sliding = {}) const;
+
   const std::string& column_name(int col) const { return col_names_[col]; }
   const std::string& row_name(int row) const { return row_names_[row]; }
 
@@ -103,6 +108,7 @@ class Task {
   Layout layout_;
   lsq::Pattern pattern_;
   std::vector<int> slot_;  ///< CSR position of every emitted entry, in emission order
+  std::vector<int> joint_emit_;  ///< dynamics: per dof, the emission index of its joint row's first entry
   std::vector<double> rest_a_, rest_b_;  ///< cos/sin(rest/2) of each rotation dof's spring
   std::vector<std::string> col_names_, row_names_;
 };

@@ -15,9 +15,10 @@ class RowSink {
  public:
   /// Recording sink for a task with m rows.
   explicit RowSink(int m) : b_nz(m, 0), recording_(true) {}
-  /// Writing sink: slot[e] is the CSR position of the e-th emitted entry.
-  RowSink(std::span<const int> slot, std::span<double> a, std::span<double> b)
-      : recording_(false), slot_(slot.data()), a_(a.data()), b_(b.data()) {}
+  /// Writing sink: slot[e] is the CSR position of the e-th emitted entry; `first`: the emission
+  /// index of the first entry written (an emitter run for a part of the rows).
+  RowSink(std::span<const int> slot, std::span<double> a, std::span<double> b, int first = 0)
+      : recording_(false), slot_(slot.data()), a_(a.data()), b_(b.data()), e_(first) {}
 
   void add(int row, int col, double v) {
     if (recording_) rows.push_back(row), cols.push_back(col);
@@ -62,6 +63,10 @@ void body_dynamics_rows(const model::Model& m, const Layout& L, const model::Sta
 void joint_force_rows(const model::Model& m, const Layout& L, const model::State& st, const Kinematics& kin,
                       std::span<const double> rest_a, std::span<const double> rest_b, std::span<const double> sliding,
                       RowSink& sink, int& row);
+/// The row of dof d alone (joint_force_rows runs it for every dof in order).
+void joint_force_row(const model::Model& m, const Layout& L, const model::State& st, const Kinematics& kin,
+                     std::span<const double> rest_a, std::span<const double> rest_b, std::span<const double> sliding, int d,
+                     RowSink& sink, int row);
 
 /// Component c of a spinor in the order (a, b1, b2, b3).
 inline double spinor_component(const ga::Spinor& s, int c) { return c == 0 ? s.a : s.b[c - 1]; }
