@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <memory>
 #include <new>
 
 #include "dyadic/control/graph_controller.hpp"
@@ -65,16 +66,26 @@ TEST(Allocation, AControlCycleAllocatesNothing) {
 
 
 
+// walk_0.5 on the native plant at its start, its sensors and its controller.
+struct Walk05 {
+  dyadic::sim::Scenario sc =
+      dyadic::control::load_scenario_file(std::string(DYADIC_EXAMPLES_DIR) + "/biped/cases/walk_0.5.yaml");
+  std::unique_ptr<dyadic::sim::Plant> plant = dyadic::sim::make_plant("native", sc);
+  dyadic::sim::Sensors sensors{sc.model, sc.measurement};
+  std::unique_ptr<dyadic::sim::Controller> c = dyadic::sim::make_controller(sc);
+  std::vector<double> u = std::vector<double>(sc.model.actuators.size());
+  Walk05() {
+    plant->reset(dyadic::sim::initial_state(sc), 0.0);
+    sensors.reset(plant->state());
+  }
+};
+
 TEST(Allocation, ABipedControlCycleAllocatesNothing) {
   using namespace dyadic;
-  const sim::Scenario sc = control::load_scenario_file(std::string(DYADIC_EXAMPLES_DIR) + "/biped/cases/walk_0.5.yaml");
-  auto plant = sim::make_plant("native", sc);
-  plant->reset(sim::initial_state(sc), 0.0);
-  sim::Sensors sensors(sc.model, sc.measurement);
-  sensors.reset(plant->state());
-  sim::Measurement y = sensors.measure(0.0, plant->state(), plant->dof_held());
-  auto c = sim::make_controller(sc);
-  std::vector<double> u(sc.model.actuators.size());
+  Walk05 w;
+  auto& c = w.c;
+  auto& u = w.u;
+  sim::Measurement y = w.sensors.measure(0.0, w.plant->state(), w.plant->dof_held());
   c->step(0.0, y, u);  // warm-up
   dynamic_cast<control::GraphController&>(*c).reset();
   const long before = g_news.load();
@@ -94,13 +105,12 @@ TEST(Allocation, ABipedControlCycleAllocatesNothing) {
 // capped joint rows refilled alone), which the synthetic measurements above need not reach.
 TEST(Allocation, ABipedClosedLoopStepAllocatesNothing) {
   using namespace dyadic;
-  const sim::Scenario sc = control::load_scenario_file(std::string(DYADIC_EXAMPLES_DIR) + "/biped/cases/walk_0.5.yaml");
-  auto plant = sim::make_plant("native", sc);
-  plant->reset(sim::initial_state(sc), 0.0);
-  sim::Sensors sensors(sc.model, sc.measurement);
-  sensors.reset(plant->state());
-  auto c = sim::make_controller(sc);
-  std::vector<double> u(sc.model.actuators.size());
+  Walk05 w;
+  const sim::Scenario& sc = w.sc;
+  auto& plant = w.plant;
+  auto& sensors = w.sensors;
+  auto& c = w.c;
+  auto& u = w.u;
   long in_cycles = 0;
   for (int k = 0; k < 80; ++k) {
     const double t = k * sc.sampling_period;
