@@ -39,6 +39,10 @@ sim::Scenario load_case(const std::string& dir, const std::string& file);
 void set_period(sim::Scenario& sc, double T);
 /// The duration (and K for the same period).
 void set_duration(sim::Scenario& sc, double duration);
+/// A biped_hierarchical scenario's demanded velocity: v from t = 0 on (report_biped.cpp).
+void set_velocity(sim::Scenario& sc, double v);
+/// Noise on every measured joint: sigma on q [rad], 10 sigma on qdot [rad/s] (report_biped.cpp).
+void set_joint_noise(sim::Scenario& sc, double sigma);
 
 /// One progress line on stderr: "[ i/n] name plant text".
 void progress(int i, int n, const std::string& name, const std::string& plant, const std::string& text);

@@ -214,13 +214,19 @@ json sweep(const sim::Scenario& base, const std::string& key, const std::vector<
   return points;
 }
 
+}  // namespace
+
 void set_velocity(sim::Scenario& sc, double v) {
   auto o = std::any_cast<control::BipedControllerOptions>(sc.controller.external);
   o.velocity = {{0.0, v}};
   sc.controller.external = o;
 }
 
-}  // namespace
+void set_joint_noise(sim::Scenario& sc, double sigma) {
+  const std::size_t n = sc.measurement.dofs.size();
+  sc.measurement.sigma_q.assign(n, sigma);
+  sc.measurement.sigma_qdot.assign(n, 10.0 * sigma);
+}
 
 int run_biped_report(const ReportOptions& o) {
   const std::string dir = cases_dir(o);
@@ -296,12 +302,7 @@ int run_biped_report(const ReportOptions& o) {
                              }, "mass");
     sw["sampling"] = sweep(base, "period", {0.005, 0.01, 0.02, 0.03, 0.04}, set_period, "sampling");
     // Every measured joint: sigma on q [rad], 10 sigma on qdot [rad/s].
-    sw["noise"] = sweep(base, "sigma", {0.0, 0.001, 0.003, 0.01, 0.03},
-                        [](sim::Scenario& sc, double s) {
-                          const std::size_t n = sc.measurement.dofs.size();
-                          sc.measurement.sigma_q.assign(n, s);
-                          sc.measurement.sigma_qdot.assign(n, 10.0 * s);
-                        }, "noise");
+    sw["noise"] = sweep(base, "sigma", {0.0, 0.001, 0.003, 0.01, 0.03}, set_joint_noise, "noise");
     rep["sweeps"] = sw;
   }
   if (o.compare) rep["comparison"] = compare_biped_controllers(dir, o.quick);

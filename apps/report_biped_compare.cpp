@@ -46,9 +46,9 @@ sim::WalkMetrics walk_of(const sim::Scenario& sc) {
 bool walks(const sim::WalkMetrics& w) { return !w.fell && w.steps >= kMinSteps; }
 
 int torso_of(const model::Model& m) {
-  for (int b = 1; b <= m.num_bodies(); ++b)
-    if (m.bodies[b].name == "torso") return b;
-  throw std::invalid_argument("report biped --compare: the model has no body 'torso'");
+  const int b = m.body_index("torso");
+  if (b < 0) throw std::invalid_argument("report biped --compare: the model has no body 'torso'");
+  return b;
 }
 
 /// A threshold row: the search, each trial logged on stderr, the bracket and what the last run
@@ -87,14 +87,9 @@ json column(const Column& c, const std::string& dir, bool quick) {
                     {"step_frequency", dyadic::report::optional_number(nominal.step_frequency)}};
   json rows = json::array();
   if (!c.simbicon) {
-    const auto set_v = [](sim::Scenario& sc, double v) {
-      auto o = std::any_cast<control::BipedControllerOptions>(sc.controller.external);
-      o.velocity = {{0.0, v}};
-      sc.controller.external = o;
-    };
     const double v0 = std::any_cast<const control::BipedControllerOptions&>(base.controller.external).velocity.front().second;
-    rows.push_back(threshold_row(c, base, "demanded velocity up", "m/s", {v0, 0.1, 2.0, 0.025 * tol_scale}, set_v));
-    rows.push_back(threshold_row(c, base, "demanded velocity down", "m/s", {v0, -0.1, -0.5, 0.025 * tol_scale}, set_v));
+    rows.push_back(threshold_row(c, base, "demanded velocity up", "m/s", {v0, 0.1, 2.0, 0.025 * tol_scale}, set_velocity));
+    rows.push_back(threshold_row(c, base, "demanded velocity down", "m/s", {v0, -0.1, -0.5, 0.025 * tol_scale}, set_velocity));
   } else {
     // SIMBICON has no velocity demand: its speed follows the torso's lean (ramped in over 2 s).
     const auto set_lean = [](sim::Scenario& sc, double lean) {
@@ -117,7 +112,7 @@ json column(const Column& c, const std::string& dir, bool quick) {
   rows.push_back(threshold_row(c, base, "push backward", "N s", {0.0, -10.0, -400.0, 2.5 * tol_scale}, push, true));
   rows.push_back(threshold_row(c, base, "push forward", "N s", {0.0, 10.0, 400.0, 2.5 * tol_scale}, push, true));
   rows.push_back(threshold_row(c, base, "sampling period", "s", {T, T, 0.05, 0.1 * T * tol_scale},
-                               [](sim::Scenario& sc, double p) { set_period(sc, p); }));
+                               set_period));
   const model::Model nominal_model = base.model;
   const auto mass = [&](sim::Scenario& sc, double e) {
     sc.controller_model_override = nominal_model;  // the controller keeps the nominal model
@@ -125,11 +120,7 @@ json column(const Column& c, const std::string& dir, bool quick) {
   };
   rows.push_back(threshold_row(c, base, "robot's masses up", "e", {0.0, 0.05, 0.9, 0.01 * tol_scale}, mass));
   rows.push_back(threshold_row(c, base, "robot's masses down", "e", {0.0, -0.05, -0.6, 0.01 * tol_scale}, mass));
-  rows.push_back(threshold_row(c, base, "joint noise", "rad", {0.0, 0.001, 0.1, 0.0005 * tol_scale}, [](sim::Scenario& sc, double s) {
-    const std::size_t n = sc.measurement.dofs.size();
-    sc.measurement.sigma_q.assign(n, s);
-    sc.measurement.sigma_qdot.assign(n, 10.0 * s);
-  }));
+  rows.push_back(threshold_row(c, base, "joint noise", "rad", {0.0, 0.001, 0.1, 0.0005 * tol_scale}, set_joint_noise));
   col["thresholds"] = rows;
   // The terrain cases (the ground profile from x = 2 m; the controller is told nothing).
   json terrain = json::object();

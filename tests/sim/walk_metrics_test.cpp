@@ -321,7 +321,9 @@ TEST(WalkRecorder, OnAGroundProfileHeightsAreMeasuredFromTheGroundUnderTheRobot)
       rec.on_sample(h.at(1, 0.01));
       const WalkMetrics w = rec.metrics();
       EXPECT_EQ(w.fell, on_profile) << c.cause;
-      if (on_profile) EXPECT_EQ(w.fall_cause, c.cause);
+      if (on_profile) {
+        EXPECT_EQ(w.fall_cause, c.cause);
+      }
     }
   }
   HandSample h(sc);

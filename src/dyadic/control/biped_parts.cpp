@@ -6,9 +6,9 @@ namespace dyadic::control {
 
 namespace {
 int body(const model::Model& m, const std::string& name) {
-  for (int b = 1; b <= m.num_bodies(); ++b)
-    if (m.bodies[b].name == name) return b;
-  throw std::invalid_argument("biped: the model has no body '" + name + "'");
+  const int b = m.body_index(name);
+  if (b < 0) throw std::invalid_argument("biped: the model has no body '" + name + "'");
+  return b;
 }
 int dof(const model::Model& m, const std::string& name) {
   const int d = m.dof_index(name);

@@ -62,7 +62,7 @@ struct MjcfOptions {
   /// scenario's `ground:`): instead of each plane, one box per segment (and one for each constant
   /// end, 1000 m long), its top face on the segment lowered by contact_radius along the face's
   /// normal, 1 m thick, with a <pair> for every contact sphere and box. Flat: the plane as without.
-  GroundProfile ground;
+  GroundProfile ground{};
 };
 
 /// Zero (or tiny) principal moments are exported as max(I, kInertiaFloor * mass * 1 m^2), because
@@ -149,7 +149,7 @@ struct MjcfPlane {
     ga::Vec3 tangent;             ///< our frame: the box's x axis along the segment (its z: the face normal)
     double half_length = 0.0, half_thickness = 0.0;
   };
-  std::vector<Box> boxes;
+  std::vector<Box> boxes{};
 };
 
 struct MjcfLayout {

@@ -113,6 +113,12 @@ struct Model {
       if (dofs[d].name == name) return static_cast<int>(d);
     return -1;
   }
+  /// Index into bodies of the moving body (1..N) named `name`, or -1 (the ground is not searched).
+  int body_index(std::string_view name) const {
+    for (int b = 1; b <= num_bodies(); ++b)
+      if (bodies[b].name == name) return b;
+    return -1;
+  }
   int num_translation_dofs() const { return static_cast<int>(dofs.size()) - num_rotation_dofs; }
   /// The first actuator (Model::actuators order) that drives dof `dof` with a nonzero coefficient:
   /// {its index, the coefficient}, or {-1, 0} if none does.

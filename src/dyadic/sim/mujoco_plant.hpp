@@ -65,7 +65,7 @@ struct MujocoPlantOptions {
   OnWarning on_warning = OnWarning::stop;
   /// The ground's height profile (MjcfOptions::ground: one box per segment instead of the plane;
   /// docs/mujoco-plant.md, "Ground profile"). Flat: the plane.
-  model::GroundProfile ground;
+  model::GroundProfile ground{};
 };
 
 class MujocoPlant final : public Plant {

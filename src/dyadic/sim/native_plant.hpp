@@ -33,7 +33,7 @@ struct NativePlantOptions {
   /// contact's bound becomes s'_n >= lower + h(x) at the contact point's x, held contacts keep
   /// n . a = 0 with n the profile's normal there, friction acts along its tangent. Flat (empty or
   /// all h = 0): exactly the plant without a profile.
-  model::GroundProfile ground;
+  model::GroundProfile ground{};
 };
 
 class NativePlant final : public Plant {

@@ -74,7 +74,7 @@ struct SensorOptions {
   int contact_debounce = 1;
   /// The ground profile the contacts touch (scenario `ground:`; flat by default). Only the
   /// switches use it: the measured q and qdot are the hinge coordinates, whatever the ground.
-  model::GroundProfile ground;
+  model::GroundProfile ground{};
 };
 
 class Sensors {

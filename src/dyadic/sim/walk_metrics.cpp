@@ -55,9 +55,7 @@ WalkRecorder::WalkRecorder(const model::Model& model, WalkOptions options)
   };
 
   if (!opt_.torso.empty()) {
-    torso_ = -1;
-    for (int b = 1; b <= model.num_bodies(); ++b)
-      if (model.bodies[b].name == opt_.torso) torso_ = b;
+    torso_ = model.body_index(opt_.torso);
     if (torso_ < 0) throw std::invalid_argument("WalkRecorder: the model has no body named '" + opt_.torso + "'");
   }
   if (torso_ > model.num_bodies() || is_foot(torso_))

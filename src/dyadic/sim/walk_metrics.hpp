@@ -42,7 +42,7 @@ struct WalkOptions {
   /// A foot that comes down after less time than this in the air bounced: not a new strike [s].
   double min_swing = 0.1;
   /// The ground's height profile (scenario `ground:`); flat by default.
-  model::GroundProfile ground;
+  model::GroundProfile ground{};
 };
 
 struct WalkMetrics {
