@@ -64,8 +64,8 @@ json threshold_row(const Column& c, const sim::Scenario& base, const std::string
     const bool ok = push ? !w.fell : walks(w);
     fmt::print(stderr, "compare {:<9} {:<22} {:>9.4g} {:<5} {}\n", c.name, what, x, unit,
                ok ? fmt::format("walks ({} strikes)", w.steps) : fmt::format("fails ({})", w.fell ? w.fall_cause : "too few strikes"));
-    if (ok && (last_walk.is_null() || std::abs(x - s.nominal) >= std::abs(last_walk["value"].get<double>() - s.nominal)))
-      last_walk = {{"value", x}, {"mean_velocity", dyadic::report::optional_number(w.mean_velocity)}, {"steps", w.steps}};
+    // The search's passing trials move away from the nominal value, so the last one is the farthest.
+    if (ok) last_walk = {{"value", x}, {"mean_velocity", dyadic::report::optional_number(w.mean_velocity)}, {"steps", w.steps}};
     return ok;
   };
   json j = dyadic::report::to_json(find_threshold(s, passes));
