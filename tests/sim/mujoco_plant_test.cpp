@@ -394,6 +394,24 @@ TEST(MujocoPlant, AnImpulseOnAFreeBodyChangesItsMomentumByItself) {
   EXPECT_THROW(plant.set_external_force(1, {0, std::nan(""), 0}), std::invalid_argument);
 }
 
+// An impulse just before a sampling instant (a disturbance at t = 2.8 s, the sample at
+// 280 * 0.01 = 2.8000000000000003 s) is not spread over the 4e-16 s left: as p / h it stopped the
+// plant with MuJoCo's bad-qacc warning. It waits for the next advance instead.
+TEST(MujocoPlant, AnImpulseJustBeforeASampleWaitsForTheNextAdvance) {
+  MovingFreeBody body;
+  MujocoPlant& plant = body.plant;
+  const double t = 2.8, t_next = 280 * 0.01;
+  ASSERT_GT(t_next, t);
+  plant.advance(t);
+  const Vec3 v0 = plant.state().Xdot[1];
+  const Vec3 p{-5.0, 0.0, 0.0};
+  plant.apply_impulse(1, p);
+  plant.advance(t_next);
+  EXPECT_NEAR(plant.state().Xdot[1].x, v0.x, 1e-9);  // still pending
+  plant.advance(t_next + 0.01);
+  EXPECT_NEAR(2.0 * (plant.state().Xdot[1].x - v0.x), p.x, 1e-9);  // then applied, once
+}
+
 TEST(MujocoPlant, AForceOverADurationGivesTheSameMomentumAsItsImpulse) {
   MovingFreeBody body;
   MujocoPlant& plant = body.plant;

@@ -265,10 +265,14 @@ void MujocoPlant::advance(double t_end) {
   const long n = std::max(1L, static_cast<long>(std::ceil(span / timestep_ * (1 - 1e-12))));
   m->opt.timestep = span / static_cast<double>(n);
   std::vector<char> now(held_.size());
+  // An impulse is p / h over the first step. A span far below the timestep (an impulse at 2.8 s is
+  // before the sample at 280 * 0.01 = 2.8000000000000003 s) would make that force unbounded: the
+  // impulse then waits for the next advance, which starts at the same instant to round-off.
+  const bool impulse_now = impulse_pending_ && m->opt.timestep >= 0.5 * timestep_;
   for (long k = 1; k <= n; ++k) {
-    if (k == 1 && impulse_pending_) set_xfrc(true, m->opt.timestep);
+    if (k == 1 && impulse_now) set_xfrc(true, m->opt.timestep);
     mj_step(m, d_);
-    if (k == 1 && impulse_pending_) {
+    if (k == 1 && impulse_now) {
       std::fill(pending_impulse_.begin(), pending_impulse_.end(), Vec3{});
       impulse_pending_ = false;
       set_xfrc(false, 0.0);
