@@ -747,6 +747,31 @@ TEST(BipedController, WalksThroughABackwardPushOfTwentyNewtonSecondsButNotFourHu
   EXPECT_LT(hard.t_fall.value_or(10.0), 3.4);
 }
 
+TEST(BipedController, WalksThroughATenNewtonSecondPushOnTheMujocoPlantButNotFourHundred) {
+  // walk_0.5_mujoco with an impulse on the torso at t = 4 s. Measured (10 s runs): -10, -5 and
+  // +10 N s at 4 s walk on; -400 N s falls at 4.20 s. On this plant the threshold depends on the
+  // phase of the step (docs/biped.md, "Pushes": -5 N s at 2.5 s falls, -10 N s at 6 s walks).
+  if (!sim::plant_available("mujoco")) GTEST_SKIP() << "the MuJoCo plant is not part of this build";
+  std::ifstream in(kExamples + "/biped/cases/walk_0.5_mujoco.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  const auto pushed = [&](const char* impulse, double seconds) {
+    const sim::Scenario sc = control::load_scenario_string(
+        text.str() + "disturbances:\n  - {t: 4, body: torso, impulse: [" + impulse + ", 0]}\n", "walk_0.5_mujoco.yaml",
+        kExamples + "/biped/cases");
+    sim::WalkRecorder walk(sc.model);
+    const sim::RunSummary r = run_for(sc, seconds, &walk, "mujoco");
+    EXPECT_EQ(r.disturbances.size(), 1u);
+    return walk.metrics();
+  };
+  const sim::WalkMetrics light = pushed("-10", 9.0);
+  EXPECT_FALSE(light.fell) << light.fall_cause << " at " << light.t_fall.value_or(-1);
+  EXPECT_GE(light.steps, 8);
+  const sim::WalkMetrics hard = pushed("-400", 4.6);
+  EXPECT_TRUE(hard.fell);
+  EXPECT_GT(hard.t_fall.value_or(0.0), 4.0);  // after the push, not before
+}
+
 TEST(BipedController, WalksTenStepsAtHalfAMeterPerSecondOnTheMujocoPlant) {
   // walk_0.5_mujoco: walk_0.5 with debounced contact switches (MuJoCo's soft contacts chatter
   // from sample to sample). Over 20 s at least 15 foot strikes and no fall, the mean velocity
