@@ -8,6 +8,7 @@ add_executable(dyadic
   cmd_simulate.cpp
   cmd_controller.cpp
   cmd_report.cpp
+  cmd_fusion.cpp
   report_biped.cpp
   report_biped_compare.cpp
   run_output.cpp

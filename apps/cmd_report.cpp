@@ -30,6 +30,7 @@
 #include "dyadic/control/cartpole_min_time.hpp"
 #include "dyadic/control/scenario_controllers.hpp"
 #include "dyadic/report/agreement.hpp"
+#include "dyadic/report/cartpole_fusion.hpp"
 #include "dyadic/report/cartpole_robustness.hpp"
 #include "dyadic/report/rows.hpp"
 #include "dyadic/report/run_list.hpp"
@@ -183,6 +184,16 @@ rb::Setup robustness_setup(const std::string& cases_dir, int jobs) {
   return {.noise_sigma_q = c7.measurement.sigma_q, .noise_sigma_qdot = c7.measurement.sigma_qdot, .duration = 20.0, .jobs = jobs};
 }
 
+// Case 8's sensor fusion (issue 11 item 4; report/cartpole_fusion.hpp, fusion_report).
+json fusion_section(const std::string& cases_dir, int jobs, bool full) {
+  const auto t0 = std::chrono::steady_clock::now();
+  json j = rb::fusion_report(report::load_case(cases_dir, "case8"), report::load_case(cases_dir, "nominal"),
+                             robustness_setup(cases_dir, jobs), full);
+  fmt::print(stderr, "fusion experiment done in {:.0f} s\n",
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  return j;
+}
+
 // The out-of-sample robustness table (not with --quick) (issue 11 item 3) of ours and both baseline tunings
 // on the report set of cartpole_robustness.hpp, disjoint from the weight search's tuning set.
 json robustness_table(const std::string& cases_dir, int jobs) {
@@ -328,6 +339,7 @@ int run_cartpole_report(const ReportOptions& o) {
   rep["thresholds"] = thr;
   rep["thesis_thresholds"] = {{"max_parameter_error", "< 0.5"}, {"max_period", "< 0.07"}};
   if (!o.quick) rep["robustness"] = robustness_table(cases_dir, o.jobs);
+  if (!o.quick) rep["fusion"] = fusion_section(cases_dir, o.jobs, o.full);
 
   // Our weights of the demanded accelerations (the thesis' Fig. 6.5 is missing).
   const control::CartpoleLaws laws = control::CartpoleControllerOptions::default_laws();
@@ -362,7 +374,8 @@ Command add_report_command(CLI::App& app) {
       "the Åström–Furuta baseline (fragile and robust tunings) from starts A and B, cases nominal and 4 on the\n"
       "MuJoCo plant, the robustness sweeps (parameter error 0..0.9, sampling period 0.01..0.15 s) of every\n"
       "controller and, except with --quick, the out-of-sample robustness table (starts A and B, the 8 sign\n"
-      "combinations of the model error, sampling period, 20 noise seeds, 100 random starts; --jobs threads).\n"
+      "combinations of the model error, sampling period, 20 noise seeds, 100 random starts; --jobs threads) and\n"
+      "case 8's fusion experiment (dyadic fusion; --full adds two of its variants).\n"
       "dyadic report biped --out DIR runs the biped cases stand, walk_0.1, walk_0.5, walk_1.0, walk_1.2 and\n"
       "schedule (examples/biped/cases) and passive (no controller: the fall detection's reference) on the native\n"
       "plant and walk_0.5 on the MuJoCo plant; --full adds sweeps of walk_0.5 (demanded velocity, the controller's\n"
@@ -379,7 +392,9 @@ Command add_report_command(CLI::App& app) {
   cmd->add_option("--cases", o->cases_dir, "directory of the case scenario files (default examples/<benchmark>/cases)")
       ->type_name("DIR");
   cmd->add_flag("--no-plots", o->no_plots, "write report.json and the CSV files only (no Python)");
-  cmd->add_flag("--full", o->full, "biped: also the sweeps (velocity, mass error, sampling period, noise)");
+  cmd->add_flag("--full", o->full,
+                "biped: also the sweeps (velocity, mass error, sampling period, noise); cartpole: also the fusion variants "
+                "0.4 on the positions or the rates only");
   cmd->add_flag("--compare", o->compare,
                 "biped: also the comparison with the SIMBICON baseline (thresholds by bisection, 1000-strike runs)");
   cmd->add_option("--jobs", o->jobs, "cartpole: threads of the robustness table (default 2)")
@@ -387,8 +402,8 @@ Command add_report_command(CLI::App& app) {
   cmd->add_flag("--quick", o->quick,
                 "for tests: cartpole a shorter parameter-error sweep (0..0.45); biped every run at most 1.5 s");
   return {cmd, [o] {
-            if (o->full && o->what == "cartpole")
-              throw std::invalid_argument("report cartpole: --full is for the biped (the cart-pole report always runs its sweeps)");
+            if (o->full && o->quick && o->what == "cartpole")
+              throw std::invalid_argument("report cartpole: --full adds fusion variants to a part --quick leaves out");
             if (o->compare && o->what == "cartpole") throw std::invalid_argument("report cartpole: --compare is for the biped");
             return run_report(*o);
           }};

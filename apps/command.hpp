@@ -25,6 +25,7 @@ Command add_simulate_command(CLI::App& app);     ///< `dyadic simulate` (cmd_sim
 Command add_controller_command(CLI::App& app);   ///< `dyadic controller show` (cmd_controller.cpp)
 Command add_report_command(CLI::App& app);       ///< `dyadic report cartpole` (cmd_report.cpp)
 Command add_robustness_command(CLI::App& app);   ///< `dyadic robustness` (cmd_report.cpp)
+Command add_fusion_command(CLI::App& app);       ///< `dyadic fusion` (cmd_fusion.cpp)
 
 // The three constraint tasks of a model as the command line names them (cmd_model.cpp).
 /// "pos", "vel", "dyn" (mechanics::to_string).

@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   const std::vector<Command> commands = {add_solve_command(app), add_analyze_command(app), add_model_command(app),
                                          add_export_task_command(app), add_export_mjcf_command(app),
                                          add_simulate_command(app), add_controller_command(app), add_report_command(app),
-                                         add_robustness_command(app)};
+                                         add_robustness_command(app), add_fusion_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -13,6 +13,7 @@ DIR/<case dir>/timeseries.csv) and writes
     DIR/figures/sweeps.png                success / time to upright vs parameter error and sampling period
     DIR/figures/weights.png               our weights of the demanded accelerations (Fig. 6.5 is missing)
     DIR/figures/baseline.png              time to upright per controller from starts A and B
+    DIR/figures/fusion.png                case 8's fusion experiment: rate and angle error per variant, seeds kept
     DIR/report.md, DIR/report.html        summary tables and the figures with captions
 
 Needs numpy and matplotlib (Debian: python3-numpy, python3-matplotlib). Exit status 0 on success,
@@ -508,6 +509,17 @@ def sign_header(report):
     return ["controller", "start"]
 
 
+def noise_why(v):
+    """Why seeds leave the band, from case 8's fusion experiment: excursions and falls at an end stop."""
+    if not v:
+        return ""
+    f = v.get("failures") or {}
+    return (f"case 8 from B, {v.get('name')}: {f.get('excursions', '?')} seeds with a brief excursion (to "
+            f"{fmt(f.get('largest_excursion_deg'), 0)}°), {f.get('falls', '?')} with a fall ({f.get('falls_at_end_stop', '?')} "
+            "at an end stop); the angle estimate's error rms "
+            f"{fmt(number((v.get('median') or {}).get('angle_error')) * 180 / math.pi, 1)}°")
+
+
 def item4_rows(report):
     """Issue 11 item 4's targets for ours, from the robustness table: measured value and met / not."""
     rob = (report.get("robustness") or {}).get("controllers") or {}
@@ -518,36 +530,54 @@ def item4_rows(report):
     t_min = report.get("min_time")
     rows = []
 
-    def row(target, values, met):
-        rows.append([target, values, "yes" if met else "**no**"])
+    def row(target, values, met, why=""):
+        rows.append([target, values, "yes" if met else "**no**", why if not met else ""])
+
+    fus = {v.get("name"): v for v in (report.get("fusion") or {}).get("variants") or []}
 
     wd = [next((e["threshold"] for e in v.get("errors", []) if e.get("signs") == "m1-m2+l+"), 0) for v in starts.values()]
     mins = [v.get("min_error", 0) for v in starts.values()]
-    row("model error ≥ 0.9 (worst direction m1-m2+l+, A and B)", " / ".join(f"{x:.4g}" for x in wd), min(wd) >= 0.9)
-    row("model error ≥ 0.9 (every sign combination, A and B)", " / ".join(f"{x:.4g}" for x in mins), min(mins) >= 0.9)
+    row("model error ≥ 0.9 (worst direction m1-m2+l+, A and B)", " / ".join(f"{x:.4g}" for x in wd), min(wd) >= 0.9,
+        "no weight set of the search tolerates much more in this direction, fast or slow (measured by "
+        "python/cartpole_search.py: docs/cartpole.md, the trade-off curve)")
+    weakest = sorted({v.get("min_error_signs", "?") for v in starts.values()})
+    row("model error ≥ 0.9 (every sign combination, A and B)", " / ".join(f"{x:.4g}" for x in mins), min(mins) >= 0.9,
+        f"weakest {', '.join(weakest)}: a pole believed lighter (m2 (1 - e)) is swung up short of energy and caught at "
+        "the force limit while the cart runs to the end stop; no weight set of the search passes it (measured by "
+        "python/cartpole_search.py: docs/cartpole.md, the trade-off curve)")
     per = [(v.get("period") or {}).get("threshold", 0) for v in starts.values()]
     row("sampling period ≥ 0.14 s (A and B)", " / ".join(f"{x:.4g}" for x in per), min(per) >= 0.14 - 1e-9)
     times = [(v.get("nominal") or {}).get("time_to_upright") for v in starts.values()]
     ok_t = all(isinstance(t, (int, float)) for t in times)
     lim = 1.35 if not isinstance(t_min, (int, float)) else min(1.35, 1.2 * t_min)
     row(f"swing-up from A and B ≤ {lim:.3f} s (1.35 s, 1.2 × the minimum time)",
-        " / ".join(fmt(t) for t in times), ok_t and max(times) <= lim)
+        " / ".join(fmt(t) for t in times), ok_t and max(times) <= lim,
+        "the weight search's faster sets tolerate less model error over all signs (measured by python/cartpole_search.py: "
+        "docs/cartpole.md, the trade-off curve)")
     band = [(v.get("noise") or {}).get("in_band_last_5s") or {} for v in starts.values()]
     row("case-7 noise: ≥ 99 % of the last 5 s in ±10° (every seed, A and B)",
         " / ".join(f"median {pct(b.get('median'))} %, min {pct(b.get('min'))} %" for b in band),
-        all(isinstance(b.get("min"), (int, float)) and b["min"] >= 0.99 for b in band))
+        all(isinstance(b.get("min"), (int, float)) and b["min"] >= 0.99 for b in band),
+        noise_why(fus.get("p = 1")))
     if robust:
         rs = robust.get("starts") or {}
-        ahead = []
+        ahead, behind = [], []
+
+        def compare(name, ok):
+            ahead.append(ok)
+            if not ok:
+                behind.append(name)
         for s in starts:
             o, r = starts[s], rs.get(s) or {}
-            ahead.append(o.get("min_error", 0) >= r.get("min_error", 0))
-            ahead.append((o.get("period") or {}).get("threshold", 0) >= (r.get("period") or {}).get("threshold", 0))
-            ahead.append(number((o.get("noise") or {}).get("success_rate")) >= number((r.get("noise") or {}).get("success_rate")))
-        ahead.append(number((ours.get("random") or {}).get("success_rate")) >= number((robust.get("random") or {}).get("success_rate")))
+            compare(f"min error {s}", o.get("min_error", 0) >= r.get("min_error", 0))
+            compare(f"period {s}", (o.get("period") or {}).get("threshold", 0) >= (r.get("period") or {}).get("threshold", 0))
+            compare(f"noise success {s}",
+                    number((o.get("noise") or {}).get("success_rate")) >= number((r.get("noise") or {}).get("success_rate")))
+        compare("random starts",
+                number((ours.get("random") or {}).get("success_rate")) >= number((robust.get("random") or {}).get("success_rate")))
         row("ahead of (or level with) the robust baseline on every row (min error, period, noise success, random starts)",
-            f"{sum(ahead)} of {len(ahead)} comparisons", all(ahead))
-    return rows
+            f"{sum(ahead)} of {len(ahead)} comparisons", all(ahead), "behind on: " + ", ".join(behind))
+    return rows + fusion_item4_rows(report)
 
 
 def robustness_blocks(report):
@@ -562,7 +592,134 @@ def robustness_blocks(report):
             ("p", "Model-error thresholds per sign combination of (m1, m2, l), [last success, first failure):"),
             ("table", sign_header(report), sign_rows(report)),
             ("h", 2, "Issue 11 item 4: the targets for ours"),
-            ("table", ["target", "ours (A / B)", "met"], item4_rows(report))]
+            ("table", ["target", "ours (A / B)", "met", "why not (measured)"], item4_rows(report))]
+
+
+# ---- case 8's fusion experiment and the noise band (report.json "fusion", issue 11 item 4) ----
+
+def fusion_rows(report):
+    """Per fusion variant (report.json "fusion" "variants"): seeds keeping >= 99 % of the last 5 s in the
+    band, the worst seed, the seeds that hit an end stop, and the medians over the seeds of the pole's rate
+    and angle error and of the rate error's parts per cycle. [] without it."""
+    rows = []
+    for v in ((report.get("fusion") or {}).get("variants") or []):
+        m = v.get("median") or {}
+        deg = number(m.get("angle_error")) * 180 / math.pi
+        f = v.get("failures") or {}
+        rows.append([v.get("name", "?"), f"{v.get('kept_99', '?')} of {v.get('seeds', '?')}",
+                     f"{f.get('excursions', '?')} (to {fmt(f.get('largest_excursion_deg'), 0)}°) / {f.get('falls', '?')} "
+                     f"({f.get('falls_at_end_stop', '?')})",
+                     f"{pct(v.get('in_band_worst'))} %", fmt(v.get("rms_deg_worst"), 1), str(v.get("seeds_hit_stop", "?")),
+                     fmt(m.get("rate_error"), 3), fmt(deg, 1), fmt(m.get("noise_term"), 3),
+                     fmt(m.get("prediction_term"), 3), fmt(m.get("inconsistency"), 3), fmt(m.get("state_error"), 3)])
+    return rows
+
+
+FUSION_HEADER = ["fusion", "seeds ≥ 99 % in ±10° (last 5 s)",
+                 "the others: excursions ≤ 30° (largest) / falls (at an end stop)", "worst seed in band", "worst rms [°]", "seeds hitting an end stop",
+                 "rate error [rad/s]", "angle error [°]", "per cycle: noise p n [rad/s]", "prediction dt (â − a)",
+                 "of it: inconsistency", "of it: state error"]
+
+
+def noise_band_rows(report):
+    """The case-7 noise band per controller, starts A and B, seeds 1-20: how many seeds keep >= 99 % of
+    the last 5 s within +-10 deg, and of the others how many hit an end stop and their worst fraction."""
+    def row(name, start, runs):
+        bad = [r for r in runs if number(r.get("in_band_last_5s")) < 0.99]
+        kept = len(runs) - len(bad)
+        worst = min((number(r.get("in_band_last_5s")) for r in bad), default=None)
+        return [name, start, f"{kept} of {len(runs)}", f"{sum(bool(r.get('hit_stop')) for r in bad)} of {len(bad)}",
+                f"{pct(worst)} %" if worst is not None else "—"]
+    rows = []
+    for c, r in (((report.get("robustness") or {}).get("controllers")) or {}).items():
+        for s, v in (r.get("starts") or {}).items():
+            rows.append(row(CONTROLLER_TITLES.get(c, c) + (" (p = 1)" if c == "hierarchical" else ""), s,
+                            (v.get("noise") or {}).get("runs") or []))
+    for s, v in (((report.get("fusion") or {}).get("steady_state_noise_band")) or {}).items():
+        rows.append(row("hierarchical, steady-state fusion (option)", s, v.get("runs") or []))
+    return rows
+
+
+NOISE_BAND_HEADER = ["controller", "start", "seeds ≥ 99 % in ±10° (last 5 s)", "of the others: hit an end stop",
+                     "worst seed in band"]
+
+
+def fusion_item4_rows(report):
+    """Item 4's fusion and noise-band rows: a fusion better than p = 1 (more seeds kept over 20 seeds of
+    case 8), the thesis' p = 0.4 and the steady-state option; the band with the option from A and B."""
+    fus = report.get("fusion") or {}
+    vs = {v.get("name"): v for v in fus.get("variants") or []}
+    rows = []
+    if "p = 1" not in vs:
+        return rows
+    k1 = vs["p = 1"].get("kept_99", 0)
+    for name, label in (("p = 0.4", "the thesis' (6.6), p = 0.4"), ("steady state", "steady-state gain (option)")):
+        if name in vs:
+            k = vs[name].get("kept_99", 0)
+            m, m1 = vs[name].get("median") or {}, vs["p = 1"].get("median") or {}
+            why = (f"it halves the rate error ({fmt(m.get('rate_error'), 2)} against {fmt(m1.get('rate_error'), 2)} rad/s) and "
+                   f"the prediction's part is small ({fmt(m.get('prediction_term'), 3)} rad/s per cycle), but a fixed p passes "
+                   "the noise below about 8 Hz unchanged" if k <= k1 else "")
+            rows.append([f"case 8: {label} better than p = 1 over 20 seeds (seeds ≥ 99 % in band)",
+                         f"{k} against {k1} of 20 (worst seed {pct(vs[name].get('in_band_worst'))} % against "
+                         f"{pct(vs['p = 1'].get('in_band_worst'))} %)", "yes" if k > k1 else "**no**", why])
+    band = fus.get("steady_state_noise_band") or {}
+    if band:
+        kept = [v.get("kept_99", 0) for v in band.values()]
+        rows.append(["case-7 noise: ≥ 99 % of the last 5 s in ±10° (every seed, A and B), with the steady-state fusion",
+                     " / ".join(f"{k} of {v.get('seeds', '?')} seeds" for k, v in zip(kept, band.values())),
+                     "yes" if all(k == v.get("seeds") for k, v in zip(kept, band.values())) else "**no**",
+                     noise_why(vs.get("steady state"))])
+        quiet = [(v.get("without_noise") or {}) for v in band.values()]
+        rows.append(["the steady-state fusion without noise: swing-up from A / B",
+                     " / ".join(fmt(q.get("time_to_upright")) if q.get("success") else "fails" for q in quiet),
+                     "(cost of the option)", "it trusts the prediction, which the swing-up's clipping and stops make wrong"])
+    return rows
+
+
+def fusion_blocks(report):
+    rows = fusion_rows(report)
+    if not rows:
+        return []
+    tun = (report.get("fusion") or {}).get("tuning") or {}
+    seeds = tun.get("seeds") or ["?", "?"]
+    sig = ", ".join(fmt(x, 3) for x in tun.get("sigma_a") or [])
+    return [("h", 2, "Case 8's fusion over 20 seeds (issue 11 item 4)"),
+            ("p", "Case 8 (start B, the noise (6.17)) over noise seeds 1-20 with the fusion p of (6.6) varied, "
+                  "errors rms over t ≥ 5 s of the estimate (the prior at t_k) against the plant; the steady-state "
+                  f"gain's sigma_a ({sig}: x, phi) is tuned on seeds {seeds[0]}-{seeds[-1]}."),
+            ("table", FUSION_HEADER, rows),
+            ("p", "The case-7 noise band (≥ 99 % of the last 5 s within ±10°), seeds 1-20:"),
+            ("table", NOISE_BAND_HEADER, noise_band_rows(report))]
+
+
+def fusion_figure(report, figures):
+    vs = (report.get("fusion") or {}).get("variants") or []
+    if not vs:
+        return None
+    names = [v.get("name", "?") for v in vs]
+    med = [v.get("median") or {} for v in vs]
+    x = np.arange(len(vs))
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.8))
+    w = 0.38
+    axes[0].bar(x - w / 2, [number(m.get("rate_error")) for m in med], w, label="rate error [rad/s]")
+    axes[0].bar(x + w / 2, [number(m.get("angle_error")) for m in med], w, label="angle error [rad]")
+    axes[0].set_title("estimate's error, rms over t ≥ 5 s (median of the seeds)")
+    parts = [("noise_term", "noise p n"), ("inconsistency", "prediction: inconsistency"), ("state_error", "prediction: state error")]
+    for k, (key, label) in enumerate(parts):
+        vals = [number(m.get(key)) for m in med]
+        axes[1].bar(x + (k - 1) * 0.27, vals, 0.27, label=label)
+    axes[1].set_title("rate error's parts per cycle [rad/s]")
+    axes[2].bar(x - w / 2, [number(v.get("kept_99")) for v in vs], w, label="seeds ≥ 99 % in ±10°")
+    axes[2].bar(x + w / 2, [number(v.get("seeds_hit_stop")) for v in vs], w, label="seeds hitting an end stop")
+    axes[2].set_title("of 20 seeds")
+    for ax in axes:
+        ax.set_xticks(x)
+        ax.set_xticklabels(names, rotation=25, ha="right", fontsize=8)
+        ax.legend(fontsize=8)
+        ax.grid(axis="y", alpha=0.3)
+    fig.tight_layout()
+    return save(fig, figures, "fusion.png")
 
 
 def benchmark_blocks(report):
@@ -621,7 +778,9 @@ def figure_blocks(report, cases, made):
                           "marked (the thesis states only the thresholds).",
                 "weights": "Weights of the demanded accelerations over h/l (ours; thesis Fig. 6.5 is missing).",
                 "baseline": "Time to upright per controller from starts A and B, and its ratio to the minimum "
-                            "time (no thesis figure)."}
+                            "time (no thesis figure).",
+                "fusion": "Case 8's fusion experiment over 20 noise seeds: the estimate's error, the rate error's parts "
+                          "per cycle, and the seeds kept in the band and hitting an end stop (no thesis figure)."}
     for key, caption in captions.items():
         if made.get(key):
             blocks.append(("fig", made[key], caption))
@@ -662,7 +821,27 @@ def robustness_doc(report):
     return "\n\n".join([md_table(ROBUSTNESS_HEADER, robustness_rows(report)),
                          "Model-error thresholds per sign combination, [last success, first failure):",
                          md_table(sign_header(report), sign_rows(report)),
-                         "Issue 11 item 4, ours:", md_table(["target", "ours (A / B)", "met"], item4_rows(report))])
+                         "Issue 11 item 4, ours:", md_table(["target", "ours (A / B)", "met", "why not (measured)"], item4_rows(report))])
+
+
+FUS_BEGIN = "<!-- fusion table: generated by `python3 python/report_cartpole.py DIR --doc-table FILE`; do not edit -->"
+FUS_END = "<!-- end of the generated fusion table -->"
+
+
+def fusion_doc(report):
+    tun = (report.get("fusion") or {}).get("tuning") or {}
+    seeds = tun.get("seeds") or ["?", "?"]
+    gains = []
+    for v in (report.get("fusion") or {}).get("variants") or []:
+        for g in v.get("steady_state_gain") or []:
+            gains.append([g.get("dof", "?"), fmt(g.get("sigma_a"), 3), f"{number(g.get('qq')):.4f}", f"{number(g.get('qv')):.4f}",
+                          f"{number(g.get('vq')):.4f}", f"{number(g.get('vv')):.4f}"])
+    return "\n\n".join([md_table(FUSION_HEADER, fusion_rows(report)),
+                         f"The steady-state gain (sigma_a tuned on seeds {seeds[0]}-{seeds[-1]}; K_qq and K_vv take the place of "
+                         "p_q and p_qdot of (6.6)):",
+                         md_table(["dof", "sigma_a", "K_qq", "K_qv", "K_vq", "K_vv"], gains),
+                         "The case-7 noise band, seeds 1-20:",
+                         md_table(NOISE_BAND_HEADER, noise_band_rows(report))])
 
 
 def write_doc_table(path, cases, report=None):
@@ -681,6 +860,11 @@ def write_doc_table(path, cases, report=None):
         if begin < 0 or end < begin:
             fail(f"--doc-table {path}: the markers of the robustness table are missing ('{ROB_BEGIN}' and '{ROB_END}')")
         text = text[:begin + len(ROB_BEGIN)] + "\n" + robustness_doc(report) + "\n" + text[end:]
+    if report is not None and fusion_rows(report):
+        begin, end = text.find(FUS_BEGIN), text.find(FUS_END)
+        if begin < 0 or end < begin:
+            fail(f"--doc-table {path}: the markers of the fusion table are missing ('{FUS_BEGIN}' and '{FUS_END}')")
+        text = text[:begin + len(FUS_BEGIN)] + "\n" + fusion_doc(report) + "\n" + text[end:]
     with open(path, "w", encoding="utf-8") as f:
         f.write(text)
     print(f"{PROG}: wrote the results table into {path}")
@@ -725,10 +909,12 @@ def main(argv):
     made["sweeps"] = sweeps_figure(report, figures)
     made["weights"] = weights_figure(report, figures)
     made["baseline"] = baseline_figure(report, cases, figures)
+    made["fusion"] = fusion_figure(report, figures)
 
     title = report.get("title") or "Cart-pole benchmark"
     blocks = [("p", "Produced by:"), ("code", report.get("command") or f"dyadic report cartpole --out {out}")]
-    blocks += summary_blocks(report, cases) + threshold_blocks(report) + robustness_blocks(report) + benchmark_blocks(report)
+    blocks += summary_blocks(report, cases) + threshold_blocks(report) + robustness_blocks(report) + fusion_blocks(report)
+    blocks += benchmark_blocks(report)
     blocks += figure_blocks(report, cases, made)
     write_report(out, title, blocks)
     print(f"{PROG}: wrote {os.path.join(out, 'report.md')}, report.html and "

@@ -101,9 +101,11 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/baseline.cmake OPTIONAL)
 # dyadic::report — what the benchmark reports of `dyadic report` share: the report lists
 # (examples/<benchmark>/report.yaml), the agreement rule of a run with the thesis' case (its
 # statement, numbers and tolerances: the case files' `report:` blocks, sim::ReportInfo) and the
-# per-run JSON rows. Uses sim (the scenario and its report block, RunSummary).
+# per-run JSON rows. Uses sim (the scenario and its report block, RunSummary) and, privately,
+# control (the cart-pole fusion experiment wraps its hierarchical controller).
 add_library(dyadic_report dyadic/report/run_list.cpp dyadic/report/agreement.cpp dyadic/report/rows.cpp
-            dyadic/report/threshold.cpp dyadic/report/cartpole_robustness.cpp)
+            dyadic/report/threshold.cpp dyadic/report/cartpole_robustness.cpp
+            dyadic/report/cartpole_fusion.cpp)
 add_library(dyadic::report ALIAS dyadic_report)
 target_include_directories(dyadic_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dyadic_report PUBLIC dyadic::sim dyadic::model nlohmann_json::nlohmann_json PRIVATE yaml-cpp fmt::fmt)
+target_link_libraries(dyadic_report PUBLIC dyadic::sim dyadic::model nlohmann_json::nlohmann_json PRIVATE dyadic::control yaml-cpp fmt::fmt)

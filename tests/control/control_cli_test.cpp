@@ -244,9 +244,9 @@ TEST_F(ControlCli, ReportUsageErrors) {
   const auto r = run("report walker --out rep");
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("walker"), std::string::npos) << r.err;
-  const auto f = run("report cartpole --out rep --full --no-plots");
+  const auto f = run("report cartpole --out rep --full --quick --no-plots");
   EXPECT_EQ(f.exit_code, 1) << f.err;
-  EXPECT_EQ(f.err, "error: report cartpole: --full is for the biped (the cart-pole report always runs its sweeps)\n");
+  EXPECT_EQ(f.err, "error: report cartpole: --full adds fusion variants to a part --quick leaves out\n");
   const auto j = run("report cartpole --out rep --jobs 0 --no-plots");
   EXPECT_EQ(j.exit_code, 2) << j.err;
   EXPECT_NE(j.err.find("--jobs"), std::string::npos) << j.err;
@@ -254,6 +254,27 @@ TEST_F(ControlCli, ReportUsageErrors) {
   EXPECT_EQ(h.exit_code, 0);
   for (const char* s : {"cartpole | biped", "--full", "--compare", "--quick", "dyadic report biped --out DIR"})
     EXPECT_NE(h.out.find(s), std::string::npos) << s << "\n" << h.out;
+}
+
+TEST_F(ControlCli, FusionHelpAndBadInput) {
+  // `dyadic fusion` (cmd_fusion.cpp): its help, a scenario without noise, wrong sizes.
+  const auto h = run("fusion --help");
+  EXPECT_EQ(h.exit_code, 0) << h.err;
+  for (const char* s : {"--seeds", "--first", "--steady-state", "--tune-steady-state", "extrapolating with the true"})
+    EXPECT_NE(h.out.find(s), std::string::npos) << s << "\n" << h.out;
+  const auto quiet = run("fusion '" + kExamples + "/cartpole/cases/nominal.yaml' --seeds 1");
+  EXPECT_EQ(quiet.exit_code, 1) << quiet.err;
+  EXPECT_NE(quiet.err.find("has no measurement noise"), std::string::npos) << quiet.err;
+  const auto sizes = run("fusion '" + kExamples + "/cartpole/cases/case8.yaml' --seeds 1 --steady-state 1");
+  EXPECT_EQ(sizes.exit_code, 1) << sizes.err;
+  EXPECT_NE(sizes.err.find("--steady-state needs 2 values"), std::string::npos) << sizes.err;
+  const auto both = run("fusion '" + kExamples + "/cartpole/cases/case8.yaml' --steady-state 1,2 --tune-steady-state 1001");
+  EXPECT_EQ(both.exit_code, 2) << both.err;
+  // One seed: JSON with every variant, the steady-state one with its gain.
+  const auto one = run("fusion '" + kExamples + "/cartpole/cases/case8.yaml' --seeds 1 --first 2 --steady-state 0.44,4.3");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  for (const char* s : {"\"p = 0.4, true acceleration\"", "\"steady state\"", "\"vv\"", "\"first_seed\": 2"})
+    EXPECT_NE(one.out.find(s), std::string::npos) << s;
 }
 
 }  // namespace

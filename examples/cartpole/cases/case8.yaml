@@ -25,7 +25,8 @@ report:                            # dyadic report (docs/scenario-format.md, "re
   start: "B"
   thesis: "stabilised, closer to the noise-free case"  # the thesis' statement (section 6.1.3)
   note: >-                         # where and why ours differs
-    fusing the rates (p = 0.4 on theta', sdot') lets the pole fall again in some noise seeds (here
-    seed 1; 1 of 4 seeds in our runs), fusing only the positions keeps it up in all four (96-100 %
-    in band, rms 3-5 deg, as p = 1): our rate estimate extrapolated with the predicted accelerations
-    is not the improvement the thesis found; without noise p = 0.4 swings up as p = 1 does (1.38 s)
+    in this seed the cart drifts to the end stop and the pole falls; over seeds 1-20 p = 0.4 keeps
+    the band (99 % of the last 5 s) in as many seeds as p = 1 (14 of 20) though it halves the rate
+    and angle errors: (6.6) with a fixed p passes the noise below about 8 Hz unchanged, and the
+    prediction's part of the rate error is small (the report's fusion experiment); without noise
+    p = 0.4 swings up as p = 1 does (1.38 s)

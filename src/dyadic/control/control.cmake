@@ -8,6 +8,7 @@ add_library(dyadic_control
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/signal_trace.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/model_signals.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/update_extrapolation.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/steady_state_fusion.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/constraint_fits.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/dynamical_constraints.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/boundary_test.cpp

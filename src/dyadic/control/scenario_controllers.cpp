@@ -7,6 +7,7 @@
 #include "dyadic/control/astrom_furuta.hpp"
 #include "dyadic/control/biped_controller.hpp"
 #include "dyadic/control/cartpole_controller.hpp"
+#include "dyadic/control/steady_state_fusion.hpp"
 #include "dyadic/control/graph_controller.hpp"
 #include "dyadic/control/simbicon.hpp"
 #include "dyadic/sim/run.hpp"
@@ -77,9 +78,37 @@ std::any read_cartpole(const Reader& r, const Field& f, const sim::Scenario& sc)
       return p;
     };
     if (ff->node.IsMap()) {
-      const Map fm(r, *ff, "the sensor fusion", {"q", "qdot"});
+      const Map fm(r, *ff, "the sensor fusion", {"q", "qdot", "steady_state"});
       if (auto v = fm.optional("q")) o.p_q = per_dof(*v);
       if (auto v = fm.optional("qdot")) o.p_qdot = per_dof(*v);
+      if (auto kf = fm.optional("steady_state")) {
+        // A steady-state Kalman gain per measured dof (steady_state_fusion.hpp) instead of p.
+        if (fm.optional("q") || fm.optional("qdot")) r.fail(*kf, "steady_state replaces q and qdot: give one or the other");
+        const Map km(r, *kf, "the steady-state fusion", {"sigma_q", "sigma_qdot", "sigma_a"});
+        auto values = [&](const char* key) {
+          auto f = km.optional(key);
+          if (!f) r.fail(*kf, fmt::format("steady_state needs {} (one value per measured dof, or one for all)", key));
+          std::vector<double> v;
+          if (f->node.IsSequence()) {
+            for (const Field& x : r.list(*f)) v.push_back(r.nonnegative(x));
+            if (v.size() != nm) r.fail(*f, fmt::format("expected {} values (one per measured dof), got {}", nm, v.size()));
+          } else {
+            v.assign(nm, r.nonnegative(*f));
+          }
+          return std::make_pair(*f, v);
+        };
+        const auto [fq, sq] = values("sigma_q");
+        const auto [fv, sv] = values("sigma_qdot");
+        const auto [fa, sa] = values("sigma_a");
+        o.p_q.resize(nm), o.p_qdot.resize(nm), o.k_q_qdot.resize(nm), o.k_qdot_q.resize(nm);
+        for (size_t i = 0; i < nm; ++i) {
+          if (!(sq[i] > 0)) r.fail(fq, "sigma_q must be > 0 (a measurement without noise needs no fusion: p = 1)");
+          if (!(sv[i] > 0)) r.fail(fv, "sigma_qdot must be > 0 (a measurement without noise needs no fusion: p = 1)");
+          if (!(sa[i] > 0)) r.fail(fa, "sigma_a must be > 0 (the prediction's acceleration error; with none the gain decays to 0)");
+          const FusionGain k = steady_state_gain(sc.sampling_period, sq[i], sv[i], sa[i]);
+          o.p_q[i] = k.qq, o.k_q_qdot[i] = k.qv, o.k_qdot_q[i] = k.vq, o.p_qdot[i] = k.vv;
+        }
+      }
     } else {
       o.p_q = o.p_qdot = per_dof(*ff);
     }

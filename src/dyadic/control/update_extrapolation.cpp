@@ -26,8 +26,13 @@ UpdateExtrapolation::UpdateExtrapolation(const model::Model& model, UpdateExtrap
   const size_t nm = o_.measured.size();
   if (o_.p_q.empty()) o_.p_q.assign(nm, 1.0);
   if (o_.p_qdot.empty()) o_.p_qdot.assign(nm, 1.0);
-  if (o_.p_q.size() != nm || o_.p_qdot.size() != nm)
-    throw std::invalid_argument(this->name() + ": p_q and p_qdot need one value per measured dof");
+  if (o_.k_q_qdot.empty()) o_.k_q_qdot.assign(nm, 0.0);
+  if (o_.k_qdot_q.empty()) o_.k_qdot_q.assign(nm, 0.0);
+  if (o_.p_q.size() != nm || o_.p_qdot.size() != nm || o_.k_q_qdot.size() != nm || o_.k_qdot_q.size() != nm)
+    throw std::invalid_argument(this->name() + ": p_q, p_qdot and the cross gains need one value per measured dof");
+  for (size_t i = 0; i < nm; ++i)
+    if (!std::isfinite(o_.k_q_qdot[i]) || !std::isfinite(o_.k_qdot_q[i]))
+      throw std::invalid_argument(this->name() + ": the cross gains must be finite");
   for (size_t i = 0; i < nm; ++i) {
     if (!(o_.p_q[i] >= 0 && o_.p_q[i] <= 1 && o_.p_qdot[i] >= 0 && o_.p_qdot[i] <= 1))
       throw std::invalid_argument(this->name() + ": p of (6.6) must lie in [0, 1]");
@@ -131,17 +136,22 @@ void UpdateExtrapolation::evaluate(Signals& sig) {
       make_consistent(contact_.valid() ? sig[contact_] : std::span<const double>{});
   } else {
     sv_.unpack(sig[est_], s_);
-    // Update: the measured variables move towards their measurements by p (6.6).
+    // Update: the measured variables move towards their measurements by p (6.6), and by the cross
+    // gains of a steady-state fusion towards the other one's (steady_state_fusion.hpp).
     for (size_t i = 0; i < o_.measured.size(); ++i) {
       const int d = o_.measured[i];
       const model::Dof& dof = m_.dofs[d];
       if (dof.kind == model::DofKind::rotation) {
         const double phi = sim::dof_coordinate(m_, s_, d);  // the sensors' angle of the pin
-        s_.link_spinor[link_of_dof_[d]] = ga::from_axis_angle(dof.axis, phi + o_.p_q[i] * std::remainder(q[i] - phi, 2.0 * M_PI));
-        s_.theta[dof.index_in_kind] += o_.p_qdot[i] * (qdot[i] - s_.theta[dof.index_in_kind]);
+        double& rate = s_.theta[dof.index_in_kind];
+        const double dq = std::remainder(q[i] - phi, 2.0 * M_PI), dv = qdot[i] - rate;
+        s_.link_spinor[link_of_dof_[d]] = ga::from_axis_angle(dof.axis, phi + o_.p_q[i] * dq + o_.k_q_qdot[i] * dv);
+        rate += o_.p_qdot[i] * dv + o_.k_qdot_q[i] * dq;
       } else {
-        s_.s[dof.index_in_kind] += o_.p_q[i] * (q[i] - s_.s[dof.index_in_kind]);
-        s_.sdot[dof.index_in_kind] += o_.p_qdot[i] * (qdot[i] - s_.sdot[dof.index_in_kind]);
+        double &s = s_.s[dof.index_in_kind], &rate = s_.sdot[dof.index_in_kind];
+        const double dq = q[i] - s, dv = qdot[i] - rate;
+        s += o_.p_q[i] * dq + o_.k_q_qdot[i] * dv;
+        rate += o_.p_qdot[i] * dv + o_.k_qdot_q[i] * dq;
       }
     }
   }

@@ -5,6 +5,10 @@
 //
 //   x^(t + dt) = x^(t) + p_x (x_s(t) - x^(t)) + dt xdot^(t)                              (6.6)
 //
+// Optionally (k_q_qdot, k_qdot_q) a measured dof's coordinate and rate are corrected by both of
+// its innovations, q^ += p_q dq + k_q_qdot dv, v^ += k_qdot_q dq + p_qdot dv: the steady-state
+// Kalman gain of steady_state_fusion.hpp, of which (6.6) is the diagonal.
+//
 // Positions are extrapolated with the (corrected) rates, rates with the accelerations the
 // dynamical constraints predicted in the previous cycle; body and link spinors by (3.47). On the
 // first cycle (or after reset) the estimate is built from the measurement alone: measured hinge
@@ -42,6 +46,9 @@ namespace dyadic::control {
 struct UpdateExtrapolationOptions {
   std::vector<int> measured;            ///< Model::dofs indices, the order of the measurement signals
   std::vector<double> p_q, p_qdot;      ///< (6.6) per measured dof, in [0, 1]; empty: all 1
+  /// Cross gains per measured dof (a steady-state Kalman gain, steady_state_fusion.hpp): the rate's
+  /// innovation added to the coordinate, the coordinate's to the rate; empty: all 0 ((6.6)).
+  std::vector<double> k_q_qdot, k_qdot_q;
   double dt = 0.01;                     ///< extrapolation horizon [s] (the sampling period)
   std::string q = "meas.q", qdot = "meas.qdot";
   std::string contact;                  ///< the contact switches' signal (one per contact normal dof), or none
