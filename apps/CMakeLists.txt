@@ -9,8 +9,6 @@ add_executable(dyadic
   cmd_controller.cpp
   cmd_report.cpp
   cmd_fusion.cpp
-  report_biped.cpp
-  report_biped_compare.cpp
   run_output.cpp
   lsq_input.cpp
   plan_report.cpp
@@ -27,7 +25,8 @@ add_dependencies(dyadic dyadic_build_commit)
 target_link_libraries(dyadic PRIVATE dyadic::io dyadic::lsq dyadic::mechanics dyadic::model fmt::fmt nlohmann_json::nlohmann_json)
 # `dyadic simulate` (cmd_simulate.cpp): the sampled-data loop; --plot runs python/plot_run.py.
 target_link_libraries(dyadic PRIVATE dyadic::sim dyadic::control)
-# `dyadic report` (cmd_report.cpp, report_biped.cpp): the report lists and the agreement rule.
+# `dyadic report`, `dyadic robustness` (cmd_report.cpp), `dyadic fusion`: the reports of dyadic::report;
+# `dyadic simulate`: its run of a scenario with the run's files (dyadic/report/scenario_run.hpp).
 target_link_libraries(dyadic PRIVATE dyadic::report)
 target_compile_definitions(dyadic PRIVATE DYADIC_VERSION="${PROJECT_VERSION}" DYADIC_BUILD_TYPE="${CMAKE_BUILD_TYPE}$<$<BOOL:${DYADIC_SANITIZE}>:+sanitize>")
 target_compile_definitions(dyadic PRIVATE DYADIC_PYTHON_DIR="${PROJECT_SOURCE_DIR}/python" DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

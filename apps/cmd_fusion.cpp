@@ -67,13 +67,7 @@ Command add_fusion_command(CLI::App& app) {
             }
             if (!sigma_a.empty()) variants.push_back({"steady state", 1.0, 1.0, false, sigma_a});
             j["variants"] = rc::fusion_experiment(base, variants, static_cast<std::uint64_t>(o->first), o->seeds, o->jobs);
-            if (o->out.empty()) {
-              fmt::print("{}\n", j.dump(1));
-            } else {
-              std::ofstream f = open_for_writing(o->out);
-              f << j.dump(1) << "\n";
-              close_written(f, o->out);
-            }
+            print_or_write_json(j, o->out);
             return 0;
           }};
 }

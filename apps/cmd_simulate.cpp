@@ -15,6 +15,7 @@
 
 #include <fmt/core.h>
 
+#include "build_info.hpp"
 #include "command.hpp"
 #include "run_output.hpp"
 #include "dyadic/control/scenario_controllers.hpp"
@@ -94,9 +95,9 @@ int run_simulate(const SimulateOptions& o) {
   // (controller_model); say so, also with --quiet.
   for (const std::string& d : sim::limit_differences(sc)) fmt::print(stderr, "simulate: actuator limits differ: {}\n", d);
   ProgressBar bar(!o.quiet);
-  const fs::path dir(o.out);
+  const RunFiles files{fs::path(o.out), build_info()};
   const sim::RunSummary r =
-      run_scenario(sc, o.plant, &dir, nullptr,
+      run_scenario(sc, o.plant, &files, nullptr,
                    [&](long long k, long long periods) { bar.update(k, periods, sc.sampling_period); },
                    control::split_signal_list(o.trace))
           .summary;

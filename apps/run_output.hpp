@@ -1,38 +1,27 @@
-// Output helpers shared by the commands that write run results (simulate, report): files opened
-// and checked, and the Python plot scripts run with Debian's /usr/bin/python3.
+// Output helpers of the commands that write run results (simulate, report, fusion): the Python plot
+// and report scripts run with Debian's /usr/bin/python3. The run of a scenario and its files, and
+// the checked output files, are the library's (dyadic/report/scenario_run.hpp).
 #pragma once
 
-#include <filesystem>
-#include <fstream>
-#include <functional>
-#include <optional>
 #include <string>
-#include <vector>
 
-#include "dyadic/sim/run.hpp"
-#include "dyadic/sim/scenario.hpp"
-#include "dyadic/sim/walk_metrics.hpp"
+#include <nlohmann/json.hpp>
+
+#include "dyadic/report/scenario_run.hpp"
 
 namespace dyadic::app {
 
-std::ofstream open_for_writing(const std::filesystem::path& p);
-void close_written(std::ofstream& out, const std::filesystem::path& p);
+using dyadic::report::close_written;
+using dyadic::report::open_for_writing;
+using dyadic::report::run_scenario;
+using dyadic::report::RunFiles;
+using dyadic::report::ScenarioRun;
+
 /// Runs python/<script> DIR with /usr/bin/python3 (no shell). `what` names the caller in errors
 /// ("--plot"). Throws std::runtime_error if python3 or the script is missing or the script fails.
 void run_python(const std::string& script, const std::string& dir, const std::string& what);
 
-struct ScenarioRun {
-  sim::RunSummary summary;
-  std::optional<sim::WalkMetrics> walk;  ///< a model with contact normal dofs: its walking scores
-};
-
-/// Runs a scenario on the plant `backend` with the controller sim::make_controller builds. A legged
-/// model (contact normal dofs) is scored by a sim::WalkRecorder. With `dir`, writes
-/// dir/timeseries.csv, events.csv and summary.json (dir is created; the walk scores under "walk");
-/// `extra` (may be null) also observes the run; `progress` as RunSetup::progress. A plant failure
-/// ends the run (summary.completed false) and is no error: the files are written all the same.
-ScenarioRun run_scenario(const sim::Scenario& scenario, const std::string& backend, const std::filesystem::path* dir,
-                         sim::RunObserver* extra = nullptr, std::function<void(long long, long long)> progress = {},
-                         const std::vector<std::string>& trace = {});
+/// `j` on stdout if `out` is empty, else into the file `out` (checked like every output file).
+void print_or_write_json(const nlohmann::json& j, const std::string& out);
 
 }  // namespace dyadic::app

@@ -98,14 +98,19 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/control.cmake OPTIONAL)
 # The Åström–Furuta baseline for the cart-pole (energy swing-up + LQR catch).
 include(${CMAKE_CURRENT_SOURCE_DIR}/dyadic/control/baseline.cmake OPTIONAL)
 
-# dyadic::report — what the benchmark reports of `dyadic report` share: the report lists
-# (examples/<benchmark>/report.yaml), the agreement rule of a run with the thesis' case (its
-# statement, numbers and tolerances: the case files' `report:` blocks, sim::ReportInfo) and the
-# per-run JSON rows. Uses sim (the scenario and its report block, RunSummary) and, privately,
-# control (the cart-pole fusion experiment wraps its hierarchical controller).
+# dyadic::report — the benchmark reports of `dyadic report`, one file per report: the cart-pole's
+# (cartpole_report: its runs, scores, sweeps; cartpole_robustness, cartpole_fusion: its
+# out-of-sample table and case 8's fusion experiment), the biped's (biped_report) and the biped's
+# comparison with SIMBICON (biped_compare); and what they share: the report lists
+# (examples/<benchmark>/report.yaml), the case files (cases), the agreement rule of a run with the
+# thesis' case (its statement, numbers and tolerances: the case files' `report:` blocks,
+# sim::ReportInfo), the per-run JSON rows, the threshold search and the run of a scenario with its
+# files (scenario_run, which `dyadic simulate` uses too). Uses sim (the scenario and its report
+# block, RunSummary) and, privately, control (the controllers the case files name).
 add_library(dyadic_report dyadic/report/run_list.cpp dyadic/report/agreement.cpp dyadic/report/rows.cpp
-            dyadic/report/threshold.cpp dyadic/report/cartpole_robustness.cpp
-            dyadic/report/cartpole_fusion.cpp)
+            dyadic/report/threshold.cpp dyadic/report/cases.cpp dyadic/report/scenario_run.cpp
+            dyadic/report/cartpole_report.cpp dyadic/report/cartpole_robustness.cpp dyadic/report/cartpole_fusion.cpp
+            dyadic/report/biped_report.cpp dyadic/report/biped_compare.cpp)
 add_library(dyadic::report ALIAS dyadic_report)
 target_include_directories(dyadic_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dyadic_report PUBLIC dyadic::sim dyadic::model nlohmann_json::nlohmann_json PRIVATE dyadic::control yaml-cpp fmt::fmt)

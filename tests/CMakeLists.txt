@@ -102,9 +102,10 @@ gtest_discover_tests(sim_tests TEST_PREFIX "sim." DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(cli)
 
-# dyadic::report: the agreement rule on constructed cases, the report lists, the examples' lists.
+# dyadic::report: the agreement rule on constructed cases, the report lists, the examples' lists, the
+# reports' scores and statements of constructed runs.
 add_executable(report_tests report/report_test.cpp report/threshold_test.cpp report/cartpole_robustness_test.cpp
-               report/cartpole_fusion_test.cpp)
+               report/cartpole_fusion_test.cpp report/report_scores_test.cpp)
 target_link_libraries(report_tests PRIVATE dyadic::report dyadic::control GTest::gtest_main)
 target_compile_definitions(report_tests PRIVATE DYADIC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 gtest_discover_tests(report_tests TEST_PREFIX "report." DISCOVERY_TIMEOUT 60)

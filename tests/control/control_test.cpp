@@ -348,7 +348,7 @@ TEST(CartpoleController, TheNoisyCasesSevenAndEightAsReported) {
 }
 
 // The documented robustness threshold (docs/cartpole.md, README: 0.75 model error), as `dyadic
-// report cartpole` measures it (apps/cmd_report.cpp, "Robustness sweeps"): the nominal scenario
+// report cartpole` measures it (src/dyadic/report/cartpole_report.cpp, "Robustness sweeps"): the nominal scenario
 // (start A) with the controller's model m1 (1 - e), m2 (1 + e), l (1 + e) for e = 0, 0.05, ...;
 // a run succeeds if the pole is within +-10 deg from some time on to the end, at least the last
 // 5 s; the threshold is the largest e up to which every run succeeds. So every e up to 0.75 must

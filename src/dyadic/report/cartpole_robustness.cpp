@@ -13,6 +13,7 @@
 
 #include <fmt/core.h>
 
+#include "dyadic/report/cartpole_report.hpp"
 #include "dyadic/sim/run.hpp"
 #include "dyadic/sim/swing_up_metrics.hpp"
 
@@ -21,7 +22,6 @@ namespace dyadic::report::cartpole {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kHold = 5.0;  // s: the pole within the band for the run's last 5 s
 
 json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
@@ -93,10 +93,11 @@ Outcome run(const sim::Scenario& sc) {
     sim::Sensors sensors(sc.model, sc.measurement);
     sim::SwingUpRecorder rec(sc.model);
     sim::run(*plant, *controller, sensors, sim::initial_state(sc), sim::run_setup(sc), &rec);
-    const sim::SwingUpRecorder::Metrics m = rec.metrics(sim::kUprightTolerance, kHold);
+    const Score s = score(rec);  // the report's criterion (cartpole_report.hpp)
+    const sim::SwingUpRecorder::Metrics& m = s.m;
     o.time_to_upright = m.time_to_upright, o.in_band_last = m.in_band_last, o.rms_deg_last = m.rms_deg_last;
     o.hit_stop = m.hit_stop;
-    o.success = std::isfinite(m.time_to_upright) && m.time_to_upright + kHold <= m.t_end;
+    o.success = s.success;
   } catch (const std::runtime_error&) {
     // A controller's non-finite input or a failed plant: the run failed.
   }

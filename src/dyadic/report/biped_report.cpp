@@ -1,39 +1,69 @@
-// dyadic report biped: the biped benchmark of the thesis (section 6.2.3) end to end — the runs of
-// examples/biped/report.yaml: the case files examples/biped/cases/{stand,walk_0.1,walk_0.5,walk_1.0,
-// walk_1.2,schedule,passive}.yaml on the native plant and walk_0.5 on the MuJoCo plant, their titles
-// and the thesis' statements in the case files' `report:` blocks (with --full, sweeps of walk_0.5), into
-// DIR/cases/<name>/ (CSV, JSON) and DIR/report.json; python/report_biped.py draws the figures
-// (contact phases, torso velocity, stick figures, an HTML animation) and writes DIR/report.md,
-// DIR/report.html (docs/biped-report.md).
-//
-// A run that falls is a result: the walk scores say when (t_fall) and how; a plant that fails after
-// the fall ends the run there (sim::RunSummary::completed, "ended"). Only a bad case file stops the
-// report.
+#include "dyadic/report/biped_report.hpp"
+
 #include <algorithm>
 #include <any>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
-#include <string>
 #include <vector>
 
 #include <fmt/core.h>
 
-#include "build_info.hpp"
-#include "report.hpp"
-#include "run_output.hpp"
 #include "dyadic/control/biped_controller.hpp"
 #include "dyadic/mechanics/kinematics.hpp"
-#include "dyadic/report/agreement.hpp"
-#include "dyadic/sim/run.hpp"
-#include "dyadic/sim/walk_metrics.hpp"
+#include "dyadic/report/biped_compare.hpp"
+#include "dyadic/report/cases.hpp"
+#include "dyadic/report/rows.hpp"
+#include "dyadic/report/run_list.hpp"
+#include "dyadic/report/scenario_run.hpp"
 
-namespace dyadic::app::report {
-namespace {
+namespace dyadic::report::biped {
 
 namespace fs = std::filesystem;
 
-constexpr double kQuickDuration = 1.5;  // s: --quick, every run at most this long
+void set_velocity(sim::Scenario& sc, double v) {
+  auto o = std::any_cast<control::BipedControllerOptions>(sc.controller.external);
+  o.velocity = {{0.0, v}};
+  sc.controller.external = o;
+}
+
+void set_joint_noise(sim::Scenario& sc, double sigma) {
+  const std::size_t n = sc.measurement.dofs.size();
+  sc.measurement.sigma_q.assign(n, sigma);
+  sc.measurement.sigma_qdot.assign(n, 10.0 * sigma);
+}
+
+namespace {
+
+std::string fmt_opt(const std::optional<double>& v, const char* f) {
+  return v ? fmt::format(fmt::runtime(f), *v) : std::string("—");
+}
+
+}  // namespace
+
+std::string statement(const sim::WalkMetrics& w, const sim::RunSummary& r, double scheduled) {
+  std::string s;
+  if (w.fell) {
+    s = fmt::format("fell at t = {:.2f} s ({}) after {} step{}", *w.t_fall, w.fall_cause, w.steps, w.steps == 1 ? "" : "s");
+  } else if (!r.completed) {
+    s = fmt::format("did not fall, but the run ended at t = {:.2f} s", r.ended_t);
+  } else if (w.steps == 0) {
+    s = fmt::format("stood {:.3g} s without a step, torso moved {:.2f} m", r.t_end, w.distance);
+  } else {
+    s = fmt::format("up for {:.3g} s: {} step{}, torso moved {:.2f} m, mean velocity after 5 s {} m/s", r.t_end,
+                    w.steps, w.steps == 1 ? "" : "s", w.distance, fmt_opt(w.mean_velocity, "{:.2f}"));
+  }
+  if (!r.completed) s += fmt::format("; the plant failed at t = {:.2f} s of {:.3g} s", r.ended_t, scheduled);
+  return s;
+}
+
+Ending ending(const sim::WalkMetrics& w, const sim::RunSummary& r, double demanded) {
+  const bool failed = w.fell || !r.completed;
+  return {.succeeded = !failed && w.mean_velocity && *w.mean_velocity >= 0.5 * demanded, .failed = failed};
+}
+
+namespace {
 
 /// Per actuator the peak |u| (demanded, applied) and per contact switch the time it was on and how
 /// often it changed, over the run and up to a time (the fall: what the robot does after it is no
@@ -131,36 +161,6 @@ json skeleton(const sim::Scenario& sc) {
   return {{"bodies", bodies}, {"note", "joint points in each body's frame (x along e1, y along e2), from the initial state"}};
 }
 
-std::string fmt_opt(const std::optional<double>& v, const char* f) {
-  return v ? fmt::format(fmt::runtime(f), *v) : std::string("—");
-}
-
-/// Our result in words (the walk metrics end at the fall: its steps are the strikes up to it).
-std::string statement(const sim::WalkMetrics& w, const sim::RunSummary& r, double scheduled) {
-  std::string s;
-  if (w.fell) {
-    s = fmt::format("fell at t = {:.2f} s ({}) after {} step{}", *w.t_fall, w.fall_cause, w.steps, w.steps == 1 ? "" : "s");
-  } else if (!r.completed) {
-    s = fmt::format("did not fall, but the run ended at t = {:.2f} s", r.ended_t);
-  } else if (w.steps == 0) {
-    s = fmt::format("stood {:.3g} s without a step, torso moved {:.2f} m", r.t_end, w.distance);
-  } else {
-    s = fmt::format("up for {:.3g} s: {} step{}, torso moved {:.2f} m, mean velocity after 5 s {} m/s", r.t_end,
-                    w.steps, w.steps == 1 ? "" : "s", w.distance, fmt_opt(w.mean_velocity, "{:.2f}"));
-  }
-  if (!r.completed) s += fmt::format("; the plant failed at t = {:.2f} s of {:.3g} s", r.ended_t, scheduled);
-  return s;
-}
-
-/// Our ending as the agreement rule (dyadic/report/agreement.hpp) sees it: failed, a fall or a
-/// failed run; succeeded, a completed run without a fall whose mean velocity after the start-up is
-/// at least half the demanded one (`demanded`, the last of the schedule). A case whose thesis
-/// statement is "fails" (thesis_outcome: failure) agrees if it failed.
-dyadic::report::Ending ending(const sim::WalkMetrics& w, const sim::RunSummary& r, double demanded) {
-  const bool failed = w.fell || !r.completed;
-  return {.succeeded = !failed && w.mean_velocity && *w.mean_velocity >= 0.5 * demanded, .failed = failed};
-}
-
 json walk_json(const sim::WalkMetrics& w) {
   return {{"fell", w.fell},
           {"t_fall", optional_number(w.t_fall)},
@@ -178,13 +178,13 @@ json walk_json(const sim::WalkMetrics& w) {
 struct Outcome {
   ScenarioRun run;
   json trace;  ///< peaks and contacts
-  std::string statement(double scheduled) const { return report::statement(*run.walk, run.summary, scheduled); }
+  std::string statement(double scheduled) const { return biped::statement(*run.walk, run.summary, scheduled); }
 };
 
-Outcome run_biped(const sim::Scenario& sc, const std::string& plant, const fs::path* dir) {
+Outcome run_biped(const sim::Scenario& sc, const std::string& plant, const RunFiles* files) {
   BipedTrace trace(sc.model);
   Outcome o;
-  o.run = run_scenario(sc, plant, dir, &trace);
+  o.run = run_scenario(sc, plant, files, &trace);
   if (!o.run.walk) throw std::invalid_argument("report biped: the model of " + sc.file + " has no contacts to score");
   const json whole = trace.summary(o.run.summary.t_end);
   o.trace = {{"max_abs_u", whole["max_abs_u"]}, {"contacts", whole["contacts"]}};
@@ -216,45 +216,33 @@ json sweep(const sim::Scenario& base, const std::string& key, const std::vector<
 
 }  // namespace
 
-void set_velocity(sim::Scenario& sc, double v) {
-  auto o = std::any_cast<control::BipedControllerOptions>(sc.controller.external);
-  o.velocity = {{0.0, v}};
-  sc.controller.external = o;
-}
-
-void set_joint_noise(sim::Scenario& sc, double sigma) {
-  const std::size_t n = sc.measurement.dofs.size();
-  sc.measurement.sigma_q.assign(n, sigma);
-  sc.measurement.sigma_qdot.assign(n, 10.0 * sigma);
-}
-
-int run_biped_report(const ReportOptions& o) {
-  const std::string dir = cases_dir(o);
+json run_report(const ReportOptions& o) {
+  const std::string& dir = o.cases_dir;
   const fs::path out(o.out);
   fs::create_directories(out);
   json rep;
   rep["title"] = "Biped benchmark (thesis section 6.2.3)";
   rep["command"] = "dyadic report biped --out " + o.out + (o.full ? " --full" : "") + (o.quick ? " --quick" : "");
-  rep["build"] = build_info();
+  rep["build"] = o.build;
   rep["quick"] = o.quick;
   rep["quick_duration"] = o.quick ? json(kQuickDuration) : json(nullptr);
   json jc = json::array();
-  const dyadic::report::ReportList list = load_list(o);
+  const ReportList list = load_benchmark_list(o.list_file, "biped");
   const auto& all = list.runs;
   std::optional<json> skel;
   int i = 0;
-  for (const dyadic::report::ReportRun& c : all) {
+  for (const ReportRun& c : all) {
     ++i;
     if (c.plant == "mujoco" && !sim::plant_available("mujoco")) {
       progress(i, static_cast<int>(all.size()), c.name, c.plant, "skipped: the MuJoCo plant is not part of this build");
       continue;
     }
     sim::Scenario sc = load_case(dir, c.scenario);
-    const sim::ReportInfo& info = dyadic::report::report_info(list, c, sc);
+    const sim::ReportInfo& info = report_info(list, c, sc);
     if (o.quick && sc.duration > kQuickDuration) set_duration(sc, kQuickDuration);
     if (!skel) skel = skeleton(sc);
     const double scheduled = static_cast<double>(sc.periods) * sc.sampling_period;
-    const fs::path case_dir = out / "cases" / c.name;
+    const RunFiles files{out / "cases" / c.name, o.build};
     json j;
     j["name"] = c.name, j["title"] = info.title, j["plant"] = c.plant, j["dir"] = "cases/" + c.name;
     j["scenario"] = sc.file, j["controller"] = sim::controller_name(sc.controller);
@@ -262,15 +250,14 @@ int run_biped_report(const ReportOptions& o) {
     j["duration"] = scheduled, j["sampling_period"] = sc.sampling_period;
     j["demanded_velocity"] = demanded_velocity(sc);
     try {
-      const Outcome r = run_biped(sc, c.plant, &case_dir);
+      const Outcome r = run_biped(sc, c.plant, &files);
       const sim::WalkMetrics& w = *r.run.walk;
       j.update(run_fields(r.run.summary));
       j["walk"] = walk_json(w);
       j.update(r.trace);
       j["ours"] = r.statement(scheduled);
       const json& dv = j["demanded_velocity"];
-      j["agrees"] = dyadic::report::agreement(info, ending(w, r.run.summary, dv.empty() ? 0.0 : dv.back()[1].get<double>()), {})
-                        .agrees;
+      j["agrees"] = agreement(info, ending(w, r.run.summary, dv.empty() ? 0.0 : dv.back()[1].get<double>()), {}).agrees;
       j["error"] = nullptr;
       progress(i, static_cast<int>(all.size()), c.name, c.plant,
                fmt::format("{} (wall {:.1f} s)", j["ours"].get<std::string>(), r.run.summary.wall_seconds));
@@ -305,8 +292,8 @@ int run_biped_report(const ReportOptions& o) {
     sw["noise"] = sweep(base, "sigma", {0.0, 0.001, 0.003, 0.01, 0.03}, set_joint_noise, "noise");
     rep["sweeps"] = sw;
   }
-  if (o.compare) rep["comparison"] = compare_biped_controllers(dir, o.quick);
-  return finish_report(o, rep, "report_biped.py");
+  if (o.compare) rep["comparison"] = compare_controllers({.cases_dir = dir, .quick = o.quick});
+  return rep;
 }
 
-}  // namespace dyadic::app::report
+}  // namespace dyadic::report::biped

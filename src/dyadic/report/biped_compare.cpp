@@ -1,31 +1,24 @@
-// dyadic report biped --compare: the hierarchical controller (walk_0.5) and the SIMBICON baseline
-// (simbicon, 1 kHz) side by side on the same robot (issue "the biped beyond the thesis"): every
-// threshold by bisection from the scenario's nominal value (report::find_threshold), the nominal
-// run's cost of transport, a run to 1000 foot strikes and the terrain cases (docs/biped.md). The two columns run on two threads.
-//
-// A run "walks" when it does not fall over its duration and takes at least 5 strikes. The model
-// error changes the plant (every mass and inertia times 1 + e) while the controller keeps the
-// nominal model: the robot differs from what its controller was made for (for SIMBICON, which
-// uses no model, only the robot changes). Pushes are a horizontal force on the torso over 0.1 s.
+#include "dyadic/report/biped_compare.hpp"
+
+#include <any>
 #include <cmath>
 #include <future>
+#include <stdexcept>
 #include <string>
 
 #include <fmt/core.h>
 
-#include "report.hpp"
-#include "run_output.hpp"
 #include "dyadic/control/biped_controller.hpp"
 #include "dyadic/control/simbicon.hpp"
+#include "dyadic/report/biped_report.hpp"
+#include "dyadic/report/cases.hpp"
 #include "dyadic/report/rows.hpp"
+#include "dyadic/report/scenario_run.hpp"
 #include "dyadic/report/threshold.hpp"
 #include "dyadic/sim/walk_metrics.hpp"
 
-namespace dyadic::app::report {
+namespace dyadic::report::biped {
 namespace {
-
-using dyadic::report::find_threshold;
-using dyadic::report::ThresholdSearch;
 
 constexpr double kWalkDuration = 30.0;  // s: a threshold run
 constexpr int kMinSteps = 5;            // strikes for a run that walks (not standing in place)
@@ -65,10 +58,10 @@ json threshold_row(const Column& c, const sim::Scenario& base, const std::string
     fmt::print(stderr, "compare {:<9} {:<22} {:>9.4g} {:<5} {}\n", c.name, what, x, unit,
                ok ? fmt::format("walks ({} strikes)", w.steps) : fmt::format("fails ({})", w.fell ? w.fall_cause : "too few strikes"));
     // The search's passing trials move away from the nominal value, so the last one is the farthest.
-    if (ok) last_walk = {{"value", x}, {"mean_velocity", dyadic::report::optional_number(w.mean_velocity)}, {"steps", w.steps}};
+    if (ok) last_walk = {{"value", x}, {"mean_velocity", optional_number(w.mean_velocity)}, {"steps", w.steps}};
     return ok;
   };
-  json j = dyadic::report::to_json(find_threshold(s, passes));
+  json j = to_json(find_threshold(s, passes));
   j["what"] = what, j["unit"] = unit, j["nominal"] = s.nominal, j["tol"] = s.tol, j["limit"] = s.limit;
   j["farthest_walk"] = last_walk;
   return j;
@@ -82,9 +75,9 @@ json column(const Column& c, const std::string& dir, bool quick) {
   col["name"] = c.name, col["scenario"] = base.file, col["sampling_period"] = T;
   const sim::WalkMetrics nominal = walk_of(base);
   col["nominal"] = {{"walks", walks(nominal)}, {"steps", nominal.steps},
-                    {"mean_velocity", dyadic::report::optional_number(nominal.mean_velocity)},
-                    {"cost_of_transport", dyadic::report::optional_number(nominal.cost_of_transport)},
-                    {"step_frequency", dyadic::report::optional_number(nominal.step_frequency)}};
+                    {"mean_velocity", optional_number(nominal.mean_velocity)},
+                    {"cost_of_transport", optional_number(nominal.cost_of_transport)},
+                    {"step_frequency", optional_number(nominal.step_frequency)}};
   json rows = json::array();
   if (!c.simbicon) {
     const double v0 = std::any_cast<const control::BipedControllerOptions&>(base.controller.external).velocity.front().second;
@@ -130,7 +123,7 @@ json column(const Column& c, const std::string& dir, bool quick) {
     const sim::WalkMetrics w = walk_of(sc);
     fmt::print(stderr, "compare {:<9} {:<22} {}\n", c.name, t,
                w.fell ? fmt::format("fell at {:.2f} s", w.t_fall.value_or(-1.0)) : fmt::format("no fall, {} strikes", w.steps));
-    terrain[t] = {{"scenario", sc.file}, {"duration", sc.duration}, {"fell", w.fell}, {"t_fall", dyadic::report::optional_number(w.t_fall)},
+    terrain[t] = {{"scenario", sc.file}, {"duration", sc.duration}, {"fell", w.fell}, {"t_fall", optional_number(w.t_fall)},
                   {"steps", w.steps}, {"distance", w.distance}};
   }
   col["terrain"] = terrain;
@@ -143,8 +136,8 @@ json column(const Column& c, const std::string& dir, bool quick) {
     fmt::print(stderr, "compare {:<9} 1000 strikes: {} strikes in {:.0f} s{}\n", c.name, w.steps, sc.duration,
                w.fell ? fmt::format(", fell at {:.2f} s", w.t_fall.value_or(-1.0)) : "");
     col["long_run"] = {{"duration", sc.duration}, {"steps", w.steps}, {"fell", w.fell},
-                       {"t_fall", dyadic::report::optional_number(w.t_fall)},
-                       {"mean_velocity", dyadic::report::optional_number(w.mean_velocity)}};
+                       {"t_fall", optional_number(w.t_fall)},
+                       {"mean_velocity", optional_number(w.mean_velocity)}};
   } else {
     col["long_run"] = nullptr;
   }
@@ -153,7 +146,9 @@ json column(const Column& c, const std::string& dir, bool quick) {
 
 }  // namespace
 
-json compare_biped_controllers(const std::string& dir, bool quick) {
+json compare_controllers(const CompareOptions& o) {
+  const std::string& dir = o.cases_dir;
+  const bool quick = o.quick;
   const Column hier{"ours", "walk_0.5", false, ""}, simb{"simbicon", "simbicon", true, "simbicon_"};
   auto other = std::async(std::launch::async, [&] { return column(simb, dir, quick); });
   json ours = column(hier, dir, quick);
@@ -167,4 +162,4 @@ json compare_biped_controllers(const std::string& dir, bool quick) {
   return j;
 }
 
-}  // namespace dyadic::app::report
+}  // namespace dyadic::report::biped
