@@ -89,6 +89,16 @@ std::vector<int> parallel_stages(int n, const std::vector<Step>& steps) {
   return stage;
 }
 
+std::vector<Step> in_stage_order(int n, const std::vector<Step>& steps) {
+  const std::vector<int> stage = parallel_stages(n, steps);
+  std::vector<int> order(steps.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return stage[a] < stage[b]; });
+  std::vector<Step> out;
+  for (int k : order) out.push_back(steps[k]);
+  return out;
+}
+
 FlopCount sequence_cost(const Pattern& pattern, const std::vector<int>& perm, const std::vector<Step>& steps) {
   ReductionStructure s(pattern, perm);
   FlopCount f;
@@ -251,7 +261,7 @@ Plan analyze(const Pattern& pattern, const AnalyzeOptions& options) {
       best_choice = {order, rule};
     }
   }
-  Plan plan = plan_from_sequence(pattern, std::move(best_perm), std::move(best_steps));
+  Plan plan = plan_from_sequence(pattern, std::move(best_perm), in_stage_order(pattern.cols(), best_steps));
   plan.strategy = options.strategy;
   plan.order = best_choice.first;
   plan.rule = best_choice.second;

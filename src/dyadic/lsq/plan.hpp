@@ -100,4 +100,10 @@ FlopCount sequence_cost(const Pattern& pattern, const std::vector<int>& perm, co
 /// Returns the stage (0-based) of each step.
 std::vector<int> parallel_stages(int n, const std::vector<Step>& steps);
 
+/// The same steps ordered by parallel stage (stable within a stage). A step keeps its place
+/// relative to the steps on its p row and on its r row, so every step sees the same values and the
+/// reduction is the same bit for bit; neighbouring steps are mostly independent, so their (4.36)
+/// divisions and row updates can overlap in the processor instead of waiting for each other.
+std::vector<Step> in_stage_order(int n, const std::vector<Step>& steps);
+
 }  // namespace dyadic::lsq
