@@ -24,6 +24,7 @@ case does not hide the others.
 import csv
 import math
 import os
+import shutil
 import re
 import sys
 
@@ -539,12 +540,12 @@ def item4_rows(report):
     mins = [v.get("min_error", 0) for v in starts.values()]
     row("model error ≥ 0.9 (worst direction m1-m2+l+, A and B)", " / ".join(f"{x:.4g}" for x in wd), min(wd) >= 0.9,
         "no weight set of the search tolerates much more in this direction, fast or slow (measured by "
-        "python/cartpole_search.py: docs/cartpole.md, the trade-off curve)")
+        "python/cartpole_search.py: the trade-off figure below and docs/cartpole.md)")
     weakest = sorted({v.get("min_error_signs", "?") for v in starts.values()})
     row("model error ≥ 0.9 (every sign combination, A and B)", " / ".join(f"{x:.4g}" for x in mins), min(mins) >= 0.9,
         f"weakest {', '.join(weakest)}: a pole believed lighter (m2 (1 - e)) is swung up short of energy and caught at "
         "the force limit while the cart runs to the end stop; no weight set of the search passes it (measured by "
-        "python/cartpole_search.py: docs/cartpole.md, the trade-off curve)")
+        "python/cartpole_search.py: the trade-off figure below and docs/cartpole.md)")
     per = [(v.get("period") or {}).get("threshold", 0) for v in starts.values()]
     row("sampling period ≥ 0.14 s (A and B)", " / ".join(f"{x:.4g}" for x in per), min(per) >= 0.14 - 1e-9)
     times = [(v.get("nominal") or {}).get("time_to_upright") for v in starts.values()]
@@ -553,7 +554,7 @@ def item4_rows(report):
     row(f"swing-up from A and B ≤ {lim:.3f} s (1.35 s, 1.2 × the minimum time)",
         " / ".join(fmt(t) for t in times), ok_t and max(times) <= lim,
         "the weight search's faster sets tolerate less model error over all signs (measured by python/cartpole_search.py: "
-        "docs/cartpole.md, the trade-off curve)")
+        "the trade-off figure below and docs/cartpole.md)")
     band = [(v.get("noise") or {}).get("in_band_last_5s") or {} for v in starts.values()]
     row("case-7 noise: ≥ 99 % of the last 5 s in ±10° (every seed, A and B)",
         " / ".join(f"median {pct(b.get('median'))} %, min {pct(b.get('min'))} %" for b in band),
@@ -753,6 +754,19 @@ def case_numbers(cases):
     return numbers
 
 
+TRADEOFF_FIGURE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "docs", "figures",
+                               "cartpole_tradeoff.png")
+
+
+def tradeoff_figure(figures):
+    """The stored trade-off curve of the weight search (a 10-minute search: not rerun here), copied
+    beside the report's own figures; None if the repository's copy is missing."""
+    if not os.path.exists(TRADEOFF_FIGURE):
+        return None
+    shutil.copyfile(TRADEOFF_FIGURE, os.path.join(figures, "cartpole_tradeoff.png"))
+    return "cartpole_tradeoff.png"
+
+
 def figure_blocks(report, cases, made):
     """Captions name the thesis figure each of ours corresponds to."""
     blocks = [("h", 2, "Figures")]
@@ -779,6 +793,10 @@ def figure_blocks(report, cases, made):
                 "weights": "Weights of the demanded accelerations over h/l (ours; thesis Fig. 6.5 is missing).",
                 "baseline": "Time to upright per controller from starts A and B, and its ratio to the minimum "
                             "time (no thesis figure).",
+                "tradeoff": "Issue 11 item 4's trade-off: time to upright from the hanging starts against the "
+                            "model error tolerated (thesis direction and worst sign), over weight sets of the search "
+                            "(python/cartpole_search.py --samples 500 --seed 1, then python/cartpole_tradeoff.py, "
+                            "about 10 min; stored in docs/figures, not rerun by the report).",
                 "fusion": "Case 8's fusion experiment over 20 noise seeds: the estimate's error, the rate error's parts "
                           "per cycle, and the seeds kept in the band and hitting an end stop (no thesis figure)."}
     for key, caption in captions.items():
@@ -910,6 +928,7 @@ def main(argv):
     made["weights"] = weights_figure(report, figures)
     made["baseline"] = baseline_figure(report, cases, figures)
     made["fusion"] = fusion_figure(report, figures)
+    made["tradeoff"] = tradeoff_figure(figures)
 
     title = report.get("title") or "Cart-pole benchmark"
     blocks = [("p", "Produced by:"), ("code", report.get("command") or f"dyadic report cartpole --out {out}")]
