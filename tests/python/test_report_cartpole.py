@@ -189,6 +189,8 @@ class ReportCartpoleTest(unittest.TestCase):
         self.assertIn("| controller | start | m1+m2+l+ | m1+m2+l- |", text)
         # item 4: 0.7625 < 0.9 not met, 0.14875 >= 0.14 met, 1.39 s > 1.2 x 1.12 s not met
         self.assertIn("| model error ≥ 0.9 (worst direction m1-m2+l+, A and B) | 0.7625 / 0.7625 | **no** |", text)
+        self.assertIn("the trade-off figure below", text)  # the why-not points to the stored curve
+        self.assertIn("](figures/cartpole_tradeoff.png)", text)
         self.assertIn("| sampling period ≥ 0.14 s (A and B) | 0.1487 / 0.1487 | yes |", text)
         self.assertIn("| swing-up from A and B ≤ 1.344 s (1.35 s, 1.2 × the minimum time) | 1.39 / 1.39 | **no** |", text)
         self.assertIn("4 of 7 comparisons | **no** |", text)
@@ -234,7 +236,7 @@ class ReportCartpoleTest(unittest.TestCase):
     def test_figures(self):
         expected = [f"case_{c['name']}.png" for c in CASES]
         expected += [f"group_{g}_{k}.png" for g in ("tuning", "baseline") for k in ("path", "horizontal", "vertical")]
-        expected += ["sweeps.png", "weights.png", "baseline.png"]
+        expected += ["sweeps.png", "weights.png", "baseline.png", "cartpole_tradeoff.png"]
         for name in expected:
             path = os.path.join(self.dir, "figures", name)
             self.assertTrue(os.path.isfile(path), name)
