@@ -102,6 +102,36 @@ TEST(NativePlant, PendulumFallingOntoItsStopStaysThere) {
   EXPECT_NEAR(plant.constraint_forces()[0], 1.0 * 9.81 * 0.5, 1e-6);
 }
 
+// A stop at phi = -pi (b' = -1, Table 6.6's elbows): b' only touches -1 there and, taken with
+// a' >= 0, jumps to +1 beyond it, so a gap measured on b' never fires; the plant measured it so
+// until session 12, and a biped's elbow folding onto its stop was instead "caught" by the upper
+// stop at 0 and snapped through half a turn. Swung over the top, the rod must stop at -pi.
+TEST(NativePlant, PendulumSwungOntoAStopAtMinusPiStopsThere) {
+  const model::Model m = test_model("pendulum_stop_pi.yaml");
+  NativePlant plant(m);
+  model::State s0 = pins_at(m, {-std::acos(-1.0) + 0.3});
+  s0.theta[0] = -6.0;  // towards the stop, with energy to spare over the top
+  plant.reset(s0);
+  plant.set_input(std::vector<double>{});
+  std::vector<PlantEvent> events;
+  double prev = pin_angle(plant.state().link_spinor[0]);
+  for (int k = 1; k <= 100; ++k) {
+    plant.advance(0.001 * k);
+    for (const PlantEvent& e : plant.take_events()) events.push_back(e);
+    const double phi = pin_angle(plant.state().link_spinor[0]);
+    // pin_angle is atan2-based, so -pi may read as +pi: compare on the circle.
+    const double step = std::remainder(phi - prev, 2.0 * std::acos(-1.0));
+    EXPECT_LT(std::abs(step), 0.02) << "the angle jumped at t = " << plant.time();
+    prev = phi;
+  }
+  ASSERT_FALSE(events.empty());
+  EXPECT_EQ(events.front().what, "lower bound reached");
+  EXPECT_LT(events.front().value, -5.0);  // the approach rate
+  EXPECT_TRUE(plant.dof_held()[0]);
+  EXPECT_NEAR(std::abs(pin_angle(plant.state().link_spinor[0])), std::acos(-1.0), 1e-9);
+  EXPECT_NEAR(plant.state().theta[0], 0.0, 1e-9);
+}
+
 // The cart driven into the +5 m stop stops with zero velocity and the stop's force on it; pushed
 // back, it leaves the stop.
 TEST(NativePlant, CartDrivenIntoItsStopStopsAndLeavesWhenPushedBack) {

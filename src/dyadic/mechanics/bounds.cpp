@@ -1,5 +1,9 @@
 #include "dyadic/mechanics/bounds.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
 namespace dyadic::mechanics {
 
 double bound_coordinate(const model::Model& m, const model::State& st, int d) {
@@ -7,6 +11,22 @@ double bound_coordinate(const model::Model& m, const model::State& st, int d) {
   if (dof.kind == model::DofKind::translation) return st.s[dof.index_in_kind];
   const ga::Spinor& S = st.link_spinor[m.hinges[dof.hinge].links[dof.link].spinor];
   return (S.a >= 0 ? 1.0 : -1.0) * ga::dot(S.b, dof.axis);  // sin(phi/2) with a' >= 0
+}
+
+double bound_gap(const model::Model& m, const model::State& st, int d, int side, double bound) {
+  const model::Dof& dof = m.dofs[d];
+  if (dof.kind == model::DofKind::translation) return side < 0 ? st.s[dof.index_in_kind] - bound : bound - st.s[dof.index_in_kind];
+  const ga::Spinor& S = st.link_spinor[m.hinges[dof.hinge].links[dof.link].spinor];
+  const auto unit = [](double b) {  // the spinor (cos, sin) of phi / 2 for b' = sin(phi / 2), cos >= 0
+    const double c = std::clamp(b, -1.0, 1.0);
+    return std::pair{std::sqrt(1.0 - c * c), c};
+  };
+  const auto [al, bl] = unit(dof.lower);
+  const auto [au, bu] = unit(dof.upper);
+  const auto [ab, bb] = unit(bound);
+  double a = S.a, b = ga::dot(S.b, dof.axis);
+  if (a * (al + au) + b * (bl + bu) < 0) a = -a, b = -b;  // S and -S are one rotation: the one near the range
+  return side < 0 ? b * ab - a * bb : a * bb - b * ab;
 }
 
 double dof_rate(const model::Model& m, const model::State& st, int d) {

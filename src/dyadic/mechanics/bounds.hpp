@@ -17,6 +17,15 @@ enum class BoundState { free, lower, upper };
 /// a' >= 0 (rotations, Table 6.6), or s'_ajk (translations).
 double bound_coordinate(const model::Model& model, const model::State& state, int dof);
 
+/// How far a dof is inside one of its bounds (side -1: the lower, +1: the upper), positive inside,
+/// zero on it, negative beyond: s' - lower or upper - s' (translations); for pins
+/// sin((phi - phi_l) / 2) = b' a_l - a' b_l, resp. sin((phi_u - phi) / 2), with the bound's spinor
+/// (a, b) = (sqrt(1 - b^2), b) and the link spinor signed towards the middle of the range. Unlike
+/// b' - b_l it crosses zero transversally also at a bound of b' = +-1 (phi = +-pi: Table 6.6's
+/// elbows, sin(-pi/2), and knees and ankles, sin(pi/2)), where b' has its extreme: there b' only
+/// touches the bound, and taken with a' >= 0 it jumps to the other end of the range.
+double bound_gap(const model::Model& model, const model::State& state, int dof, int side, double bound);
+
 /// The rate of a dof: theta'_ajk (rotations) or sdot'_ajk (translations).
 double dof_rate(const model::Model& model, const model::State& state, int dof);
 

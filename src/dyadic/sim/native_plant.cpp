@@ -251,8 +251,6 @@ struct NativePlant::Impl final : OdeSystem {
     for (size_t k = 0; k < unilateral.size(); ++k) {
       const int d = unilateral[k];
       const model::Dof& dof = m.dofs[d];
-      const double q = mechanics::bound_coordinate(m, scratch, d);
-      const double lower = lower_of(scratch, d);
       if (held[d]) {
         const double f = normal_force(d);
         g[2 * k] = side[d] < 0 ? f + kReleaseForce : 1.0;
@@ -260,8 +258,9 @@ struct NativePlant::Impl final : OdeSystem {
       } else {
         // The gap, armed a hair (kArm) beyond the bound: a dof released exactly on its bound has gap
         // 0, and an event that starts at 0 would not fire if the dof moved back into the bound.
-        g[2 * k] = std::isfinite(lower) ? q - lower + kArm : 1.0;
-        g[2 * k + 1] = std::isfinite(dof.upper) ? dof.upper - q + kArm : 1.0;
+        const double lower = lower_of(scratch, d);
+        g[2 * k] = std::isfinite(lower) ? mechanics::bound_gap(m, scratch, d, -1, lower) + kArm : 1.0;
+        g[2 * k + 1] = std::isfinite(dof.upper) ? mechanics::bound_gap(m, scratch, d, 1, dof.upper) + kArm : 1.0;
       }
     }
     // Friction: sticking lasts while |f_t| <= mu f_n; sliding until the velocity reaches zero.
