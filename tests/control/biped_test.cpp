@@ -660,14 +660,16 @@ TEST(BipedController, TheMeanVelocityIsTheDemandNotTheMinimum) {
   // Ours (VelocityDemand, `mean_gain`): (6.29) draws the torso to the demand only while the
   // support can brake it, so each step's minimum velocity sat at the demand and the mean 34 %
   // above (0.67 m/s at 0.5). The demand corrected by the mean's error brings the mean to within
-  // 10 % (measured over 5-15 s: 0.52 with the correction, 0.67 without).
+  // 10 % (measured over 5-15 s: 0.52 with the correction, 0.67 without). Measured with the
+  // stance feet's ball damping off, as the correction was made (with it, walk_0.5 walks at 0.55
+  // without the correction: most of the excess came from the push-off it damps; see below).
   std::ifstream in(kExamples + "/biped/cases/walk_0.5.yaml");
   std::stringstream text;
   text << in.rdbuf();
   const auto mean_velocity = [&](const char* gain) {
     std::string yaml = text.str();
     const std::string anchor = "  velocity: 0.5";
-    yaml.insert(yaml.find(anchor) + anchor.size(), std::string("\n  mean_gain: ") + gain + "  #");
+    yaml.insert(yaml.find(anchor) + anchor.size(), std::string("\n  ball_damping: 0\n  mean_gain: ") + gain + "  #");
     const sim::Scenario sc = control::load_scenario_string(yaml, "walk_0.5.yaml", kExamples + "/biped/cases");
     EXPECT_EQ(std::any_cast<const control::BipedControllerOptions&>(sc.controller.external).mean_gain, std::stod(gain));
     sim::WalkRecorder walk(sc.model);
@@ -679,6 +681,32 @@ TEST(BipedController, TheMeanVelocityIsTheDemandNotTheMinimum) {
   const double corrected = mean_velocity("0.3"), thesis = mean_velocity("0");
   EXPECT_NEAR(corrected, 0.5, 0.05);
   EXPECT_GT(thesis, 0.6);
+}
+
+TEST(BipedController, WalksAtOneMeterPerSecondWithTheStanceBallDamped) {
+  // Ours (ball_damping, docs/biped.md): a standing foot on its ball alone has its roll damped.
+  // Without it (Table G.3's 1e-8 on the foot's rotation) the optimum rolls the stance foot over
+  // its ball at up to 20 rad/s, throwing the robot up, and walk_1.0 falls (measured: at 10.06 s);
+  // with it walk_1.0 walks the 30 s at the demand (measured: 39 strikes, mean 1.01 m/s).
+  std::ifstream in(kExamples + "/biped/cases/walk_1.0.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  const auto run = [&](const char* damping, double duration) {
+    std::string yaml = text.str();
+    const std::string anchor = "  velocity: 1.0";
+    yaml.insert(yaml.find(anchor) + anchor.size(), std::string("\n  ball_damping: ") + damping + "  #");
+    const sim::Scenario sc = control::load_scenario_string(yaml, "walk_1.0.yaml", kExamples + "/biped/cases");
+    EXPECT_EQ(std::any_cast<const control::BipedControllerOptions&>(sc.controller.external).ball_damping, std::stod(damping));
+    sim::WalkRecorder walk(sc.model);
+    run_for(sc, duration, &walk);
+    return walk.metrics();
+  };
+  const sim::WalkMetrics damped = run("10", 30.0);
+  EXPECT_FALSE(damped.fell) << damped.fall_cause << " at " << damped.t_fall.value_or(-1);
+  EXPECT_GE(damped.steps, 30);
+  EXPECT_NEAR(damped.mean_velocity.value_or(0.0), 1.0, 0.1);
+  const sim::WalkMetrics thesis = run("0", 11.0);
+  EXPECT_TRUE(thesis.fell);
 }
 
 TEST(BipedController, KeepsWalkingThroughTheTransitionsOfAVelocitySchedule) {

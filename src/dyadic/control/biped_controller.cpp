@@ -86,6 +86,7 @@ std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::
   g->add(std::make_unique<DemandedContactForces>(m, p, est, cf));
   DemandedAccelerationsOptions da;
   da.swing_lift = o.swing_lift, da.foot_level_k = o.foot_level_k, da.knee_flex = o.knee_flex;
+  da.ball_damping = o.ball_damping, da.ball_weight = o.ball_weight;
   auto& acc = g->add(std::make_unique<DemandedAccelerations>(m, p, est, da));
 
   // ---- execution ----------------------------------------------------------------------------

@@ -49,6 +49,9 @@ struct BipedControllerOptions {
   double static_speed = 1e-3;  ///< [m/s] Table 6.16: |sdot'_t| below which a contact may be static
   /// Ours: the stepping foot's knee flexed before its lift (DemandedAccelerationsOptions::knee_flex).
   double knee_flex = 0.8;
+  /// Ours [1/s, -]: a standing foot on its ball alone has its roll damped
+  /// (DemandedAccelerationsOptions::ball_damping; 0 = Table 6.14's levelling).
+  double ball_damping = 10.0, ball_weight = 3e-7;
   /// Ours [N]: a contact state detection gives up is released below this planned force
   /// (BoundaryTestOptions::release_force).
   double release_force = 5.0;

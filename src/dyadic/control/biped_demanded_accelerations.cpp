@@ -70,6 +70,9 @@ void DemandedAccelerations::evaluate(Signals& sig) {
     const double k = 1.0 + (o_.foot_level_k - 1.0) * air;
     dem[W_BODY + i] = foot ? k * (0.0 - phi_b) - (k > 1.0 ? 2.0 * std::sqrt(k) : 1.0) * om : -om;
     w[W_BODY + i] = arm ? 1e-6 : 1e-8;  // Table G.3: legs 1e-8, arms 1e-6
+    // Ours: a standing foot on its ball alone rolls over it only slowly (ball_damping).
+    const double on_ball = b == p_.foot_r ? c4 * (1.0 - c5) * (1.0 - f[SR]) : b == p_.foot_l ? c9 * (1.0 - c10) * (1.0 - f[SL]) : 0.0;
+    if (o_.ball_damping > 0 && on_ball > 0.5) dem[W_BODY + i] = -o_.ball_damping * om, w[W_BODY + i] = o_.ball_weight;
   }
   // Feet to the feet coordination's demands while in the air.
   const auto foot_x = [&](int b, double xd, double vd) {

@@ -19,6 +19,7 @@
 //   d_thetadot'_ankle = 1e-5 SR + 1e-10 (1 - SR);  left leg with SL
 //   d_sddot'_a = interp{(0,0.1),(2,0.1),(3,1),(400,1),(600,100),(1000,100)}(f_da2)   (contacts: `contact weights`)
 //   omegadot: 1e-8 legs, 1e-6 arms; thetadot' hips 1e-19, arms 1e-9 (Table G.3).
+// Ours (ball_damping): a standing foot on its ball alone: omegadot_d = -c omega, weight ball_weight.
 // Readings of the OCR: Table 6.14's "Xddot_d_alpha_2 = 0.3 Xddot_d_alpha+2" is the thigh's
 // horizontal demand (its weight in Table 6.15 is horizontal) coupled to its own foot (alpha + 2),
 // and Table 6.15's d_xddot2_1 = d_xddot5_1 X is the same leg's foot weight d_xddot4_1 X; the feet's
@@ -55,6 +56,13 @@ struct DemandedAccelerationsOptions {
   /// reaching full weight at this angle: lifting a foot on a nearly straight knee is singular, and
   /// the optimum whipped the leg (docs/biped.md).
   double knee_flex = 0.0;
+  /// Ours [1/s] (0: off): a standing foot on its ball alone (ball switch on, heel switch off, the
+  /// foot not stepping: 1 - SR) has its roll damped, omegadot_d = -ball_damping omega, weighted
+  /// `ball_weight`, instead of Table 6.14's levelling weighted Table G.3's 1e-8. With 1e-8 the
+  /// optimum rolled a stance foot over its ball at up to 20 rad/s (a push-off that throws the
+  /// robot into the air, and a torso pitch the joint angles and one contact cannot observe).
+  double ball_damping = 0.0;
+  double ball_weight = 3e-7;
 };
 
 class DemandedAccelerations final : public Node {

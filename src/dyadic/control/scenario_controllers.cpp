@@ -156,7 +156,7 @@ std::any read_astrom_furuta(const Reader& r, const Field& f, const sim::Scenario
 std::any read_biped(const Reader& r, const Field& f, const sim::Scenario& sc) {
   const Map m(r, f, "a biped_hierarchical controller", {"type", "delay", "velocity", "height", "lead", "step_height", "contact_eps",
                                                             "dynamics_d1", "foot_level_k", "friction_margin", "static_speed", "knee_flex", "release_force", "is_hysteresis", "mean_gain", "mean_tau",
-                                                            "balance_gain", "balance_one_sided", "hold_off_contacts"});
+                                                            "balance_gain", "balance_one_sided", "hold_off_contacts", "ball_damping", "ball_weight"});
   BipedControllerOptions o;
   o.period = sc.sampling_period;
   if (auto v = m.optional("velocity")) {
@@ -173,6 +173,8 @@ std::any read_biped(const Reader& r, const Field& f, const sim::Scenario& sc) {
   if (auto v = m.optional("contact_eps")) o.contact_eps = r.nonnegative(*v);
   if (auto v = m.optional("dynamics_d1")) o.dynamics_d1 = r.positive(*v);
   if (auto v = m.optional("foot_level_k")) o.foot_level_k = r.positive(*v);
+  if (auto v = m.optional("ball_damping")) o.ball_damping = r.nonnegative(*v);
+  if (auto v = m.optional("ball_weight")) o.ball_weight = r.positive(*v);
   if (auto v = m.optional("friction_margin")) {
     o.friction_margin = r.nonnegative(*v);
     if (o.friction_margin > 1.0) r.fail(*v, "must be at most 1 (a fraction of the friction cone)");
