@@ -1,6 +1,6 @@
 # Debian's SuiteSparse 5.x ships no CMake config: locate the libraries by hand.
 find_path(SUITESPARSE_INCLUDE_DIR amd.h PATH_SUFFIXES suitesparse REQUIRED)
-foreach(lib amd colamd cholmod spqr suitesparseconfig)
+foreach(lib amd colamd ccolamd cholmod spqr suitesparseconfig)
   find_library(SUITESPARSE_${lib}_LIBRARY NAMES ${lib} REQUIRED)
   add_library(SuiteSparse::${lib} UNKNOWN IMPORTED)
   set_target_properties(SuiteSparse::${lib} PROPERTIES

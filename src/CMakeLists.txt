@@ -5,13 +5,17 @@ add_library(dyadic_lsq
   dyadic/lsq/reduction_structure.cpp
   dyadic/lsq/step_sequence.cpp
   dyadic/lsq/column_order.cpp
+  dyadic/lsq/tail.cpp
   dyadic/lsq/plan.cpp
   dyadic/lsq/sparse_solve.cpp
   dyadic/lsq/codegen.cpp
 )
 add_library(dyadic::lsq ALIAS dyadic_lsq)
 target_include_directories(dyadic_lsq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dyadic_lsq PRIVATE SuiteSparse::colamd SuiteSparse::amd SuiteSparse::suitesparseconfig)
+# The interpreter's loops aligned to 32 bytes: without it the biped's dynamical node moved by 6 % with
+# unrelated edits elsewhere in the binary (code placement, docs/benchmarks.md "Biped control cycle").
+set_source_files_properties(dyadic/lsq/sparse_solve.cpp PROPERTIES COMPILE_OPTIONS "-falign-loops=32")
+target_link_libraries(dyadic_lsq PRIVATE SuiteSparse::colamd SuiteSparse::ccolamd SuiteSparse::amd SuiteSparse::suitesparseconfig)
 
 # dyadic::io — file formats at the edges (Matrix Market). Uses lsq types, nothing in lsq uses it.
 add_library(dyadic_io dyadic/io/matrix_market.cpp)

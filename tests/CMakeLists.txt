@@ -46,6 +46,7 @@ add_executable(lsq_tests
   lsq/stiff_weights_test.cpp
   lsq/edge_cases_test.cpp
   lsq/stage_order_test.cpp
+  lsq/resolve_tail_test.cpp
 )
 target_link_libraries(lsq_tests PRIVATE dyadic::lsq dyadic_testsupport dyadic_exact dyadic_generated_fixtures GTest::gtest_main Eigen3::Eigen)
 gtest_discover_tests(lsq_tests DISCOVERY_TIMEOUT 60)

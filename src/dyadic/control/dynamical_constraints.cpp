@@ -18,6 +18,19 @@ lsq::Pattern demand_pattern(const mechanics::Task& task, const DynamicalConstrai
   for (const ForceFloor& f : o.floors) zd[column_of(task, f.column, "dynamical constraints")] = 1;
   return p.with_zd_nonzero(std::move(zd));
 }
+
+// What the floor and cap re-solves change (evaluate()): a held force's D0 and z_d, a capped
+// contact's joint row. The plan runs the steps that depend on them last, and a re-solve restarts
+// there (lsq::resolve_tail).
+lsq::AnalyzeOptions resolve_tail(const model::Model& model, const mechanics::Task& task, const DynamicalConstraintsOptions& o) {
+  lsq::AnalyzeOptions a;
+  for (const ForceFloor& f : o.floors) {
+    a.tail_unknowns.push_back(column_of(task, f.column, "dynamical constraints"));
+    const int t = f.cap_friction && f.dof >= 0 ? model.friction_dof(f.dof) : -1;
+    if (t >= 0) a.tail_rows.push_back(task.joint_row(t));
+  }
+  return a;
+}
 }  // namespace
 
 DynamicalConstraints::DynamicalConstraints(const model::Model& model, DynamicalConstraintsOptions o, std::string name)
@@ -25,7 +38,7 @@ DynamicalConstraints::DynamicalConstraints(const model::Model& model, DynamicalC
       m_(model),
       o_(std::move(o)),
       task_(model, mechanics::TaskKind::dynamics),
-      lsq_(demand_pattern(task_, o_)),
+      lsq_(demand_pattern(task_, o_), resolve_tail(model, task_, o_)),
       sv_(model),
       kin_(model),
       s_(model),

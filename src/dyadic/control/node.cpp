@@ -23,8 +23,10 @@ void FunctionNode::bind(const Signals& signals) {
   for (const Port& p : outputs_) out_.push_back(signals.id(p.name));
 }
 
-LsqTask::LsqTask(lsq::Pattern pattern, lsq::Strategy strategy)
-    : pattern_(std::move(pattern)), plan_(lsq::analyze(pattern_, {strategy})), ws_(plan_), ws_resolve_(plan_), z_(pattern_.cols()) {
+LsqTask::LsqTask(lsq::Pattern pattern, lsq::Strategy strategy) : LsqTask(std::move(pattern), lsq::AnalyzeOptions{strategy}) {}
+
+LsqTask::LsqTask(lsq::Pattern pattern, lsq::AnalyzeOptions options)
+    : pattern_(std::move(pattern)), plan_(lsq::analyze(pattern_, options)), ws_(plan_), ws_resolve_(plan_), z_(pattern_.cols()) {
   values_.a.assign(pattern_.nnz(), 0.0);
   values_.b.assign(pattern_.rows(), 0.0);
   values_.d1.assign(pattern_.rows(), 1.0);
@@ -32,9 +34,20 @@ LsqTask::LsqTask(lsq::Pattern pattern, lsq::Strategy strategy)
   values_.d0.assign(pattern_.cols(), 0.0);
 }
 
-double LsqTask::solve() { return lsq::solve(plan_, values_.view(), ws_, z_); }
+// With a tail, the first solve keeps its checkpoint only if the solve before it was re-solved:
+// the copy costs about a tenth of a solve, and re-solves come in runs (a contact held at its floor,
+// a cap over several cycles). Without one, resolve() solves fully in the second workspace.
+double LsqTask::solve() {
+  ws_.keep_checkpoint = resolved_;
+  resolved_ = false;
+  return lsq::solve(plan_, values_.view(), ws_, z_);
+}
 
-double LsqTask::resolve() { return lsq::solve(plan_, values_.view(), ws_resolve_, z_); }
+double LsqTask::resolve() {
+  resolved_ = true;
+  if (ws_.checkpoint_for == plan_.program.data()) return lsq::resolve_tail(plan_, values_.view(), ws_, z_);
+  return lsq::solve(plan_, values_.view(), ws_resolve_, z_);
+}
 
 double LsqTask::solve(const lsq::ProblemValues& values, std::span<double> z) { return lsq::solve(plan_, values, ws_resolve_, z); }
 

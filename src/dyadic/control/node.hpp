@@ -82,16 +82,21 @@ class FunctionNode final : public Node {
 class LsqTask {
  public:
   explicit LsqTask(lsq::Pattern pattern, lsq::Strategy strategy = lsq::Strategy::best);
+  /// With the analysis options, e.g. what the re-solves change (AnalyzeOptions::tail_unknowns,
+  /// tail_rows: resolve() then restarts from the first solve's checkpoint).
+  LsqTask(lsq::Pattern pattern, lsq::AnalyzeOptions options);
   const lsq::Pattern& pattern() const { return pattern_; }
   const lsq::Plan& plan() const { return plan_; }
   lsq::ProblemData& values() { return values_; }
   std::span<const double> z() const { return z_; }
   /// Solves with the current values; returns J at the minimum. No allocation.
   double solve();
-  /// The same (same z, same J) in a second workspace, for the re-solves of a cycle whose weights
-  /// are zero elsewhere than the first solve's: a workspace replays only the steps that did work
-  /// in its last full run while the zeros stay where they were (lsq::solve), so keeping the
-  /// re-solves out of the first workspace lets the first solve replay from cycle to cycle.
+  /// The same (same z, same J), for the re-solves of a cycle. With a tail in the plan (values
+  /// changed since solve() only where the analysis was told they may) lsq::resolve_tail from the
+  /// first solve's checkpoint. Otherwise in a second workspace, for re-solves whose weights are
+  /// zero elsewhere than the first solve's: a workspace replays only the steps that did work in
+  /// its last full run while the zeros stay where they were (lsq::solve), so keeping the re-solves
+  /// out of the first workspace lets the first solve replay from cycle to cycle.
   double resolve();
   /// Solves another set of values of the same pattern into z (n), in the second workspace. No
   /// allocation.
@@ -102,6 +107,7 @@ class LsqTask {
   lsq::Pattern pattern_;
   lsq::Plan plan_;
   lsq::Workspace ws_, ws_resolve_;
+  bool resolved_ = false;  ///< resolve() was called since the last solve()
   lsq::ProblemData values_;
   std::vector<double> z_;
 };

@@ -1,6 +1,7 @@
 #include "dyadic/lsq/column_order.hpp"
 
 #include <amd.h>
+#include <ccolamd.h>
 #include <colamd.h>
 
 #include <algorithm>
@@ -14,28 +15,38 @@ const char* to_string(ColumnOrder o) {
     case ColumnOrder::natural: return "natural";
     case ColumnOrder::colamd: return "colamd";
     case ColumnOrder::amd: return "amd";
+    case ColumnOrder::ccolamd: return "ccolamd";
   }
   return "?";
 }
 
 namespace {
 
-std::vector<int> colamd_ordering(const Pattern& pat) {
+// COLAMD, or with `cmember` (constraint set per column) CCOLAMD: set 0 first, then set 1.
+std::vector<int> colamd_ordering(const Pattern& pat, std::vector<int>* cmember = nullptr) {
   const int m = pat.rows(), n = pat.cols(), nnz = pat.nnz();
   // COLAMD takes A column-wise (row indices per column) in a workspace of its recommended size.
   std::vector<int> col_start(n + 1, 0);
   for (int c : pat.col_index()) ++col_start[c + 1];
   std::partial_sum(col_start.begin(), col_start.end(), col_start.begin());
-  const size_t alen = colamd_recommended(nnz, m, n);
+  const size_t alen = cmember ? ccolamd_recommended(nnz, m, n) : colamd_recommended(nnz, m, n);
   std::vector<int> Ai(std::max<size_t>(alen, 1)), next(col_start.begin(), col_start.end() - 1);
   for (int i = 0; i < m; ++i)
     for (int e = pat.row_start()[i]; e < pat.row_start()[i + 1]; ++e) Ai[next[pat.col_index()[e]]++] = i;
   std::vector<int> p(col_start);
-  double knobs[COLAMD_KNOBS];
-  int stats[COLAMD_STATS];
-  colamd_set_defaults(knobs);
-  if (!colamd(m, n, static_cast<int>(alen), Ai.data(), p.data(), knobs, stats))
-    throw std::runtime_error("colamd failed");
+  if (cmember) {
+    double knobs[CCOLAMD_KNOBS];
+    int stats[CCOLAMD_STATS];
+    ccolamd_set_defaults(knobs);
+    if (!ccolamd(m, n, static_cast<int>(alen), Ai.data(), p.data(), knobs, stats, cmember->data()))
+      throw std::runtime_error("ccolamd failed");
+  } else {
+    double knobs[COLAMD_KNOBS];
+    int stats[COLAMD_STATS];
+    colamd_set_defaults(knobs);
+    if (!colamd(m, n, static_cast<int>(alen), Ai.data(), p.data(), knobs, stats))
+      throw std::runtime_error("colamd failed");
+  }
   p.resize(n);
   return p;
 }
@@ -65,11 +76,19 @@ std::vector<int> amd_ordering(const Pattern& pat) {
 
 }  // namespace
 
-std::vector<int> column_order(const Pattern& pattern, ColumnOrder order) {
+std::vector<int> column_order(const Pattern& pattern, ColumnOrder order, const std::vector<int>& last) {
   if (order == ColumnOrder::natural || pattern.cols() == 0) {
     std::vector<int> p(pattern.cols());
     std::iota(p.begin(), p.end(), 0);
     return p;
+  }
+  if (order == ColumnOrder::ccolamd) {
+    std::vector<int> cmember(pattern.cols(), 0);
+    for (int c : last) {
+      if (c < 0 || c >= pattern.cols()) throw std::invalid_argument("column order: unknown out of range");
+      cmember[c] = 1;
+    }
+    return colamd_ordering(pattern, &cmember);
   }
   return order == ColumnOrder::colamd ? colamd_ordering(pattern) : amd_ordering(pattern);
 }

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "dyadic/lsq/step_sequence.hpp"
+#include "dyadic/lsq/tail.hpp"
 
 namespace dyadic::lsq {
 
@@ -64,13 +65,18 @@ void push_pair(std::vector<Group>& groups, int first_group, int ps, int rs) {
 }
 
 // Table 4.1 cost of the reduction plus the back substitution over the resulting U: what a
-// candidate (column order, sequence) costs per solve.
-std::int64_t candidate_cost(const Pattern& pattern, const std::vector<int>& perm, const std::vector<Step>& steps) {
+// candidate (column order, sequence) costs per solve; with `tail` flags (tail_steps) plus what a
+// re-solve of that tail costs (its steps and the back substitution again).
+std::int64_t candidate_cost(const Pattern& pattern, const std::vector<int>& perm, const std::vector<Step>& steps,
+                            const std::vector<char>& tail = {}) {
   ReductionStructure s(pattern, perm);
-  std::int64_t cost = 0;
-  for (const Step& st : steps) cost += s.apply(st).total();
-  for (int k = 0; k < s.n(); ++k) cost += 2 * (static_cast<std::int64_t>(s.row(k).size()) - 1 - (s.row(k).back() == s.n()));
-  return cost;
+  std::int64_t cost = 0, back = 0;
+  for (size_t k = 0; k < steps.size(); ++k) {
+    const std::int64_t c = s.apply(steps[k]).total();
+    cost += tail.empty() || !tail[k] ? c : 2 * c;
+  }
+  for (int k = 0; k < s.n(); ++k) back += 2 * (static_cast<std::int64_t>(s.row(k).size()) - 1 - (s.row(k).back() == s.n()));
+  return cost + (tail.empty() ? back : 2 * back);
 }
 
 }  // namespace
@@ -106,7 +112,7 @@ FlopCount sequence_cost(const Pattern& pattern, const std::vector<int>& perm, co
   return f;
 }
 
-Plan plan_from_sequence(const Pattern& pattern, std::vector<int> perm, std::vector<Step> steps) {
+Plan plan_from_sequence(const Pattern& pattern, std::vector<int> perm, std::vector<Step> steps, std::vector<char> changes) {
   Plan plan;
   const int n = pattern.cols(), m = pattern.rows();
   plan.n = n;
@@ -136,6 +142,15 @@ Plan plan_from_sequence(const Pattern& pattern, std::vector<int> perm, std::vect
   }
   if (!s.done()) throw std::invalid_argument("step sequence leaves non-zeros below the diagonal");
   plan.reduction = red;
+  std::vector<char> in_tail(plan.steps.size(), 0);
+  plan.tail_step = static_cast<int>(plan.steps.size());
+  if (!changes.empty()) {
+    if (static_cast<int>(changes.size()) != n + m) throw std::invalid_argument("plan: tail flags for n + m rows expected");
+    in_tail = tail_steps(n, plan.steps, changes);
+    plan.tail_step = static_cast<int>(std::find(in_tail.begin(), in_tail.end(), 1) - in_tail.begin());
+    if (std::find(in_tail.begin() + plan.tail_step, in_tail.end(), 0) != in_tail.end())
+      throw std::invalid_argument("plan: a step that does not depend on the tail rows follows the tail (head_then_tail)");
+  }
 
   plan.row_start.assign(n + m + 1, 0);
   for (int i = 0; i < n + m; ++i) {
@@ -178,8 +193,12 @@ Plan plan_from_sequence(const Pattern& pattern, std::vector<int> perm, std::vect
   for (int e : plan.zd_slot)
     if (e >= 0) live[e] = 1;
   std::vector<int> both, r_fill, p_fill;
-  for (const Step& st : plan.steps) {
+  std::vector<char> live_at_tail;  // the slots written before the first tail step
+  plan.tail_program = -1;
+  for (size_t k = 0; k < plan.steps.size(); ++k) {
+    const Step& st = plan.steps[k];
     const int p = st.p, r = n + st.r;
+    if (static_cast<int>(k) == plan.tail_step) plan.tail_program = static_cast<int>(plan.program.size()), live_at_tail = live;
     plan.step_rp.push_back(slot_of(plan, r, p));
     const int g_p = static_cast<int>(plan.groups.size());
     p_cols.clear(), both.clear(), r_fill.clear(), p_fill.clear();
@@ -193,6 +212,7 @@ Plan plan_from_sequence(const Pattern& pattern, std::vector<int> perm, std::vect
       }
     plan.group_start.push_back(static_cast<int>(plan.groups.size()));
     const FlopCount c = r2.apply(st);
+    if (in_tail[k]) plan.tail += c;
     const FlopCount& before = chain[p].total() >= chain[r].total() ? chain[p] : chain[r];
     chain[p] = chain[r] = before + c;
     const int g_r = static_cast<int>(plan.groups.size());
@@ -217,6 +237,32 @@ Plan plan_from_sequence(const Pattern& pattern, std::vector<int> perm, std::vect
       if (plan.slot_col[e] < n) ++plan.u_nnz;
   plan.back_substitution = {0, plan.u_nnz, plan.u_nnz, 0};
   plan.executed += plan.back_substitution;
+  if (plan.tail_program < 0) plan.tail_program = static_cast<int>(plan.program.size()), live_at_tail = live;
+  if (!changes.empty()) {
+    plan.tail += plan.back_substitution;
+    plan.changes = changes;
+    std::vector<char> row = changes;
+    for (size_t k = plan.tail_step; k < plan.steps.size(); ++k) row[plan.steps[k].p] = row[n + plan.steps[k].r] = 1;
+    // The checkpoint keeps only the slots written before the tail: the others are written first
+    // by a tail step (or are fill of a spent row, never read).
+    for (int i = 0; i < n + m; ++i) {
+      if (!row[i]) continue;
+      plan.tail_rows.push_back(i);
+      if (i >= n) plan.tail_r.push_back(i - n);
+      for (int e = plan.row_start[i]; e < plan.row_start[i + 1]; ++e) {
+        if (!live_at_tail[e]) continue;
+        if (!plan.tail_ranges.empty() && plan.tail_ranges.back() == e)
+          ++plan.tail_ranges.back();
+        else
+          plan.tail_ranges.push_back(e), plan.tail_ranges.push_back(e + 1);
+        ++plan.tail_slots;
+      }
+    }
+    for (int i = 0; i < n; ++i)
+      if (changes[i]) plan.reload_p.push_back(i);
+    for (int i = 0; i < m; ++i)
+      if (changes[n + i]) plan.reload_r.push_back(i);
+  }
   int with_residual = 0;
   for (int i = n; i < n + m; ++i) with_residual += plan.last_slot[i] >= 0;
   plan.objective = {std::max(with_residual - 1, 0), 0, 2 * with_residual + 1, 0};
@@ -232,6 +278,16 @@ Plan plan_from_sequence(const Pattern& pattern, std::vector<int> perm, std::vect
 
 Plan analyze(const Pattern& pattern, const AnalyzeOptions& options) {
   constexpr int kCostIndexLimit = 200;
+  const int n = pattern.cols(), m = pattern.rows();
+  const bool has_tail = !options.tail_unknowns.empty() || !options.tail_rows.empty();
+  // The columns a tail touches: the marked unknowns and every column of the marked rows.
+  std::vector<int> late = options.tail_unknowns;
+  for (int r : options.tail_rows) {
+    if (r < 0 || r >= m) throw std::invalid_argument("analyze: tail row out of range");
+    for (int e = pattern.row_start()[r]; e < pattern.row_start()[r + 1]; ++e) late.push_back(pattern.col_index()[e]);
+  }
+  for (int c : options.tail_unknowns)
+    if (c < 0 || c >= n) throw std::invalid_argument("analyze: tail unknown out of range");
   std::vector<std::pair<ColumnOrder, SequenceRule>> candidates;
   switch (options.strategy) {
     case Strategy::natural: candidates = {{ColumnOrder::natural, SequenceRule::natural}}; break;
@@ -239,21 +295,34 @@ Plan analyze(const Pattern& pattern, const AnalyzeOptions& options) {
     case Strategy::best:
       // The cost-index greedy is quadratic in the problem size and rarely wins on large
       // problems (docs/solver.md); it is tried on small ones only.
-      for (ColumnOrder o : {ColumnOrder::natural, ColumnOrder::colamd, ColumnOrder::amd}) {
+      for (ColumnOrder o : {ColumnOrder::natural, ColumnOrder::colamd, ColumnOrder::amd, ColumnOrder::ccolamd}) {
+        if (o == ColumnOrder::ccolamd && !has_tail) continue;
         candidates.emplace_back(o, SequenceRule::natural);
         candidates.emplace_back(o, SequenceRule::least_fill);
         if (pattern.cols() <= kCostIndexLimit) candidates.emplace_back(o, SequenceRule::cost_index);
       }
       break;
   }
+  // Per candidate the rows of B marked for the tail (the p rows in its column order).
+  auto changes_for = [&](const std::vector<int>& perm) {
+    std::vector<char> changes;
+    if (!has_tail) return changes;
+    changes.assign(n + m, 0);
+    std::vector<int> inv(n);
+    for (int k = 0; k < n; ++k) inv[perm[k]] = k;
+    for (int c : options.tail_unknowns) changes[inv[c]] = 1;
+    for (int r : options.tail_rows) changes[n + r] = 1;
+    return changes;
+  };
   std::int64_t best_cost = -1;
   std::vector<int> best_perm;
   std::vector<Step> best_steps;
   std::pair<ColumnOrder, SequenceRule> best_choice{};
   for (auto [order, rule] : candidates) {
-    std::vector<int> perm = column_order(pattern, order);
+    std::vector<int> perm = column_order(pattern, order, late);
     std::vector<Step> steps = make_sequence(pattern, perm, rule);
-    const std::int64_t cost = candidate_cost(pattern, perm, steps);
+    const std::vector<char> changes = changes_for(perm);
+    const std::int64_t cost = candidate_cost(pattern, perm, steps, has_tail ? tail_steps(n, steps, changes) : std::vector<char>{});
     if (best_cost < 0 || cost < best_cost) {
       best_cost = cost;
       best_perm = std::move(perm);
@@ -261,7 +330,9 @@ Plan analyze(const Pattern& pattern, const AnalyzeOptions& options) {
       best_choice = {order, rule};
     }
   }
-  Plan plan = plan_from_sequence(pattern, std::move(best_perm), in_stage_order(pattern.cols(), best_steps));
+  std::vector<char> changes = changes_for(best_perm);
+  std::vector<Step> steps = has_tail ? head_then_tail(n, best_steps, tail_steps(n, best_steps, changes)) : in_stage_order(n, best_steps);
+  Plan plan = plan_from_sequence(pattern, std::move(best_perm), std::move(steps), std::move(changes));
   plan.strategy = options.strategy;
   plan.order = best_choice.first;
   plan.rule = best_choice.second;

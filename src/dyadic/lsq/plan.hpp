@@ -80,10 +80,28 @@ struct Plan {
   std::vector<int> step_stage;  ///< parallel stage of each step (0-based), Example 4.8
   int stages = 0;               ///< critical path length in steps
   FlopCount critical_path;      ///< Table 4.1 cost along the costliest chain of dependent steps
+
+  // The tail (resolve_tail, docs/solver.md "Re-solving the tail"): `changes` marks the rows of B a
+  // re-solve may change (the p rows, permuted, then the r rows; empty = none); the steps from
+  // tail_step on are those that depend on them (tail.hpp), and the program runs them last, from
+  // offset tail_program. A solve keeps the tail rows as they are before the first tail step.
+  std::vector<char> changes;
+  int tail_step = 0, tail_program = 0;
+  std::vector<int> tail_rows;    ///< rows of B marked or on a tail step (sorted)
+  std::vector<int> tail_r;       ///< the rows of A among them (their thresholds)
+  std::vector<int> tail_ranges;  ///< their slots written before the tail, [begin, end) pairs
+  int tail_slots = 0;            ///< slots in tail_ranges
+  std::vector<int> reload_p;     ///< marked p rows (permuted): a re-solve loads their D0, z_d
+  std::vector<int> reload_r;     ///< marked rows of A: a re-solve loads their entries, b, D1
+  FlopCount tail;                ///< Table 4.1 cost of the tail steps plus the back substitution
 };
 
 struct AnalyzeOptions {
   Strategy strategy = Strategy::best;
+  /// What a re-solve may change (resolve_tail): unknowns whose D0 or z_d, and rows of A whose
+  /// entries, b or D1 may differ from the solve before it. `best` then also tries COLAMD with
+  /// their columns last (CCOLAMD) and weighs every candidate by one solve plus one re-solve.
+  std::vector<int> tail_unknowns = {}, tail_rows = {};
 };
 
 /// Symbolic analysis: pattern only, no values.
@@ -91,7 +109,9 @@ Plan analyze(const Pattern& pattern, const AnalyzeOptions& options = {});
 
 /// Builds the plan for a given column order and step sequence (for tests and worked examples).
 /// Throws std::invalid_argument if the sequence is not a complete, admissible reduction.
-Plan plan_from_sequence(const Pattern& pattern, std::vector<int> perm, std::vector<Step> steps);
+/// `changes` (n + m flags, Plan::changes) makes a tail; the steps must then have it last
+/// (head_then_tail), else std::invalid_argument.
+Plan plan_from_sequence(const Pattern& pattern, std::vector<int> perm, std::vector<Step> steps, std::vector<char> changes = {});
 
 /// Table 4.1 cost of a step sequence without building its program.
 FlopCount sequence_cost(const Pattern& pattern, const std::vector<int>& perm, const std::vector<Step>& steps);
