@@ -9,20 +9,13 @@
 #include "dyadic/lsq/sparse_solve.hpp"
 #include "dyadic/lsq/tail.hpp"
 #include "problems.hpp"
+#include "solve_fresh.hpp"
 
 namespace dyadic::lsq {
 namespace {
 
-struct Solved {
-  std::vector<double> z;
-  double J;
-};
-Solved fresh(const Plan& plan, const ProblemValues& v) {
-  Workspace ws(plan);
-  Solved s{std::vector<double>(plan.n), 0.0};
-  s.J = solve(plan, v, ws, s.z);
-  return s;
-}
+using dyadic::testing::Solved;
+using dyadic::testing::solve_fresh;
 
 // Changes the values of the marked unknowns and rows: new z_d, D0 (some to or from 0), entries of
 // A, b and D1 (some to or from 0).
@@ -61,13 +54,13 @@ TEST(ResolveTail, EqualsAFullSolveBitForBit) {
           std::vector<double> z(plan.n);
           for (int round = 0; round < 2; ++round) {  // the second: the first solve replays its record
             const double J0 = solve(plan, first.view(), ws, z);
-            const Solved a = fresh(plan, first.view());
+            const Solved a = solve_fresh(plan, first.view());
             EXPECT_EQ(z, a.z);
             EXPECT_EQ(J0, a.J);
             for (int variant = 1; variant <= 3; ++variant) {  // several re-solves from one checkpoint
               const ProblemData next = changed(pat, first, o, variant);
               const double J = resolve_tail(plan, next.view(), ws, z);
-              const Solved b = fresh(plan, next.view());
+              const Solved b = solve_fresh(plan, next.view());
               EXPECT_EQ(z, b.z) << to_string(s) << " seed " << seed << " variant " << variant;
               EXPECT_EQ(J, b.J);
             }
@@ -92,7 +85,7 @@ TEST(ResolveTail, HeadThenTailIsTheSameReduction) {
     testing::ValueOptions vo;
     vo.zero_d0_fraction = 0.3;
     const ProblemData data = testing::random_values(pat, 900 + seed, vo);
-    const Solved a = fresh(plan, data.view()), b = fresh(sequential, data.view());
+    const Solved a = solve_fresh(plan, data.view()), b = solve_fresh(sequential, data.view());
     EXPECT_EQ(a.z, b.z);
     EXPECT_EQ(a.J, b.J);
     // Out of order (a head step after the tail) is refused.
@@ -113,7 +106,7 @@ TEST(ResolveTail, WithoutCheckpointIsASolve) {
   Workspace ws(plan);
   std::vector<double> z(plan.n);
   const double J = resolve_tail(plan, data.view(), ws, z);
-  const Solved a = fresh(plan, data.view());
+  const Solved a = solve_fresh(plan, data.view());
   EXPECT_EQ(z, a.z);
   EXPECT_EQ(J, a.J);
 }
@@ -131,7 +124,7 @@ TEST(ResolveTail, ACheckpointNotKeptIsASolve) {
   solve(plan, first.view(), ws, z);
   EXPECT_EQ(ws.checkpoint_for, nullptr);
   const double J = resolve_tail(plan, next.view(), ws, z);
-  const Solved b = fresh(plan, next.view());
+  const Solved b = solve_fresh(plan, next.view());
   EXPECT_EQ(z, b.z);
   EXPECT_EQ(J, b.J);
 }

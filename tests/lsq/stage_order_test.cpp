@@ -8,20 +8,13 @@
 #include "dyadic/lsq/plan.hpp"
 #include "dyadic/lsq/sparse_solve.hpp"
 #include "problems.hpp"
+#include "solve_fresh.hpp"
 
 namespace dyadic::lsq {
 namespace {
 
-struct Solved {
-  std::vector<double> z;
-  double J;
-};
-Solved run(const Plan& plan, const ProblemValues& v) {
-  Workspace ws(plan);
-  Solved s{std::vector<double>(plan.n), 0.0};
-  s.J = solve(plan, v, ws, s.z);
-  return s;
-}
+using dyadic::testing::Solved;
+using dyadic::testing::solve_fresh;
 
 TEST(StageOrder, SameSolutionBitForBit) {
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
@@ -43,7 +36,7 @@ TEST(StageOrder, SameSolutionBitForBit) {
         const Plan sequential = plan_from_sequence(pat, plan.perm, by_column);
         EXPECT_EQ(plan.total(), sequential.total());
         EXPECT_EQ(plan.stages, sequential.stages);
-        const Solved a = run(plan, data.view()), b = run(sequential, data.view());
+        const Solved a = solve_fresh(plan, data.view()), b = solve_fresh(sequential, data.view());
         EXPECT_EQ(a.z, b.z) << to_string(s) << " seed " << seed;
         EXPECT_EQ(a.J, b.J);
       }
