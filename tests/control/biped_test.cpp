@@ -710,10 +710,10 @@ TEST(BipedController, WalksAtOneMeterPerSecondWithTheStanceBallDamped) {
 }
 
 TEST(BipedController, KeepsWalkingThroughTheTransitionsOfAVelocitySchedule) {
-  // The schedule case's robot and start with a schedule inside the range ours walks (0.1-0.65 m/s):
-  // 0 -> 0.5 -> 0.3 -> 0.6 -> 0.2 m/s with linear changes of 2-3 s. Over 30 s no fall, and the
-  // strikes go on after every change (measured: 21 strikes, mean 0.47 m/s; the case file's own
-  // schedule falls at 23.4 s near 1.0 m/s, and one that stops, 0.5 -> 0 at 14-16 s, at 18.6 s).
+  // The schedule case's robot and start with a schedule of slow changes, 0 -> 0.5 -> 0.3 -> 0.6
+  // -> 0.2 m/s with linear changes of 2-3 s. Over 30 s no fall, and the strikes go on after every
+  // change (measured in session 11: 21 strikes, mean 0.47 m/s; the case file's own schedule, to
+  // 1.0 m/s, fell at 23.4 s then and walks its 40 s since session 12).
   std::ifstream in(kExamples + "/biped/cases/schedule.yaml");
   std::stringstream text;
   text << in.rdbuf();
