@@ -496,9 +496,9 @@ void NativePlant::reset(const model::State& state, double t) {
   p.cache_valid = false;
   for (int d : p.unilateral) {  // dofs starting on (or beyond) a bound are held there
     const model::Dof& dof = p.m.dofs[d];
-    const double q = mechanics::bound_coordinate(p.m, p.st, d), lower = p.lower_of(p.st, d);
-    if (q <= lower + 1e-12) p.held[d] = 1, p.side[d] = -1;
-    else if (q >= dof.upper - 1e-12) p.held[d] = 1, p.side[d] = 1;
+    const double lower = p.lower_of(p.st, d);
+    if (std::isfinite(lower) && mechanics::bound_gap(p.m, p.st, d, -1, lower) <= 1e-12) p.held[d] = 1, p.side[d] = -1;
+    else if (std::isfinite(dof.upper) && mechanics::bound_gap(p.m, p.st, d, 1, dof.upper) <= 1e-12) p.held[d] = 1, p.side[d] = 1;
   }
   for (int t : p.tangential)  // resting contacts start sticking
     if (p.held[p.m.dofs[t].friction_normal]) p.held[t] = 1;
