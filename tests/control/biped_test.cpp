@@ -8,6 +8,7 @@
 #include <fstream>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "dyadic/control/biped_contact_forces.hpp"
@@ -574,6 +575,26 @@ sim::RunSummary run_for(const sim::Scenario& scenario, double seconds, sim::RunO
   sim::Sensors sensors(sc.model, sc.measurement);
   return sim::run(*plant, *c, sensors, sim::initial_state(sc), sim::run_setup(sc), observer);
 }
+
+// A case of examples/biped/cases with controller keys ("  key: value" lines) added after its
+// velocity line.
+sim::Scenario biped_case_with(const std::string& file, const std::string& keys) {
+  std::ifstream in(kExamples + "/biped/cases/" + file);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::size_t at = yaml.find("\n  velocity: ");
+  if (at == std::string::npos) throw std::runtime_error(file + " has no controller velocity line");
+  yaml.insert(yaml.find('\n', at + 1), "\n" + keys);
+  return control::load_scenario_string(yaml, file, kExamples + "/biped/cases");
+}
+
+// The walk's scores over the scenario's first `seconds` on the native plant.
+sim::WalkMetrics walk_for(const sim::Scenario& scenario, double seconds) {
+  sim::WalkRecorder walk(scenario.model);
+  run_for(scenario, seconds, &walk);
+  return walk.metrics();
+}
 }  // namespace
 
 TEST(BipedController, StandsTenSecondsOnTheNativePlant) {
@@ -663,18 +684,10 @@ TEST(BipedController, TheMeanVelocityIsTheDemandNotTheMinimum) {
   // 10 % (measured over 5-15 s: 0.52 with the correction, 0.67 without). Measured with the
   // stance feet's ball damping off, as the correction was made (with it, walk_0.5 walks at 0.55
   // without the correction: most of the excess came from the push-off it damps; see below).
-  std::ifstream in(kExamples + "/biped/cases/walk_0.5.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  const auto mean_velocity = [&](const char* gain) {
-    std::string yaml = text.str();
-    const std::string anchor = "  velocity: 0.5";
-    yaml.insert(yaml.find(anchor) + anchor.size(), std::string("\n  ball_damping: 0\n  mean_gain: ") + gain + "  #");
-    const sim::Scenario sc = control::load_scenario_string(yaml, "walk_0.5.yaml", kExamples + "/biped/cases");
+  const auto mean_velocity = [](const char* gain) {
+    const sim::Scenario sc = biped_case_with("walk_0.5.yaml", std::string("  ball_damping: 0\n  mean_gain: ") + gain);
     EXPECT_EQ(std::any_cast<const control::BipedControllerOptions&>(sc.controller.external).mean_gain, std::stod(gain));
-    sim::WalkRecorder walk(sc.model);
-    run_for(sc, 15.0, &walk);
-    const sim::WalkMetrics w = walk.metrics();
+    const sim::WalkMetrics w = walk_for(sc, 15.0);
     EXPECT_FALSE(w.fell) << "mean_gain " << gain << ": " << w.fall_cause << " at " << w.t_fall.value_or(-1);
     return w.mean_velocity.value_or(0.0);
   };
@@ -688,18 +701,10 @@ TEST(BipedController, WalksAtOneMeterPerSecondWithTheStanceBallDamped) {
   // Without it (Table G.3's 1e-8 on the foot's rotation) the optimum rolls the stance foot over
   // its ball at up to 20 rad/s, throwing the robot up, and walk_1.0 falls (measured: at 10.06 s);
   // with it walk_1.0 walks the 30 s at the demand (measured: 39 strikes, mean 1.01 m/s).
-  std::ifstream in(kExamples + "/biped/cases/walk_1.0.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  const auto run = [&](const char* damping, double duration) {
-    std::string yaml = text.str();
-    const std::string anchor = "  velocity: 1.0";
-    yaml.insert(yaml.find(anchor) + anchor.size(), std::string("\n  ball_damping: ") + damping + "  #");
-    const sim::Scenario sc = control::load_scenario_string(yaml, "walk_1.0.yaml", kExamples + "/biped/cases");
+  const auto run = [](const char* damping, double duration) {
+    const sim::Scenario sc = biped_case_with("walk_1.0.yaml", std::string("  ball_damping: ") + damping);
     EXPECT_EQ(std::any_cast<const control::BipedControllerOptions&>(sc.controller.external).ball_damping, std::stod(damping));
-    sim::WalkRecorder walk(sc.model);
-    run_for(sc, duration, &walk);
-    return walk.metrics();
+    return walk_for(sc, duration);
   };
   const sim::WalkMetrics damped = run("10", 30.0);
   EXPECT_FALSE(damped.fell) << damped.fall_cause << " at " << damped.t_fall.value_or(-1);
