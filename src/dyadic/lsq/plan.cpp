@@ -1,6 +1,7 @@
 #include "dyadic/lsq/plan.hpp"
 
 #include <algorithm>
+#include <numeric>
 #include <stdexcept>
 
 #include "dyadic/lsq/step_sequence.hpp"
@@ -98,7 +99,7 @@ std::vector<int> parallel_stages(int n, const std::vector<Step>& steps) {
 std::vector<Step> in_stage_order(int n, const std::vector<Step>& steps) {
   const std::vector<int> stage = parallel_stages(n, steps);
   std::vector<int> order(steps.size());
-  for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+  std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return stage[a] < stage[b]; });
   std::vector<Step> out;
   for (int k : order) out.push_back(steps[k]);
