@@ -457,6 +457,42 @@ TEST_F(BipedBoundaryTest, AGivenUpContactIsReleasedOnceItsPlannedForceIsBelowThe
   EXPECT_EQ(active[0], 0.0);
 }
 
+TEST(BipedBoundaryTestOfAHinge, AnElbowJustBeyondItsStopAtMinusPiIsHeldThereNotReadAsBeyondTheUpperStop) {
+  // Table 6.6's elbow: sin(-pi/2) <= b' <= 0, i.e. -pi <= phi <= 0. Folded to phi = -pi - 0.01 and
+  // still folding (theta' = -0.5 rad/s), it is beyond its lower stop: (6.16) demands +k 0.5 > the
+  // predicted 0, so Table 6.16 activates the lower bound. Taken with a' >= 0, b' reads +0.99999,
+  // beyond neither bound as b' - b_l and b_u - b' -- the blind spot the signs of the gap avoid.
+  const model::Model m = biped();
+  const mechanics::StateVector sv{m};
+  const int elbow = m.dof_index("elbow_1");
+  control::BoundaryTestOptions o;
+  o.dofs = {elbow}, o.k = 100;
+  control::Graph g;
+  g.input("estimate", sv.size()), g.input("accelerations", control::accelerations_width(m)),
+      g.input("constraint forces", static_cast<int>(m.dofs.size()));
+  g.add(std::make_unique<control::BoundaryTest>(m, o));
+  g.finalize();
+  g.reset();
+  control::Signals& s = g.signals();
+  const auto at = [&](double phi, double rate) {
+    model::State st = standing_state();
+    const model::Dof& d = m.dofs[elbow];
+    ga::Spinor& S = st.link_spinor[m.hinges[d.hinge].links[d.link].spinor];
+    S.a = std::cos(phi / 2), S.b = std::sin(phi / 2) * d.axis;
+    st.theta[d.index_in_kind] = rate;
+    sv.pack(st, s[s.id("estimate")]);
+    g.cycle();
+    return s[s.id("boundary active")][0];
+  };
+  constexpr double pi = std::numbers::pi;
+  EXPECT_EQ(at(-pi + 0.01, -0.5), 0.0);  // inside, folding towards the stop: free
+  EXPECT_EQ(at(-pi - 0.01, -0.5), 1.0);  // beyond -pi, folding on: held at the lower stop
+  g.reset();
+  EXPECT_EQ(at(-pi - 0.01, +0.5), 0.0);  // beyond, but coming back inside by itself: not held
+  g.reset();
+  EXPECT_EQ(at(0.01, 0.5), 1.0);  // beyond the upper stop at 0, opening on: held there
+}
+
 // ---- the estimate (information processing level)
 
 TEST(BipedEstimate, RecoversTheTorsoPitchAndHeightFromJointAnglesAndContacts) {
@@ -699,8 +735,8 @@ TEST(BipedController, TheMeanVelocityIsTheDemandNotTheMinimum) {
 TEST(BipedController, WalksAtOneMeterPerSecondWithTheStanceBallDamped) {
   // Ours (ball_damping, docs/biped.md): a standing foot on its ball alone has its roll damped.
   // Without it (Table G.3's 1e-8 on the foot's rotation) the optimum rolls the stance foot over
-  // its ball at up to 20 rad/s, throwing the robot up, and walk_1.0 falls (measured: at 10.06 s);
-  // with it walk_1.0 walks the 30 s at the demand (measured: 39 strikes, mean 1.01 m/s).
+  // its ball at up to 20 rad/s, throwing the robot up, and walk_1.0 falls (measured: at 14.16 s);
+  // with it walk_1.0 walks the 30 s at the demand (measured: 39 strikes, mean 1.02 m/s).
   const auto run = [](const char* damping, double duration) {
     const sim::Scenario sc = biped_case_with("walk_1.0.yaml", std::string("  ball_damping: ") + damping);
     EXPECT_EQ(std::any_cast<const control::BipedControllerOptions&>(sc.controller.external).ball_damping, std::stod(damping));
@@ -710,7 +746,7 @@ TEST(BipedController, WalksAtOneMeterPerSecondWithTheStanceBallDamped) {
   EXPECT_FALSE(damped.fell) << damped.fall_cause << " at " << damped.t_fall.value_or(-1);
   EXPECT_GE(damped.steps, 30);
   EXPECT_NEAR(damped.mean_velocity.value_or(0.0), 1.0, 0.1);
-  const sim::WalkMetrics thesis = run("0", 11.0);
+  const sim::WalkMetrics thesis = run("0", 20.0);
   EXPECT_TRUE(thesis.fell);
 }
 

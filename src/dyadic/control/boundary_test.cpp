@@ -80,9 +80,13 @@ void BoundaryTest::evaluate(Signals& sig) {
   for (size_t e = 0; e < o_.dofs.size(); ++e, ++i) {
     const int d = o_.dofs[e];
     const model::Dof& dof = m_.dofs[d];
-    const double q = mechanics::bound_coordinate(m_, s_, d);
     const double demand = -o_.k * mechanics::dof_rate(m_, s_, d);  // (6.16)
-    const double d_min = dof.lower - q, d_max = dof.upper - q, d_acc = demand - acc[6 * N + d];
+    // Table 6.16's ds'_min = b_l - b' and ds'_max = b_u - b' enter only by their signs; they are
+    // taken from the gap of the link spinor, which, unlike b', changes sign also at a bound at
+    // phi = +-pi (the elbows' sin(-pi/2)), where b' taken with a' >= 0 jumps to the other end.
+    const double d_min = std::isfinite(dof.lower) ? -mechanics::bound_gap(m_, s_, d, -1, dof.lower) : -1.0;
+    const double d_max = std::isfinite(dof.upper) ? mechanics::bound_gap(m_, s_, d, +1, dof.upper) : 1.0;
+    const double d_acc = demand - acc[6 * N + d];
     const double f = cf[d];
     int& side = side_[e];
     if (side == 0) {

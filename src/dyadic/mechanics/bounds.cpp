@@ -6,13 +6,6 @@
 
 namespace dyadic::mechanics {
 
-double bound_coordinate(const model::Model& m, const model::State& st, int d) {
-  const model::Dof& dof = m.dofs[d];
-  if (dof.kind == model::DofKind::translation) return st.s[dof.index_in_kind];
-  const ga::Spinor& S = st.link_spinor[m.hinges[dof.hinge].links[dof.link].spinor];
-  return (S.a >= 0 ? 1.0 : -1.0) * ga::dot(S.b, dof.axis);  // sin(phi/2) with a' >= 0
-}
-
 double bound_gap(const model::Model& m, const model::State& st, int d, int side, double bound) {
   const model::Dof& dof = m.dofs[d];
   if (dof.kind == model::DofKind::translation) return side < 0 ? st.s[dof.index_in_kind] - bound : bound - st.s[dof.index_in_kind];
@@ -38,9 +31,8 @@ BoundState bound_state(const model::Model& m, const model::State& st, int d) {
   const model::Dof& dof = m.dofs[d];
   if (dof.kind == model::DofKind::rotation && m.hinges[dof.hinge].links[dof.link].rotation != model::RotationKind::pin)
     return BoundState::free;
-  const double q = bound_coordinate(m, st, d);
-  if (q <= dof.lower) return BoundState::lower;
-  if (q >= dof.upper) return BoundState::upper;
+  if (std::isfinite(dof.lower) && bound_gap(m, st, d, -1, dof.lower) <= 0) return BoundState::lower;
+  if (std::isfinite(dof.upper) && bound_gap(m, st, d, +1, dof.upper) <= 0) return BoundState::upper;
   return BoundState::free;
 }
 

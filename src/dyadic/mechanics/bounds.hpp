@@ -13,10 +13,6 @@ namespace dyadic::mechanics {
 
 enum class BoundState { free, lower, upper };
 
-/// The coordinate a dof's bounds refer to: b'_ajk = sin(phi/2) of its link spinor taken with
-/// a' >= 0 (rotations, Table 6.6), or s'_ajk (translations).
-double bound_coordinate(const model::Model& model, const model::State& state, int dof);
-
 /// How far a dof is inside one of its bounds (side -1: the lower, +1: the upper), positive inside,
 /// zero on it, negative beyond: s' - lower or upper - s' (translations); for pins
 /// sin((phi - phi_l) / 2) = b' a_l - a' b_l, resp. sin((phi_u - phi) / 2), with the bound's spinor
@@ -29,8 +25,8 @@ double bound_gap(const model::Model& model, const model::State& state, int dof, 
 /// The rate of a dof: theta'_ajk (rotations) or sdot'_ajk (translations).
 double dof_rate(const model::Model& model, const model::State& state, int dof);
 
-/// Where a dof is relative to its bounds. Rotations (pins): the bound is on b'_ajk = sin(phi/2) of
-/// the link spinor taken with a' >= 0 (Table 6.6); ball dofs have no bounds. Translations: s'_ajk.
+/// Where a dof is relative to its bounds, by bound_gap: rotations (pins) on b'_ajk = sin(phi/2) of
+/// the link spinor (Table 6.6), translations on s'_ajk; ball dofs have no bounds.
 BoundState bound_state(const model::Model& model, const model::State& state, int dof);
 
 /// Sets D0 = `weight` and z_d = 0 on the column of every dof at a bound (other entries untouched),
