@@ -11,13 +11,20 @@ other:
             0.3, 0.5, 0.7, 0.9 m/s
   holdout   2 postures (knees 0.15 / ankles -0.2 / hips 0.08, knees 0.05 / ankles -0.1) x
             0.2, 0.4, 0.6, 0.8, 1.0 m/s
+  random    --runs N conditions drawn with --seed S (neither grid's points): the demanded velocity
+            uniform in [0.1, 1.1] m/s, the knees uniform in [0.03, 0.2] rad, the ankles at minus the
+            knee minus [0.03, 0.1], the hips in [0, 0.1] (both legs alike); the share that walks
+            comes with its 95 % (Wilson) interval, so that two variants can be told apart from noise
 
   python3 python/biped_grid.py --grid holdout --duration 12 knee_flex=0 release_force=0
+  python3 python/biped_grid.py --grid random --runs 60 --duration 30 --plant mujoco
 Writes the results as JSON with --json FILE. Runs two simulations at a time.
 """
 import argparse
 import json
+import math
 import os
+import random
 import re
 import subprocess
 import sys
@@ -33,6 +40,29 @@ GRIDS = {
                 [{'knee_r': 0.15, 'knee_l': 0.15, 'ankle_r': -0.2, 'ankle_l': -0.2, 'hip_r': 0.08, 'hip_l': 0.08},
                  {'knee_r': 0.05, 'knee_l': 0.05, 'ankle_r': -0.1, 'ankle_l': -0.1}]),
 }
+def random_points(runs, seed):
+    """(velocity, posture) pairs drawn from the ranges of the docstring, reproducible by seed."""
+    rng = random.Random(seed)
+    points = []
+    for _ in range(runs):
+        v = round(rng.uniform(0.1, 1.1), 3)
+        knee = round(rng.uniform(0.03, 0.2), 3)
+        ankle = round(-knee - rng.uniform(0.03, 0.1), 3)
+        hip = round(rng.uniform(0.0, 0.1), 3)
+        points.append((v, {'knee_r': knee, 'knee_l': knee, 'ankle_r': ankle, 'ankle_l': ankle, 'hip_r': hip, 'hip_l': hip}))
+    return points
+
+
+def wilson(k, n, z=1.96):
+    """The 95 % Wilson score interval of a proportion k / n."""
+    if n == 0:
+        return (0.0, 1.0)
+    p = k / n
+    c = (p + z * z / (2 * n)) / (1 + z * z / n)
+    h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return (max(0.0, c - h), min(1.0, c + h))
+
+
 DEFAULT_SCENARIO = os.path.join(ROOT, 'examples/biped/cases/walk_0.5.yaml')
 
 
@@ -56,13 +86,14 @@ def scenario_text(base, duration, velocity, posture, keys):
     return text
 
 
-def run_point(dyadic, work, base, duration, velocity, k, posture, keys):
+def run_point(dyadic, work, base, duration, plant, velocity, k, posture, keys):
     tag = f'{velocity}_{k}'
     case = os.path.join(work, tag + '.yaml')
     with open(case, 'w') as f:
         f.write(scenario_text(base, duration, velocity, posture, keys))
     out = os.path.join(work, tag)
-    p = subprocess.run([dyadic, 'simulate', case, '--out', out, '--quiet'], capture_output=True, text=True)
+    cmd = [dyadic, 'simulate', case, '--out', out, '--quiet'] + (['--plant', plant] if plant else [])
+    p = subprocess.run(cmd, capture_output=True, text=True)
     try:
         summary = json.load(open(os.path.join(out, 'summary.json')))
     except (OSError, ValueError):
@@ -77,10 +108,13 @@ def run_point(dyadic, work, base, duration, velocity, k, posture, keys):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     ap.add_argument('keys', nargs='*', help='controller keys, key=value')
-    ap.add_argument('--grid', choices=sorted(GRIDS), default='tuning')
+    ap.add_argument('--grid', choices=sorted(GRIDS) + ['random'], default='tuning')
     ap.add_argument('--scenario', default=DEFAULT_SCENARIO,
                     help='the biped scenario whose posture, velocity and controller keys are varied (default: walk_0.5.yaml)')
     ap.add_argument('--duration', type=float, default=12.0, help='[s] per run')
+    ap.add_argument('--runs', type=int, default=40, help='--grid random: how many conditions')
+    ap.add_argument('--seed', type=int, default=1, help='--grid random: the seed of the draws')
+    ap.add_argument('--plant', choices=['native', 'mujoco'], help="the plant (default: the scenario's)")
     ap.add_argument('--dyadic', default=os.path.join(ROOT, 'build/apps/dyadic'))
     ap.add_argument('--json', help='write the results to this file')
     a = ap.parse_args()
@@ -89,25 +123,41 @@ def main():
         if '=' not in kv:
             ap.error(f'"{kv}" is not key=value')
         keys.append(tuple(kv.split('=', 1)))
-    velocities, postures = GRIDS[a.grid]
-    points = [(v, k, p) for k, p in enumerate(postures) for v in velocities]
+    if a.runs < 1:
+        ap.error('--runs must be >= 1')
+    if a.grid == 'random':
+        points = [(v, k, p) for k, (v, p) in enumerate(random_points(a.runs, a.seed))]
+    else:
+        velocities, postures = GRIDS[a.grid]
+        points = [(v, k, p) for k, p in enumerate(postures) for v in velocities]
     with tempfile.TemporaryDirectory() as work, ThreadPoolExecutor(2) as ex:
-        results = list(ex.map(lambda x: run_point(a.dyadic, work, a.scenario, a.duration, *x, keys), points))
-    print(f'grid {a.grid}, scenario {os.path.relpath(a.scenario, ROOT)}, {a.duration} s, keys {dict(keys) or "(defaults)"}')
-    print('posture | ' + ' '.join(f'{v:>9}' for v in velocities) + '   (time to the fall or the end [s] / strikes)')
-    for k in range(len(postures)):
-        row = [r for r in results if r['posture'] == k]
-        print(f'{k:7d} | ' + ' '.join(f"{r['t_fall_or_end']:5.1f}/{r['steps'] or 0:<3d}" for r in row))
+        results = list(ex.map(lambda x: run_point(a.dyadic, work, a.scenario, a.duration, a.plant, *x, keys), points))
+    drawn = f' ({a.runs} runs, seed {a.seed})' if a.grid == 'random' else ''
+    print(f'grid {a.grid}{drawn}, scenario '
+          f'{os.path.relpath(a.scenario, ROOT)}, plant {a.plant or "of the scenario"}, {a.duration} s, keys {dict(keys) or "(defaults)"}')
+    if a.grid == 'random':
+        print('velocity  knee   ankle  hip   | time to the fall or the end [s] / strikes')
+        for r in results:
+            i = r['initial']
+            print(f"{r['velocity']:8.3f} {i['knee_r']:5.3f} {i['ankle_r']:6.3f} {i['hip_r']:5.3f} | "
+                  f"{r['t_fall_or_end']:5.1f}/{r['steps'] or 0:<3d}{' fell' if r['fell'] else ''}")
+    else:
+        print('posture | ' + ' '.join(f'{v:>9}' for v in velocities) + '   (time to the fall or the end [s] / strikes)')
+        for k in range(len(postures)):
+            row = [r for r in results if r['posture'] == k]
+            print(f'{k:7d} | ' + ' '.join(f"{r['t_fall_or_end']:5.1f}/{r['steps'] or 0:<3d}" for r in row))
     falls = sorted(r['t_fall_or_end'] for r in results if r['fell'])
     median = lambda x: None if not x else round(x[len(x) // 2] if len(x) % 2 else 0.5 * (x[len(x) // 2 - 1] + x[len(x) // 2]), 2)
     all_runs = sorted(r['t_fall_or_end'] for r in results)
     no_step = sum(1 for r in results if not r['steps'])
-    print(f'{len(results) - len(falls)} of {len(results)} runs did not fall; {no_step} took no step; '
+    walked = len(results) - len(falls)
+    lo, hi = wilson(walked, len(results))
+    print(f'{walked} of {len(results)} runs did not fall (95 % interval {100 * lo:.0f}-{100 * hi:.0f} %); {no_step} took no step; '
           f'median time to the fall or the end {median(all_runs)} s (of the falls: {median(falls)} s); '
           f'mean strikes {sum(r["steps"] or 0 for r in results) / len(results):.1f}')
     if a.json:
         with open(a.json, 'w') as f:
-            json.dump({'grid': a.grid, 'scenario': os.path.relpath(a.scenario, ROOT), 'duration': a.duration, 'keys': dict(keys), 'runs': results}, f, indent=1)
+            json.dump({'grid': a.grid, 'runs_drawn': a.runs if a.grid == 'random' else None, 'seed': a.seed if a.grid == 'random' else None, 'plant': a.plant, 'scenario': os.path.relpath(a.scenario, ROOT), 'duration': a.duration, 'keys': dict(keys), 'runs': results}, f, indent=1)
 
 
 if __name__ == '__main__':
