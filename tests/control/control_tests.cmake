@@ -21,6 +21,11 @@ add_test(NAME control.cartpole_search_script
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(control.cartpole_search_script PROPERTIES ENVIRONMENT "DYADIC_EXE=$<TARGET_FILE:dyadic>")
 
+# The biped grid script (python/biped_grid.py): its random held-out conditions and interval.
+add_test(NAME control.biped_grid_script
+         COMMAND /usr/bin/python3 -m unittest ${CMAKE_CURRENT_SOURCE_DIR}/python/test_biped_grid.py
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 # The biped report script (python/report_biped.py) on synthetic results.
 add_test(NAME control.report_biped_script
          COMMAND /usr/bin/python3 -m unittest ${CMAKE_CURRENT_SOURCE_DIR}/python/test_report_biped.py
