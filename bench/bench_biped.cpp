@@ -18,6 +18,10 @@
 //                                    of the mapped qvel over the neighbouring samples (one-sided at
 //                                    the start of the run)
 //   BM_Baseline_MjForward/<fx>       qpos, qvel, ctrl (the input the plant held) in, mj_forward
+// And the other controller of the comparison (docs/biped.md, "Ours beside SIMBICON"):
+//   BM_Baseline_Simbicon             one step() of the SIMBICON baseline (examples/biped/cases/
+//                                    simbicon.yaml, 1 kHz, full state) on its own closed loop's
+//                                    measurements, samples 0..1999 (t = 0..2 s), replayed in order
 //
 // Counters: allocs = operator new calls per iteration in the timed loop (must be 0); flops = the
 // implicit nodes' Plan::total() per solve (ImplicitInfo; the cycle: their sum), compared with the
@@ -39,6 +43,8 @@
 
 #include "control_replay.hpp"
 #include "dyadic/control/biped_parts.hpp"
+#include "dyadic/control/scenario_controllers.hpp"
+#include "dyadic/control/simbicon.hpp"
 #include "dyadic/sim/mujoco_plant.hpp"
 #include "dyadic/sim/run.hpp"
 
@@ -113,6 +119,66 @@ void BM_Mj(benchmark::State& st, const MjStates* s, int window, bool inverse) {
   st.SetItemsProcessed(st.iterations());
   st.counters["nv"] = s->m->nv;
   st.counters["ncon"] = s->mean_ncon;
+}
+
+// The SIMBICON baseline's closed loop recorded (measurements and u), for replaying its step().
+struct SimbiconReplay {
+  sim::Scenario sc;
+  std::unique_ptr<sim::Controller> ctl;
+  std::vector<sim::Measurement> ys;
+  std::vector<std::vector<double>> us;
+  explicit SimbiconReplay(const std::string& file, int window) : sc(control::load_scenario_file(file)) {
+    struct Rec final : sim::RunObserver {
+      SimbiconReplay* r;
+      void on_sample(const sim::Sample& s) override {
+        r->ys.push_back(*s.y), r->us.emplace_back(s.u_demanded.begin(), s.u_demanded.end());
+      }
+    } rec;
+    rec.r = this;
+    {
+      auto plant = sim::make_plant("native", sc);
+      auto closed = sim::make_controller(sc);
+      sim::Sensors sensors(sc.model, sc.measurement);
+      sim::RunSetup setup = sim::run_setup(sc);
+      setup.periods = std::min<long long>(setup.periods, window);
+      sim::run(*plant, *closed, sensors, sim::initial_state(sc), setup, &rec);
+    }
+    if (static_cast<int>(ys.size()) < window) throw std::runtime_error(file + ": the SIMBICON run is shorter than the window");
+    ys.resize(window), us.resize(window);
+    ctl = sim::make_controller(sc);
+    if (!dynamic_cast<control::SimbiconController*>(ctl.get())) throw std::runtime_error(file + ": not a simbicon controller");
+    // The replay gives the closed loop's u exactly.
+    std::vector<double> u(us.front().size());
+    double du = 0.0;
+    for (int i = 0; i < window; ++i) {
+      ctl->step(ys[i].t, ys[i], u);
+      for (size_t a = 0; a < u.size(); ++a) du = std::max(du, std::abs(u[a] - us[i][a]));
+    }
+    std::printf("== /simbicon: %s, samples 0..%d (t = %.3f..%.3f s) replayed: max |u - u_closed_loop| = %.3g\n\n", file.c_str(),
+                window - 1, ys.front().t, ys.back().t, du);
+    if (du != 0.0) throw std::runtime_error("the SIMBICON replay does not reproduce its closed loop");
+  }
+};
+
+void BM_Simbicon(benchmark::State& st, SimbiconReplay* r) {
+  auto& c = dynamic_cast<control::SimbiconController&>(*r->ctl);
+  std::vector<double> u(r->us.front().size());
+  const int window = static_cast<int>(r->ys.size());
+  c.reset();
+  int i = 0;
+  const long long a0 = allocs();
+  for (auto _ : st) {
+    c.step(r->ys[i].t, r->ys[i], u);
+    benchmark::DoNotOptimize(u.data());
+    benchmark::ClobberMemory();
+    if (++i == window) {  // back to the start: every timed step is one of the closed loop
+      st.PauseTiming();
+      c.reset(), i = 0;
+      st.ResumeTiming();
+    }
+  }
+  set_allocs(st, a0);
+  st.SetItemsProcessed(st.iterations());
 }
 
 // The torso's lowest height over the window and the recorded window's plausibility as a replay of
@@ -205,6 +271,8 @@ int main(int argc, char** argv) {
       benchmark::RegisterBenchmark(((inverse ? "BM_Baseline_MjInverse" : "BM_Baseline_MjForward") + sfx).c_str(), BM_Mj,
                                    mj[k].get(), fixtures[k]->window(), inverse);
   }
+  SimbiconReplay simbicon(dir + "simbicon.yaml", 2000);
+  benchmark::RegisterBenchmark("BM_Baseline_Simbicon", BM_Simbicon, &simbicon);
   Reporter rep;
   benchmark::RunSpecifiedBenchmarks(&rep);
 
@@ -237,7 +305,8 @@ int main(int argc, char** argv) {
       std::printf(" %.0f | cycle / it = %.1f | |", x, t("BM_ControlCycle" + sfx) / x);
     }
   }
-  std::printf("\n");
+  std::printf("\n| SIMBICON step() (simbicon.yaml, 1 kHz) | %.0f | cycle / it = %.1f (walk_0.5) | |\n",
+              t("BM_Baseline_Simbicon"), t("BM_ControlCycle/walk_0.5") / t("BM_Baseline_Simbicon"));
   benchmark::Shutdown();
   return 0;
 }

@@ -54,22 +54,22 @@ void complete_state(const model::Model& m, const std::vector<TreeHinge>& tree, m
   for (const TreeHinge& t : tree) {
     const model::Hinge& h = m.hinges[t.hinge];
     if (!t.reversed) {  // beta = {R_alpha|X_alpha}{S'_a|s'_a}, velocities by (3.51), (3.52)
-      kin.update(m, st);
+      kin.update_hinge(m, st, t.hinge);
       st.R[h.beta] = kin.end(t.hinge).S;
       st.X[h.beta] = kin.end(t.hinge).s;
       st.omega[h.beta] = kin.end(t.hinge).theta;
       st.Xdot[h.beta] = st.Xdot[h.alpha] + end_velocity_relative(m, st, kin, t.hinge);
     } else {  // alpha = {R_beta|X_beta}{S'_a|s'_a}^-1: the chain evaluated from an identity alpha
       st.R[h.alpha] = {}, st.X[h.alpha] = {};
-      kin.update(m, st);
+      kin.update_hinge(m, st, t.hinge);
       const ga::Displacement rel{kin.end(t.hinge).S, kin.end(t.hinge).s};
       const ga::Displacement alpha = ga::Displacement{st.R[h.beta], st.X[h.beta]} * ga::inverse(rel);
       st.R[h.alpha] = alpha.r, st.X[h.alpha] = alpha.a;
       st.omega[h.alpha] = {};
-      kin.update(m, st);  // world axes now right; theta of the end = omega_alpha + relative rates
+      kin.update_hinge(m, st, t.hinge);  // world axes now right; theta of the end = omega_alpha + relative rates
       st.omega[h.alpha] = st.omega[h.beta] - kin.end(t.hinge).theta;
       st.Xdot[h.alpha] = {};
-      kin.update(m, st);
+      kin.update_hinge(m, st, t.hinge);
       st.Xdot[h.alpha] = st.Xdot[h.beta] - end_velocity_relative(m, st, kin, t.hinge);
     }
   }

@@ -11,13 +11,19 @@ Kinematics::Kinematics(const model::Model& model) : axis_(model.dofs.size()), ar
   frames_.resize(total);
 }
 
-void Kinematics::update(const model::Model& model, const model::State& st) { recurse<true>(model, st); }
+void Kinematics::update(const model::Model& model, const model::State& st) {
+  for (int a = 0; a < model.num_hinges(); ++a) recurse<true>(model, st, a);
+}
 
-void Kinematics::update_positions(const model::Model& model, const model::State& st) { recurse<false>(model, st); }
+void Kinematics::update_positions(const model::Model& model, const model::State& st) {
+  for (int a = 0; a < model.num_hinges(); ++a) recurse<false>(model, st, a);
+}
+
+void Kinematics::update_hinge(const model::Model& model, const model::State& st, int a) { recurse<true>(model, st, a); }
 
 template <bool Rates>
-void Kinematics::recurse(const model::Model& model, const model::State& st) {
-  for (int a = 0; a < model.num_hinges(); ++a) {
+void Kinematics::recurse(const model::Model& model, const model::State& st, int a) {
+  {
     const model::Hinge& hinge = model.hinges[a];
     const int n = static_cast<int>(hinge.links.size());
     LinkFrame* F = frames_.data() + first_[a];

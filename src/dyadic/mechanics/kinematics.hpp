@@ -31,6 +31,9 @@ class Kinematics {
   /// as update's (theta, g and h keep the values of the last update). All the positional and the
   /// velocity task read (their fill); the dynamical task needs update.
   void update_positions(const model::Model& model, const model::State& state);
+  /// update for hinge a alone: its frames, and the axes and arms of its dofs (a hinge's chain
+  /// depends only on its body alpha and its own dofs).
+  void update_hinge(const model::Model& model, const model::State& state, int a);
 
   /// Frame j of hinge a, j = 0 .. n_a: frame(a, 0) is ^1S_a, ^1s_a (the end of the chain, S_a and
   /// s_a of (3.33), (3.34)); frame(a, n_a) is body alpha. Link j (0-based) maps frame j + 1 to j.
@@ -43,7 +46,7 @@ class Kinematics {
 
  private:
   template <bool Rates>
-  void recurse(const model::Model& model, const model::State& state);
+  void recurse(const model::Model& model, const model::State& state, int a);
 
   std::vector<int> first_;
   std::vector<LinkFrame> frames_;
