@@ -37,6 +37,32 @@ TEST(Kinematics, RecursionEqualsTheCompositionOfTheLinks) {
   }
 }
 
+// update_hinge(a) is update restricted to hinge a: the same frames, axes and arms bit for bit
+// (complete_state relies on it, one hinge per step of the tree).
+TEST(Kinematics, OneHingesUpdateEqualsTheFullUpdateOnThatHinge) {
+  std::mt19937_64 rng(23);
+  for (const auto& [name, m] : testing::example_models()) {
+    Kinematics full(m), one(m);
+    for (int trial = 0; trial < 3; ++trial) {
+      const model::State s = testing::random_state(m, rng);
+      full.update(m, s);
+      for (int a = 0; a < m.num_hinges(); ++a) {
+        one.update_hinge(m, s, a);
+        const model::Hinge& h = m.hinges[a];
+        for (int j = 0; j <= static_cast<int>(h.links.size()); ++j) {
+          const LinkFrame &f = full.frame(a, j), &o = one.frame(a, j);
+          EXPECT_TRUE(f.S.a == o.S.a && f.S.b == o.S.b && f.s == o.s && f.theta == o.theta && f.g == o.g && f.h == o.h)
+              << name << " hinge " << a << " frame " << j;
+        }
+        for (const model::Link& link : h.links) {
+          for (int d : link.rotation_dofs) EXPECT_TRUE(full.axis(d) == one.axis(d) && full.arm(d) == one.arm(d)) << name << " dof " << d;
+          for (int d : link.translation) EXPECT_TRUE(full.axis(d) == one.axis(d)) << name << " dof " << d;
+        }
+      }
+    }
+  }
+}
+
 // Residuals of the tree hinges vanish; for the biped, the foot-ground hinges are left out and the
 // torso is given, so every other hinge is entered at beta (the reversed path).
 TEST(Kinematics, CompletedStatesSatisfyTheTreeConstraints) {
