@@ -248,6 +248,9 @@ struct Reporter : benchmark::ConsoleReporter {
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   const std::string dir = DYADIC_EXAMPLES_DIR "/biped/cases/";
+  // The SIMBICON baseline's replay is built first: built after the fixtures, it made the cycle
+  // measure 2-3 % slower in alternating runs (the same cycle code; memory placement, presumably).
+  SimbiconReplay simbicon(dir + "simbicon.yaml", 2000);
   std::vector<std::unique_ptr<bench::ControlReplay>> fixtures;
   fixtures.push_back(std::make_unique<bench::ControlReplay>(bench::ReplayOptions{
       .scenario = dir + "stand.yaml", .k0 = 0, .window = 200, .suffix = "/stand", .premeasure_cycles = 2000}));
@@ -271,7 +274,6 @@ int main(int argc, char** argv) {
       benchmark::RegisterBenchmark(((inverse ? "BM_Baseline_MjInverse" : "BM_Baseline_MjForward") + sfx).c_str(), BM_Mj,
                                    mj[k].get(), fixtures[k]->window(), inverse);
   }
-  SimbiconReplay simbicon(dir + "simbicon.yaml", 2000);
   benchmark::RegisterBenchmark("BM_Baseline_Simbicon", BM_Simbicon, &simbicon);
   Reporter rep;
   benchmark::RunSpecifiedBenchmarks(&rep);

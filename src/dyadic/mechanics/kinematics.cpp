@@ -11,19 +11,17 @@ Kinematics::Kinematics(const model::Model& model) : axis_(model.dofs.size()), ar
   frames_.resize(total);
 }
 
-void Kinematics::update(const model::Model& model, const model::State& st) {
-  for (int a = 0; a < model.num_hinges(); ++a) recurse<true>(model, st, a);
-}
+void Kinematics::update(const model::Model& model, const model::State& st) { recurse<true>(model, st, 0, model.num_hinges()); }
 
 void Kinematics::update_positions(const model::Model& model, const model::State& st) {
-  for (int a = 0; a < model.num_hinges(); ++a) recurse<false>(model, st, a);
+  recurse<false>(model, st, 0, model.num_hinges());
 }
 
-void Kinematics::update_hinge(const model::Model& model, const model::State& st, int a) { recurse<true>(model, st, a); }
+void Kinematics::update_hinge(const model::Model& model, const model::State& st, int a) { recurse<true>(model, st, a, a + 1); }
 
 template <bool Rates>
-void Kinematics::recurse(const model::Model& model, const model::State& st, int a) {
-  {
+void Kinematics::recurse(const model::Model& model, const model::State& st, int begin, int end) {
+  for (int a = begin; a < end; ++a) {
     const model::Hinge& hinge = model.hinges[a];
     const int n = static_cast<int>(hinge.links.size());
     LinkFrame* F = frames_.data() + first_[a];

@@ -46,7 +46,7 @@ class Kinematics {
 
  private:
   template <bool Rates>
-  void recurse(const model::Model& model, const model::State& state, int a);
+  void recurse(const model::Model& model, const model::State& state, int begin, int end);  // hinges begin..end-1
 
   std::vector<int> first_;
   std::vector<LinkFrame> frames_;
