@@ -128,23 +128,9 @@ struct SimbiconReplay {
   std::vector<sim::Measurement> ys;
   std::vector<std::vector<double>> us;
   explicit SimbiconReplay(const std::string& file, int window) : sc(control::load_scenario_file(file)) {
-    struct Rec final : sim::RunObserver {
-      SimbiconReplay* r;
-      void on_sample(const sim::Sample& s) override {
-        r->ys.push_back(*s.y), r->us.emplace_back(s.u_demanded.begin(), s.u_demanded.end());
-      }
-    } rec;
-    rec.r = this;
-    {
-      auto plant = sim::make_plant("native", sc);
-      auto closed = sim::make_controller(sc);
-      sim::Sensors sensors(sc.model, sc.measurement);
-      sim::RunSetup setup = sim::run_setup(sc);
-      setup.periods = std::min<long long>(setup.periods, window);
-      sim::run(*plant, *closed, sensors, sim::initial_state(sc), setup, &rec);
-    }
-    if (static_cast<int>(ys.size()) < window) throw std::runtime_error(file + ": the SIMBICON run is shorter than the window");
-    ys.resize(window), us.resize(window);
+    bench::ClosedLoop r = bench::record_closed_loop(sc, window);
+    if (static_cast<int>(r.ys.size()) < window) throw std::runtime_error(file + ": the SIMBICON run is shorter than the window");
+    ys.assign(r.ys.begin(), r.ys.begin() + window), us.assign(r.us.begin(), r.us.begin() + window);
     ctl = sim::make_controller(sc);
     if (!dynamic_cast<control::SimbiconController*>(ctl.get())) throw std::runtime_error(file + ": not a simbicon controller");
     // The replay gives the closed loop's u exactly.
@@ -248,8 +234,9 @@ struct Reporter : benchmark::ConsoleReporter {
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   const std::string dir = DYADIC_EXAMPLES_DIR "/biped/cases/";
-  // The SIMBICON baseline's replay is built first: built after the fixtures, it made the cycle
-  // measure 2-3 % slower in alternating runs (the same cycle code; memory placement, presumably).
+  // The SIMBICON baseline's replay is built first. Setup-only changes (where and how this replay
+  // is built) moved the measured cycle by 2-3 % in alternating runs with the cycle's code the
+  // same (heap placement, presumably); built first measured lowest of the variants tried.
   SimbiconReplay simbicon(dir + "simbicon.yaml", 2000);
   std::vector<std::unique_ptr<bench::ControlReplay>> fixtures;
   fixtures.push_back(std::make_unique<bench::ControlReplay>(bench::ReplayOptions{

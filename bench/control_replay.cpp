@@ -50,19 +50,6 @@ namespace {
 
 using Clock = ThreadCpuClock;
 
-class Recorder final : public sim::RunObserver {
- public:
-  void on_sample(const sim::Sample& s) override {
-    ys.push_back(*s.y);
-    us.emplace_back(s.u_demanded.begin(), s.u_demanded.end());
-    applied.emplace_back(s.u_applied.begin(), s.u_applied.end());
-    states.push_back(*s.state);
-  }
-  std::vector<sim::Measurement> ys;
-  std::vector<std::vector<double>> us, applied;
-  std::vector<model::State> states;
-};
-
 // Median of 5 rounds of `passes` passes over the window of fn(i), per item [ns] of `C`'s time.
 template <class C = Clock, class Fn>
 double time_per_item_ns(Fn&& fn, int passes, int window) {
@@ -80,19 +67,30 @@ double time_per_item_ns(Fn&& fn, int passes, int window) {
 
 }  // namespace
 
+ClosedLoop record_closed_loop(const sim::Scenario& sc, long long periods) {
+  struct Recorder final : sim::RunObserver {
+    ClosedLoop r;
+    void on_sample(const sim::Sample& s) override {
+      r.ys.push_back(*s.y);
+      r.us.emplace_back(s.u_demanded.begin(), s.u_demanded.end());
+      r.applied.emplace_back(s.u_applied.begin(), s.u_applied.end());
+      r.states.push_back(*s.state);
+    }
+  } rec;
+  sim::NativePlant plant(sc.model, sc.plant);
+  auto ctl = sim::make_controller(sc);
+  sim::Sensors sensors(sc.model, sc.measurement);
+  sim::RunSetup setup = sim::run_setup(sc);
+  setup.periods = std::min(setup.periods, periods);
+  sim::run(plant, *ctl, sensors, sim::initial_state(sc), setup, &rec);
+  return std::move(rec.r);
+}
+
 ControlReplay::ControlReplay(ReplayOptions options) : o_(std::move(options)) {
   sc_ = control::load_scenario_file(o_.scenario);
   const long long end = o_.k0 + o_.window;  // the last sample recorded (the window's right neighbour)
   // The closed loop once: native plant, the scenario's controller, up to the window's end.
-  Recorder r;
-  {
-    sim::NativePlant plant(sc_.model, sc_.plant);
-    auto ctl = sim::make_controller(sc_);
-    sim::Sensors sensors(sc_.model, sc_.measurement);
-    sim::RunSetup setup = sim::run_setup(sc_);
-    setup.periods = std::min(setup.periods, end);
-    sim::run(plant, *ctl, sensors, sim::initial_state(sc_), setup, &r);
-  }
+  const ClosedLoop r = record_closed_loop(sc_, end);
   if (static_cast<long long>(r.ys.size()) <= end) throw std::runtime_error("run shorter than the window");
   prefix_.assign(r.ys.begin(), r.ys.begin() + o_.k0);
   for (int i = 0; i < o_.window; ++i)

@@ -63,6 +63,16 @@ struct ThreadCpuClock {
   }
 };
 
+/// One closed-loop run of a scenario (native plant, the scenario's controller) over its first
+/// `periods` samples: per sample what the controller got, its u, the input the plant held and the
+/// plant's true state.
+struct ClosedLoop {
+  std::vector<sim::Measurement> ys;
+  std::vector<std::vector<double>> us, applied;
+  std::vector<model::State> states;
+};
+ClosedLoop record_closed_loop(const sim::Scenario& scenario, long long periods);
+
 struct ReplayOptions {
   std::string scenario;  ///< scenario file (control::load_scenario_file)
   long long k0 = 0;      ///< first sample of the window
