@@ -106,6 +106,20 @@ TEST(BipedStateDetection, Example67HeelContactKeptAtTheEndOfAStep) {
   EXPECT_EQ(f[fz::TB_d5], 1.0);
 }
 
+TEST(BipedStateDetection, AStepHeelThatLeftOnceNoLongerKeepsItsBall) {
+  // A right step (SR = 1) with the right foot flat: Table 6.10's c_4 c_5 keeps the ball demanded.
+  // Once the latch (ours, heel_off_latch) has seen the heel leave, flat = 0 drops that term, so a
+  // heel that touches again does not take the ball back; the left foot's term is untouched.
+  std::array<double, fz::count> out{};
+  const std::array<double, 4> on{1, 1, 1, 1};
+  control::StateDetection::compute(0.3, 0.5, 0.0, -0.3, 0.0, 0.0, 0.0, on, on, on, out, 1.0);
+  ASSERT_EQ(out[fz::SR], 1.0);
+  EXPECT_EQ(out[fz::TB_d4], 1.0);
+  control::StateDetection::compute(0.3, 0.5, 0.0, -0.3, 0.0, 0.0, 0.0, on, on, on, out, 1.0, 0.0, false, {0.0, 1.0});
+  EXPECT_EQ(out[fz::TB_d4], 0.0);
+  EXPECT_EQ(out[fz::TB_d9], 1.0);
+}
+
 TEST(BipedStateDetection, StumblingFromTheTorsoFallingSpeed) {
   EXPECT_EQ(detect(0, 0, 0, 0, {1, 1, 1, 1}, {1, 1, 1, 1}, {1, 1, 1, 1}, -1, -0.5)[fz::ST], 0.0);
   EXPECT_NEAR(detect(0, 0, 0, 0, {1, 1, 1, 1}, {1, 1, 1, 1}, {1, 1, 1, 1}, -1, -0.85)[fz::ST], 0.5, 1e-12);
@@ -748,6 +762,28 @@ TEST(BipedController, WalksAtOneMeterPerSecondWithTheStanceBallDamped) {
   EXPECT_NEAR(damped.mean_velocity.value_or(0.0), 1.0, 0.1);
   const sim::WalkMetrics thesis = run("0", 20.0);
   EXPECT_TRUE(thesis.fell);
+}
+
+TEST(BipedController, AStepHeelThatBouncesBackDoesNotTakeBackItsBall) {
+  // The tuning grid's knees 0.2 / ankles -0.25 at a demanded 0.9 m/s (python/biped_grid.py).
+  // Without the latch the stepping heel lifts, touches again, and each touch keeps the ball for a
+  // cycle: the planned torques switch by 50-80 N m from cycle to cycle and the robot falls before
+  // its first strike (measured: 0.4 s). With it the step goes on (measured: 30 s, 37 strikes).
+  const auto run = [](bool latch) {
+    sim::Scenario sc = biped_case_with("walk_0.5.yaml", std::string("  heel_off_latch: ") + (latch ? "true" : "false"));
+    for (const char* d : {"knee_r", "knee_l"}) sc.initial_q[sc.model.dof_index(d)] = 0.2;
+    for (const char* d : {"ankle_r", "ankle_l"}) sc.initial_q[sc.model.dof_index(d)] = -0.25;
+    auto& o = std::any_cast<control::BipedControllerOptions&>(sc.controller.external);
+    EXPECT_EQ(o.heel_off_latch, latch);
+    o.velocity = {{0.0, 0.9}};
+    return walk_for(sc, latch ? 10.0 : 3.0);
+  };
+  const sim::WalkMetrics latched = run(true);
+  EXPECT_FALSE(latched.fell) << latched.fall_cause << " at " << latched.t_fall.value_or(-1);
+  EXPECT_GE(latched.steps, 10);
+  const sim::WalkMetrics thesis = run(false);
+  EXPECT_TRUE(thesis.fell);
+  EXPECT_LT(thesis.steps, 2);
 }
 
 TEST(BipedController, KeepsWalkingThroughTheTransitionsOfAVelocitySchedule) {

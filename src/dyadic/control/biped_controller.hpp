@@ -57,6 +57,8 @@ struct BipedControllerOptions {
   double release_force = 5.0;
   /// Ours [m]: IS's hysteresis band (StateDetectionOptions::is_hysteresis).
   double is_hysteresis = 0.0;
+  /// Ours: a stepping heel that left once does not re-keep its ball (StateDetectionOptions::heel_off_latch).
+  bool heel_off_latch = true;
   /// Ours [1/s^2]: the balance term of (6.29) while no step is wanted (ContactForcesOptions::
   /// balance_gain; 0 = the thesis), and whether it is one-sided (never against the demanded velocity).
   double balance_gain = 5.0;

@@ -34,7 +34,7 @@ void StateDetection::bind(const Signals& s) {
 void StateDetection::compute(double x1, double v1, double v1y, double x4, double v4, double x7, double v7,
                              const std::array<double, 4>& c, const std::array<double, 4>& tb,
                              const std::array<double, 4>& tbd, std::span<double> out, double rl, double is_band,
-                             bool is_prev) {
+                             bool is_prev, std::array<double, 2> flat) {
   using namespace fuzzy;
   // Table 6.8. IS steps from 0 to 1 at x = 0.02 (the text's 0.02 + 1e-20 is 0.02 in doubles).
   static const Interp is_f{{0.0, 0.0}, {0.02, 0.0}, {std::nextafter(0.02, 1.0), 1.0}, {0.03, 1.0}};
@@ -57,9 +57,9 @@ void StateDetection::compute(double x1, double v1, double v1y, double x4, double
   out[SR] = lim01(out[SR_d] + 1.0 - out[CR]);
   out[SL] = lim01(out[SL_d] + 1.0 - out[CL]);
   // Table 6.10 (the balls add c_4 c_5, c_9 c_10: a flat foot keeps its ball's contact demanded).
-  out[TB_d4] = lim01((1.0 - out[SR]) * tb[0] + 10.0 * tbd[0] * out[ER] * (1.0 - tb[0]) + c[0] * c[1]);
+  out[TB_d4] = lim01((1.0 - out[SR]) * tb[0] + 10.0 * tbd[0] * out[ER] * (1.0 - tb[0]) + flat[0] * c[0] * c[1]);
   out[TB_d5] = lim01((1.0 - out[SR]) * tb[1] + 10.0 * tbd[1] * out[ER] * (1.0 - tb[1]));
-  out[TB_d9] = lim01((1.0 - out[SL]) * tb[2] + 10.0 * tbd[2] * out[EL] * (1.0 - tb[2]) + c[2] * c[3]);
+  out[TB_d9] = lim01((1.0 - out[SL]) * tb[2] + 10.0 * tbd[2] * out[EL] * (1.0 - tb[2]) + flat[1] * c[2] * c[3]);
   out[TB_d10] = lim01((1.0 - out[SL]) * tb[3] + 10.0 * tbd[3] * out[EL] * (1.0 - tb[3]));
 }
 
@@ -79,8 +79,15 @@ void StateDetection::evaluate(Signals& sig) {
   const double rl_x = std::abs(x1 - x4) - std::abs(x1 - x7);
   if (rl_x > o_.rl_hysteresis) right_ = true;
   else if (rl_x < -o_.rl_hysteresis) right_ = false;
+  // The latch of the flat-foot term (see the header), on the previous cycle's SR.
+  for (int f = 0; f < 2; ++f) {
+    const double ball = c[2 * f], heel = c[2 * f + 1];
+    if (!o_.heel_off_latch || out[fuzzy::SR + f] <= 0.5 || ball < 0.5) heel_left_[f] = false;
+    else if (heel < 0.5) heel_left_[f] = true;
+  }
+  const std::array<double, 2> flat{heel_left_[0] ? 0.0 : 1.0, heel_left_[1] ? 0.0 : 1.0};
   compute(x1, s.Xdot[p_.torso].x, s.Xdot[p_.torso].y, x4, s.Xdot[p_.foot_r].x, x7, s.Xdot[p_.foot_l].x, c, tb, tbd, out,
-          o_.rl_hysteresis > 0 ? (right_ ? 1.0 : 0.0) : -1.0, o_.is_hysteresis, is_prev);
+          o_.rl_hysteresis > 0 ? (right_ ? 1.0 : 0.0) : -1.0, o_.is_hysteresis, is_prev, flat);
   auto kept = sig[kept_];
   for (int i = 0; i < 4; ++i) kept[i] = out[fuzzy::TB_d4 + i];
 }

@@ -24,6 +24,10 @@
 // 0.02 - is_hysteresis. With the thesis' step at 0.02, IS flickered from cycle to cycle when the
 // torso crept forward at a small demanded velocity, and each flicker gave up and took back the
 // stepping heel (docs/biped.md).
+// Ours (`heel_off_latch`): flat = 0 drops Table 6.10's c_4 c_5 (c_9 c_10) once the stepping foot's
+// heel has left the ground while SR > 0.5, until its ball leaves too or SR falls: a heel that
+// bounces back onto the ground would otherwise keep the ball again for a cycle, and each flicker
+// switched the planned torques by 50-80 N m (the robot 1 % lighter than its model fell so).
 //
 // Inputs: the contact switches [model's contacts], the boundary flags [bounded dofs] (TB_a2 at
 // the contacts' normal dofs), its own output (previous cycle); the estimate through a shared
@@ -54,6 +58,7 @@ struct StateDetectionOptions {
   std::array<int, 4> tb_index{};      ///< where TB_a2 of ball_r, heel_r, ball_l, heel_l sit in it
   double rl_hysteresis = 0.02;        ///< [m] binary RL with this band; 0: the thesis' fuzzy RL
   double is_hysteresis = 0.0;         ///< IS's band below its step at x = 0.02; 0: the thesis' IS
+  bool heel_off_latch = true;         ///< a stepping heel that left once does not re-keep its ball
 };
 
 class StateDetection final : public Node {
@@ -62,7 +67,7 @@ class StateDetection final : public Node {
                  StateDetectionOptions options, std::string name = "state detection");
   void bind(const Signals& signals) override;
   void evaluate(Signals& signals) override;
-  void reset() override { right_ = true; }
+  void reset() override { right_ = true, heel_left_ = {}; }
 
   /// Tables 6.8-6.10 as a pure function (tested on constructed cases): x1, v1 torso x and xdot,
   /// v1y torso ydot, x4, v4, x7, v7 the feet's x and xdot, c = switches of ball_r, heel_r, ball_l,
@@ -71,13 +76,14 @@ class StateDetection final : public Node {
   static void compute(double x1, double v1, double v1y, double x4, double v4, double x7, double v7,
                       const std::array<double, 4>& c, const std::array<double, 4>& tb,
                       const std::array<double, 4>& tb_d_prev, std::span<double> out, double rl = -1.0,
-                      double is_band = 0.0, bool is_prev = false);
+                      double is_band = 0.0, bool is_prev = false, std::array<double, 2> flat = {1.0, 1.0});
 
  private:
   BipedParts p_;  ///< indices only: copied, so the node needs nothing outside the graph
   std::shared_ptr<const EstimateKinematics> est_;
   StateDetectionOptions o_;
   bool right_ = true;
+  std::array<bool, 2> heel_left_{};  ///< per foot: its heel left during this step demand
   SignalId contact_, tb_, out_, kept_;
 };
 
