@@ -36,7 +36,7 @@ std::array<double, fz::count> detect(double x1, double v1, double x4, double x7,
                                      std::array<double, 4> tb = {1, 1, 1, 1}, std::array<double, 4> tbd = {1, 1, 1, 1},
                                      double rl = -1.0, double v1y = 0.0) {
   std::array<double, fz::count> out{};
-  control::StateDetection::compute(x1, v1, v1y, x4, 0.0, x7, 0.0, c, tb, tbd, out, rl);
+  control::StateDetection::compute(x1, v1, v1y, x4, 0.0, x7, 0.0, c, tb, tbd, out, {.rl = rl});
   return out;
 }
 
@@ -63,7 +63,7 @@ TEST(BipedStateDetection, IsHysteresisHoldsAStepOnceBegun) {
   std::array<double, fz::count> out{};
   const std::array<double, 4> on{1, 1, 1, 1};
   const auto is = [&](double x7, double band, bool prev) {
-    control::StateDetection::compute(0.0, 0.5, 0.0, -0.2, 0.0, x7, 0.0, on, on, on, out, -1.0, band, prev);
+    control::StateDetection::compute(0.0, 0.5, 0.0, -0.2, 0.0, x7, 0.0, on, on, on, out, {.is_band = band, .is_prev = prev});
     return out[fz::IS];
   };
   EXPECT_EQ(is(0.082, 0.0, true), 0.0);    // the thesis' IS
@@ -112,12 +112,37 @@ TEST(BipedStateDetection, AStepHeelThatLeftOnceNoLongerKeepsItsBall) {
   // heel that touches again does not take the ball back; the left foot's term is untouched.
   std::array<double, fz::count> out{};
   const std::array<double, 4> on{1, 1, 1, 1};
-  control::StateDetection::compute(0.3, 0.5, 0.0, -0.3, 0.0, 0.0, 0.0, on, on, on, out, 1.0);
+  control::StateDetection::compute(0.3, 0.5, 0.0, -0.3, 0.0, 0.0, 0.0, on, on, on, out, {.rl = 1.0});
   ASSERT_EQ(out[fz::SR], 1.0);
   EXPECT_EQ(out[fz::TB_d4], 1.0);
-  control::StateDetection::compute(0.3, 0.5, 0.0, -0.3, 0.0, 0.0, 0.0, on, on, on, out, 1.0, 0.0, false, {0.0, 1.0});
+  control::StateDetection::compute(0.3, 0.5, 0.0, -0.3, 0.0, 0.0, 0.0, on, on, on, out, {.rl = 1.0, .flat = {0.0, 1.0}});
   EXPECT_EQ(out[fz::TB_d4], 0.0);
   EXPECT_EQ(out[fz::TB_d9], 1.0);
+}
+
+TEST(BipedStateDetection, TheRearHeelIsGivenUpInDoubleSupportOnceTheTorsoHasPassedIt) {
+  // toe_off (ours), d = 0.25: walking forward, the left foot 0.31 m behind the torso, the right
+  // 0.3 m ahead: the left heel is given up fully, the right not; at 0.275 m behind, half; at a
+  // demand of 0 neither; walking backwards the roles swap.
+  using SD = control::StateDetection;
+  EXPECT_EQ(SD::toe_off(0.0, 0.3, -0.31, 0.5, 0.25)[1], 1.0);
+  EXPECT_EQ(SD::toe_off(0.0, 0.3, -0.3, 0.5, 0.25)[0], 0.0);
+  EXPECT_NEAR(SD::toe_off(0.0, 0.3, -0.275, 0.5, 0.25)[1], 0.5, 1e-12);
+  EXPECT_EQ(SD::toe_off(0.0, 0.3, -0.3, 0.0, 0.25)[1], 0.0);
+  EXPECT_EQ(SD::toe_off(0.0, 0.31, -0.3, -0.5, 0.25)[0], 1.0);
+  EXPECT_EQ(SD::toe_off(0.0, 0.3, -0.3, -0.5, 0.25)[1], 0.0);
+  // In Table 6.10: with both feet down (BP = 0) and no step (SR = SL = 0) the left heel's TB_d10
+  // follows 1 - toe; with the right foot in the air (BP = 1) the toe-off does not act.
+  std::array<double, fz::count> out{};
+  const std::array<double, 4> on{1, 1, 1, 1};
+  SD::compute(0.0, 0.0, 0.0, 0.3, 0.0, -0.3, 0.0, on, on, on, out, {.toe = {0.0, 0.5}});
+  ASSERT_EQ(out[fz::BP], 0.0);
+  ASSERT_EQ(out[fz::SL], 0.0);
+  EXPECT_DOUBLE_EQ(out[fz::TB_d10], 0.5);
+  EXPECT_EQ(out[fz::TB_d5], 1.0);
+  SD::compute(0.0, 0.0, 0.0, 0.3, 0.0, -0.3, 0.0, {0, 0, 1, 1}, {0, 0, 1, 1}, on, out, {.toe = {0.0, 1.0}});
+  ASSERT_EQ(out[fz::BP], 1.0);
+  EXPECT_EQ(out[fz::TB_d10], 1.0);
 }
 
 TEST(BipedStateDetection, StumblingFromTheTorsoFallingSpeed) {
@@ -748,19 +773,22 @@ TEST(BipedController, TheMeanVelocityIsTheDemandNotTheMinimum) {
 
 TEST(BipedController, WalksAtOneMeterPerSecondWithTheStanceBallDamped) {
   // Ours (ball_damping, docs/biped.md): a standing foot on its ball alone has its roll damped.
-  // Without it (Table G.3's 1e-8 on the foot's rotation) the optimum rolls the stance foot over
-  // its ball at up to 20 rad/s, throwing the robot up, and walk_1.0 falls (measured: at 14.16 s);
-  // with it walk_1.0 walks the 30 s at the demand (measured: 39 strikes, mean 1.02 m/s).
-  const auto run = [](const char* damping, double duration) {
-    const sim::Scenario sc = biped_case_with("walk_1.0.yaml", std::string("  ball_damping: ") + damping);
+  // Without it and without heel_roll (a foot on its heel alone rolled toes-down), Table G.3's
+  // 1e-8 on the foot's rotation, the optimum rolls the stance foot over its ball at up to
+  // 20 rad/s, throwing the robot up, and walk_1.0 falls (measured: at 13.3 s; at 14.16 s before
+  // toe_off and heel_roll); with it walk_1.0 walks the 30 s at the demand (measured: 39 strikes,
+  // mean 1.00 m/s). (Since session 14 the run without ball damping but with heel_roll and
+  // toe_off walks its 30 s too: 39 strikes.)
+  const auto run = [](const char* damping, double duration, const std::string& more) {
+    const sim::Scenario sc = biped_case_with("walk_1.0.yaml", std::string("  ball_damping: ") + damping + more);
     EXPECT_EQ(std::any_cast<const control::BipedControllerOptions&>(sc.controller.external).ball_damping, std::stod(damping));
     return walk_for(sc, duration);
   };
-  const sim::WalkMetrics damped = run("10", 30.0);
+  const sim::WalkMetrics damped = run("10", 30.0, "");
   EXPECT_FALSE(damped.fell) << damped.fall_cause << " at " << damped.t_fall.value_or(-1);
   EXPECT_GE(damped.steps, 30);
   EXPECT_NEAR(damped.mean_velocity.value_or(0.0), 1.0, 0.1);
-  const sim::WalkMetrics thesis = run("0", 20.0);
+  const sim::WalkMetrics thesis = run("0", 20.0, "\n  heel_roll: 0");
   EXPECT_TRUE(thesis.fell);
 }
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <string>
 
+#include "dyadic/control/biped_controller.hpp"
 #include "dyadic/control/scenario_controllers.hpp"
 #include "dyadic/sim/run.hpp"
 #include "dyadic/sim/walk_metrics.hpp"
@@ -22,8 +23,9 @@ struct Walked {
 };
 
 // The case's first `seconds` on the native plant, scored on its ground.
-Walked walk_case(const std::string& name, double seconds) {
+Walked walk_case(const std::string& name, double seconds, void (*change)(control::BipedControllerOptions&) = nullptr) {
   sim::Scenario sc = control::load_scenario_file(kExamples + "/biped/cases/" + name + ".yaml");
+  if (change) change(std::any_cast<control::BipedControllerOptions&>(sc.controller.external));
   sc.periods = sim::sampling_periods(seconds, sc.sampling_period);
   auto plant = sim::make_plant("native", sc);
   auto c = sim::make_controller(sc);
@@ -89,4 +91,24 @@ TEST(BipedTerrain, TheSimbiconBaselineWalksUpAndDownAFivePercentSlope) {
     EXPECT_GT(w.walk.distance, 5.0) << c;  // 3 m and more on the slope
     EXPECT_LT(w.walk.max_penetration, 1e-9) << c;
   }
+}
+
+// Ours beyond the thesis (session 14, docs/biped.md "Terrain"): the hierarchical controller on the
+// 5 % slopes. Up: the rear heel given up in double support (toe_off) lets the torso pass over the
+// front foot; measured over 30 s: no fall, 19 strikes, 11.1 m (of which 9.1 m up the slope);
+// without toe_off and heel_roll it stood on the slope after 4.3 m. Down: a foot on its heel alone
+// is rolled onto its ball (heel_roll); measured: no fall, 29 strikes; without it the robot ran
+// away down the slope and fell at 15.8 s.
+TEST(BipedTerrain, TheHierarchicalControllerWalksUpAndDownAFivePercentSlope) {
+  const Walked up = walk_case("slope_up_5pct", 30.0);
+  EXPECT_FALSE(up.walk.fell) << up.walk.fall_cause << " at " << up.walk.t_fall.value_or(-1);
+  EXPECT_GE(up.walk.steps, 15);
+  EXPECT_GT(up.walk.distance, 9.0);
+  const Walked up_thesis = walk_case("slope_up_5pct", 30.0, [](control::BipedControllerOptions& o) { o.toe_off = 0, o.heel_roll = 0; });
+  EXPECT_LT(up_thesis.walk.distance, 6.0);
+  const Walked down = walk_case("slope_down_5pct", 30.0);
+  EXPECT_FALSE(down.walk.fell) << down.walk.fall_cause << " at " << down.walk.t_fall.value_or(-1);
+  EXPECT_GE(down.walk.steps, 20);
+  const Walked down_thesis = walk_case("slope_down_5pct", 30.0, [](control::BipedControllerOptions& o) { o.heel_roll = 0; });
+  EXPECT_TRUE(down_thesis.walk.fell);
 }

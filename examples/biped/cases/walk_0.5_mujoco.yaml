@@ -31,3 +31,6 @@ controller:
   type: biped_hierarchical
   velocity: 0.5                     # [m/s] the demanded horizontal torso velocity
   delay: 1                          # u computed for t + T (6.6) takes effect one period later
+  heel_roll: 0                      # MuJoCo loads a flat-landed foot on its heel alone (its ball's switch
+                                    # reads off at a 2 um gap): rolling that foot toes-down pushed
+                                    # the robot over at 6.3 s (docs/biped.md)

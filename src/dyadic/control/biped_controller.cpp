@@ -74,7 +74,7 @@ std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::
   StateDetectionOptions sd;
   sd.boundary_width = static_cast<int>(bounded.size());
   sd.is_hysteresis = o.is_hysteresis;
-  sd.heel_off_latch = o.heel_off_latch;
+  sd.heel_off_latch = o.heel_off_latch, sd.toe_off = o.toe_off;
   for (int i = 0; i < 4; ++i)
     sd.tb_index[i] = static_cast<int>(std::find(bounded.begin(), bounded.end(), p.contacts[i].normal) - bounded.begin());
   g->add(std::make_unique<StateDetection>(p, est, sd));
@@ -87,7 +87,7 @@ std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::
   g->add(std::make_unique<DemandedContactForces>(m, p, est, cf));
   DemandedAccelerationsOptions da;
   da.swing_lift = o.swing_lift, da.foot_level_k = o.foot_level_k, da.knee_flex = o.knee_flex;
-  da.ball_damping = o.ball_damping, da.ball_weight = o.ball_weight;
+  da.ball_damping = o.ball_damping, da.ball_weight = o.ball_weight, da.heel_roll = o.heel_roll;
   auto& acc = g->add(std::make_unique<DemandedAccelerations>(m, p, est, da));
 
   // ---- execution ----------------------------------------------------------------------------

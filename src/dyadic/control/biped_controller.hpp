@@ -52,6 +52,9 @@ struct BipedControllerOptions {
   /// Ours [1/s, -]: a standing foot on its ball alone has its roll damped
   /// (DemandedAccelerationsOptions::ball_damping; 0 = Table 6.14's levelling).
   double ball_damping = 10.0, ball_weight = 3e-7;
+  /// Ours [rad/s]: a standing foot on its heel alone is rolled toes-down onto its ball
+  /// (DemandedAccelerationsOptions::heel_roll; 0 = Table 6.14's levelling).
+  double heel_roll = 1.0;
   /// Ours [N]: a contact state detection gives up is released below this planned force
   /// (BoundaryTestOptions::release_force).
   double release_force = 5.0;
@@ -59,6 +62,8 @@ struct BipedControllerOptions {
   double is_hysteresis = 0.0;
   /// Ours: a stepping heel that left once does not re-keep its ball (StateDetectionOptions::heel_off_latch).
   bool heel_off_latch = true;
+  /// Ours [m]: the rear heel given up in double support this far behind the torso (StateDetectionOptions::toe_off); 0: off.
+  double toe_off = 0.25;
   /// Ours [1/s^2]: the balance term of (6.29) while no step is wanted (ContactForcesOptions::
   /// balance_gain; 0 = the thesis), and whether it is one-sided (never against the demanded velocity).
   double balance_gain = 5.0;

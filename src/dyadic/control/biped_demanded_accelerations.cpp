@@ -73,6 +73,10 @@ void DemandedAccelerations::evaluate(Signals& sig) {
     // Ours: a standing foot on its ball alone rolls over it only slowly (ball_damping).
     const double on_ball = b == p_.foot_r ? c4 * (1.0 - c5) * (1.0 - f[SR]) : b == p_.foot_l ? c9 * (1.0 - c10) * (1.0 - f[SL]) : 0.0;
     if (o_.ball_damping > 0 && on_ball > 0.5) dem[W_BODY + i] = -o_.ball_damping * om, w[W_BODY + i] = o_.ball_weight;
+    // Ours: a standing foot on its heel alone is rolled toes-down onto its ball (heel_roll):
+    // where the ground falls away ahead, Table 6.14's levelling held the ball off it.
+    const double on_heel = b == p_.foot_r ? c5 * (1.0 - c4) * (1.0 - f[SR]) : b == p_.foot_l ? c10 * (1.0 - c9) * (1.0 - f[SL]) : 0.0;
+    if (o_.heel_roll > 0 && on_heel > 0.5) dem[W_BODY + i] = 20.0 * (-o_.heel_roll - om), w[W_BODY + i] = o_.ball_weight;
   }
   // Feet to the feet coordination's demands while in the air.
   const auto foot_x = [&](int b, double xd, double vd) {

@@ -20,6 +20,8 @@
 //   d_sddot'_a = interp{(0,0.1),(2,0.1),(3,1),(400,1),(600,100),(1000,100)}(f_da2)   (contacts: `contact weights`)
 //   omegadot: 1e-8 legs, 1e-6 arms; thetadot' hips 1e-19, arms 1e-9 (Table G.3).
 // Ours (ball_damping): a standing foot on its ball alone: omegadot_d = -c omega, weight ball_weight.
+// Ours (heel_roll r): a standing foot on its heel alone: omegadot_d = 20 (-r - omega) (toes down at
+// the rate r), weight ball_weight.
 // Readings of the OCR: Table 6.14's "Xddot_d_alpha_2 = 0.3 Xddot_d_alpha+2" is the thigh's
 // horizontal demand (its weight in Table 6.15 is horizontal) coupled to its own foot (alpha + 2),
 // and Table 6.15's d_xddot2_1 = d_xddot5_1 X is the same leg's foot weight d_xddot4_1 X; the feet's
@@ -63,6 +65,12 @@ struct DemandedAccelerationsOptions {
   /// robot into the air, and a torso pitch the joint angles and one contact cannot observe).
   double ball_damping = 0.0;
   double ball_weight = 3e-7;
+  /// Ours [rad/s] (0: off): a standing foot on its heel alone (heel switch on, ball switch off,
+  /// not stepping) is rolled toes-down at this rate, omegadot_d = 20 (-heel_roll - omega), weighted
+  /// `ball_weight`, instead of Table 6.14's levelling, which holds the foot level in the world:
+  /// where the ground falls away under the ball (a slope down, the start of one up) that held the
+  /// ball off the ground and the robot stood on its heel alone until it fell.
+  double heel_roll = 0.0;
 };
 
 class DemandedAccelerations final : public Node {

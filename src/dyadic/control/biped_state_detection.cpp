@@ -22,19 +22,20 @@ StateDetection::StateDetection(const BipedParts& parts, std::shared_ptr<const Es
     : Node(std::move(name), Level::coordination), p_(parts), est_(std::move(estimate)), o_(std::move(o)) {
   inputs_ = {{o_.contact, p_.num_switches, "contact switches (6.19)"},
              {o_.boundary_active, o_.boundary_width, "boundary flags TB_a2 (previous cycle)"},
-             {o_.output, fuzzy::count, "TB_d of the previous cycle (Table 6.10)"}};
+             {o_.output, fuzzy::count, "TB_d of the previous cycle (Table 6.10)"},
+             {o_.velocity, 1, "Xdot_d1_1 (its sign: the walking direction, toe_off)"}};
   outputs_ = {{o_.output, fuzzy::count, "IS RL ER EL CR CL ST BP SR_d SL_d SR SL TB_d4_2 TB_d5_2 TB_d9_2 TB_d10_2"},
               {o_.kept, 4, "TB_d4_2 TB_d5_2 TB_d9_2 TB_d10_2: the contacts to keep"}};
 }
 
 void StateDetection::bind(const Signals& s) {
   contact_ = s.id(o_.contact), tb_ = s.id(o_.boundary_active), out_ = s.id(o_.output), kept_ = s.id(o_.kept);
+  vel_ = s.id(o_.velocity);
 }
 
 void StateDetection::compute(double x1, double v1, double v1y, double x4, double v4, double x7, double v7,
                              const std::array<double, 4>& c, const std::array<double, 4>& tb,
-                             const std::array<double, 4>& tbd, std::span<double> out, double rl, double is_band,
-                             bool is_prev, std::array<double, 2> flat) {
+                             const std::array<double, 4>& tbd, std::span<double> out, const Ours& ours) {
   using namespace fuzzy;
   // Table 6.8. IS steps from 0 to 1 at x = 0.02 (the text's 0.02 + 1e-20 is 0.02 in doubles).
   static const Interp is_f{{0.0, 0.0}, {0.02, 0.0}, {std::nextafter(0.02, 1.0), 1.0}, {0.03, 1.0}};
@@ -42,9 +43,9 @@ void StateDetection::compute(double x1, double v1, double v1y, double x4, double
   static const Interp end_f{{0.0, 0.0}, {0.4, 0.0}, {0.6, 1.0}, {1.0, 1.0}};
   static const Interp st_f{{-1.5, 1.0}, {-1.0, 1.0}, {-0.7, 0.0}, {0.0, 0.0}};
   const double is_x = 2.0 * (x1 + 0.18 * v1) - (x4 + x7) - sgn(v1) * std::abs(x4 - x7);
-  out[IS] = is_prev && is_band > 0 && is_x > 0.02 - is_band ? 1.0 : is_f(is_x);
+  out[IS] = ours.is_prev && ours.is_band > 0 && is_x > 0.02 - ours.is_band ? 1.0 : is_f(is_x);
   const double rl_x = std::abs(x1 - x4) - std::abs(x1 - x7);
-  out[RL] = rl >= 0 ? rl : rl_f(rl_x);
+  out[RL] = ours.rl >= 0 ? ours.rl : rl_f(rl_x);
   out[ER] = end_f(sgn(v1) * (x4 + 0.05 * v4 - (x7 + 0.05 * v7)));
   out[EL] = end_f(sgn(v1) * (x7 + 0.05 * v7 - (x4 + 0.05 * v4)));
   out[CR] = lim01(c[0] + c[1]);
@@ -57,10 +58,16 @@ void StateDetection::compute(double x1, double v1, double v1y, double x4, double
   out[SR] = lim01(out[SR_d] + 1.0 - out[CR]);
   out[SL] = lim01(out[SL_d] + 1.0 - out[CL]);
   // Table 6.10 (the balls add c_4 c_5, c_9 c_10: a flat foot keeps its ball's contact demanded).
-  out[TB_d4] = lim01((1.0 - out[SR]) * tb[0] + 10.0 * tbd[0] * out[ER] * (1.0 - tb[0]) + flat[0] * c[0] * c[1]);
-  out[TB_d5] = lim01((1.0 - out[SR]) * tb[1] + 10.0 * tbd[1] * out[ER] * (1.0 - tb[1]));
-  out[TB_d9] = lim01((1.0 - out[SL]) * tb[2] + 10.0 * tbd[2] * out[EL] * (1.0 - tb[2]) + flat[1] * c[2] * c[3]);
-  out[TB_d10] = lim01((1.0 - out[SL]) * tb[3] + 10.0 * tbd[3] * out[EL] * (1.0 - tb[3]));
+  out[TB_d4] = lim01((1.0 - out[SR]) * tb[0] + 10.0 * tbd[0] * out[ER] * (1.0 - tb[0]) + ours.flat[0] * c[0] * c[1]);
+  out[TB_d5] = lim01((1.0 - out[SR]) * (1.0 - (1.0 - out[BP]) * ours.toe[0]) * tb[1] + 10.0 * tbd[1] * out[ER] * (1.0 - tb[1]));
+  out[TB_d9] = lim01((1.0 - out[SL]) * tb[2] + 10.0 * tbd[2] * out[EL] * (1.0 - tb[2]) + ours.flat[1] * c[2] * c[3]);
+  out[TB_d10] = lim01((1.0 - out[SL]) * (1.0 - (1.0 - out[BP]) * ours.toe[1]) * tb[3] + 10.0 * tbd[3] * out[EL] * (1.0 - tb[3]));
+}
+
+std::array<double, 2> StateDetection::toe_off(double x1, double x4, double x7, double v_d, double d) {
+  const double dir = sgn(v_d);
+  const double rear_r = dir * (x7 - x4) > 0 ? 1.0 : 0.0, rear_l = dir * (x4 - x7) > 0 ? 1.0 : 0.0;
+  return {rear_r * lim01((dir * (x1 - x4) - d) / 0.05), rear_l * lim01((dir * (x1 - x7) - d) / 0.05)};
 }
 
 void StateDetection::evaluate(Signals& sig) {
@@ -85,9 +92,11 @@ void StateDetection::evaluate(Signals& sig) {
     if (!o_.heel_off_latch || out[fuzzy::SR + f] <= 0.5 || ball < 0.5) heel_left_[f] = false;
     else if (heel < 0.5) heel_left_[f] = true;
   }
-  const std::array<double, 2> flat{heel_left_[0] ? 0.0 : 1.0, heel_left_[1] ? 0.0 : 1.0};
-  compute(x1, s.Xdot[p_.torso].x, s.Xdot[p_.torso].y, x4, s.Xdot[p_.foot_r].x, x7, s.Xdot[p_.foot_l].x, c, tb, tbd, out,
-          o_.rl_hysteresis > 0 ? (right_ ? 1.0 : 0.0) : -1.0, o_.is_hysteresis, is_prev, flat);
+  Ours ours;
+  ours.rl = o_.rl_hysteresis > 0 ? (right_ ? 1.0 : 0.0) : -1.0, ours.is_band = o_.is_hysteresis, ours.is_prev = is_prev;
+  ours.flat = {heel_left_[0] ? 0.0 : 1.0, heel_left_[1] ? 0.0 : 1.0};
+  if (o_.toe_off > 0) ours.toe = toe_off(x1, x4, x7, sig[vel_][0], o_.toe_off);
+  compute(x1, s.Xdot[p_.torso].x, s.Xdot[p_.torso].y, x4, s.Xdot[p_.foot_r].x, x7, s.Xdot[p_.foot_l].x, c, tb, tbd, out, ours);
   auto kept = sig[kept_];
   for (int i = 0; i < 4; ++i) kept[i] = out[fuzzy::TB_d4 + i];
 }

@@ -28,6 +28,11 @@
 // heel has left the ground while SR > 0.5, until its ball leaves too or SR falls: a heel that
 // bounces back onto the ground would otherwise keep the ball again for a cycle, and each flicker
 // switched the planned torques by 50-80 N m (the robot 1 % lighter than its model fell so).
+// Ours (`toe_off` d > 0): in double support (BP = 0), while a velocity is demanded, the rear
+// foot's heel is given up as the torso passes d ahead of it: TB_d5_2 = limit((1 - SR)(1 - toe)
+// TB_5_2 + ...), toe = interp{(d, 0), (d + 0.05, 1)}(sgn(v_d) (X1_1 - X4_1)) for the rear foot.
+// The thesis lifts a heel only when a step is demanded or the plan lifts it; a robot heavier than
+// its model kept its rear heel down, its rear leg straight, and stood in a wide stance.
 //
 // Inputs: the contact switches [model's contacts], the boundary flags [bounded dofs] (TB_a2 at
 // the contacts' normal dofs), its own output (previous cycle); the estimate through a shared
@@ -59,6 +64,17 @@ struct StateDetectionOptions {
   double rl_hysteresis = 0.02;        ///< [m] binary RL with this band; 0: the thesis' fuzzy RL
   double is_hysteresis = 0.0;         ///< IS's band below its step at x = 0.02; 0: the thesis' IS
   bool heel_off_latch = true;         ///< a stepping heel that left once does not re-keep its ball
+  double toe_off = 0.0;               ///< [m] the rear heel is given up this far behind the torso; 0: off
+  std::string velocity = "velocity demand";  ///< [1] its sign is the walking direction (toe_off)
+};
+
+/// Our additions to Tables 6.8-6.10, as compute() takes them (each neutral by default).
+struct StateDetectionAdditions {
+  double rl = -1.0;                      ///< >= 0 replaces Table 6.8's RL (the hysteresis decision)
+  double is_band = 0.0;                  ///< is_hysteresis
+  bool is_prev = false;                  ///< the previous cycle's IS > 0.5
+  std::array<double, 2> flat{1.0, 1.0};  ///< per foot: 0 drops Table 6.10's c_4 c_5 (heel_off_latch)
+  std::array<double, 2> toe{0.0, 0.0};   ///< per foot: in double support, how far its heel is given up (toe_off)
 };
 
 class StateDetection final : public Node {
@@ -69,14 +85,16 @@ class StateDetection final : public Node {
   void evaluate(Signals& signals) override;
   void reset() override { right_ = true, heel_left_ = {}; }
 
+  using Ours = StateDetectionAdditions;
   /// Tables 6.8-6.10 as a pure function (tested on constructed cases): x1, v1 torso x and xdot,
   /// v1y torso ydot, x4, v4, x7, v7 the feet's x and xdot, c = switches of ball_r, heel_r, ball_l,
   /// heel_l, tb = TB_a2 of the same, tb_d_prev = last cycle's TB_d; writes out[fuzzy::count].
-  /// rl >= 0 replaces Table 6.8's RL (the hysteresis decision).
   static void compute(double x1, double v1, double v1y, double x4, double v4, double x7, double v7,
                       const std::array<double, 4>& c, const std::array<double, 4>& tb,
-                      const std::array<double, 4>& tb_d_prev, std::span<double> out, double rl = -1.0,
-                      double is_band = 0.0, bool is_prev = false, std::array<double, 2> flat = {1.0, 1.0});
+                      const std::array<double, 4>& tb_d_prev, std::span<double> out, const Ours& ours = {});
+  /// Ours (toe_off): per foot, how far its heel is given up in double support: 0 for the front
+  /// foot and at v_d = 0, else interp{(d, 0), (d + 0.05, 1)}(sgn(v_d) (X1_1 - X_foot_1)).
+  static std::array<double, 2> toe_off(double x1, double x4, double x7, double v_d, double d);
 
  private:
   BipedParts p_;  ///< indices only: copied, so the node needs nothing outside the graph
@@ -84,7 +102,7 @@ class StateDetection final : public Node {
   StateDetectionOptions o_;
   bool right_ = true;
   std::array<bool, 2> heel_left_{};  ///< per foot: its heel left during this step demand
-  SignalId contact_, tb_, out_, kept_;
+  SignalId contact_, tb_, out_, kept_, vel_;
 };
 
 }  // namespace dyadic::control
