@@ -145,6 +145,28 @@ TEST(BipedStateDetection, TheRearHeelIsGivenUpInDoubleSupportOnceTheTorsoHasPass
   EXPECT_EQ(out[fz::TB_d10], 1.0);
 }
 
+TEST(BipedStateDetection, MovingBackwardsAMirroredIsStepsOnlyBehindTheRearFoot) {
+  // Feet at -0.3 and +0.24, the torso between them rocking back at 0.05 m/s: Table 6.8's IS for
+  // Xdot1_1 < 0 is x = 2 (X1 + 0.18 Xdot1) - (X4 + X7) + |X4 - X7| = 0.462 > 0.02: a step. The
+  // mirrored IS (ours, is_mirrored) is -(2 (X1 + 0.18 Xdot1) - (X4 + X7)) - |X4 - X7| = -0.462: no
+  // step; with the capture point 0.05 m behind the rear foot it steps.
+  std::array<double, fz::count> out{};
+  const std::array<double, 4> on{1, 1, 1, 1};
+  control::StateDetection::compute(0.0, -0.05, 0.0, 0.3, 0.0, -0.24, 0.0, on, on, on, out);
+  EXPECT_EQ(out[fz::IS], 1.0);
+  control::StateDetection::compute(0.0, -0.05, 0.0, 0.3, 0.0, -0.24, 0.0, on, on, on, out, {.is_mirrored = true});
+  EXPECT_EQ(out[fz::IS], 0.0);
+  control::StateDetection::compute(-0.281, -0.05, 0.0, 0.3, 0.0, -0.24, 0.0, on, on, on, out, {.is_mirrored = true});
+  EXPECT_EQ(out[fz::IS], 1.0);
+  // Moving forward the mirrored reading changes nothing.
+  for (double x1 : {-0.1, 0.2, 0.3}) {
+    control::StateDetection::compute(x1, 0.5, 0.0, 0.3, 0.0, -0.24, 0.0, on, on, on, out);
+    const double thesis = out[fz::IS];
+    control::StateDetection::compute(x1, 0.5, 0.0, 0.3, 0.0, -0.24, 0.0, on, on, on, out, {.is_mirrored = true});
+    EXPECT_EQ(out[fz::IS], thesis) << x1;
+  }
+}
+
 TEST(BipedStateDetection, StumblingFromTheTorsoFallingSpeed) {
   EXPECT_EQ(detect(0, 0, 0, 0, {1, 1, 1, 1}, {1, 1, 1, 1}, {1, 1, 1, 1}, -1, -0.5)[fz::ST], 0.0);
   EXPECT_NEAR(detect(0, 0, 0, 0, {1, 1, 1, 1}, {1, 1, 1, 1}, {1, 1, 1, 1}, -1, -0.85)[fz::ST], 0.5, 1e-12);
@@ -812,6 +834,26 @@ TEST(BipedController, AStepHeelThatBouncesBackDoesNotTakeBackItsBall) {
   const sim::WalkMetrics thesis = run(false);
   EXPECT_TRUE(thesis.fell);
   EXPECT_LT(thesis.steps, 2);
+}
+
+TEST(BipedController, StopsAndStandsAfterAVelocityRampToZero) {
+  // walk_0.5's start, the demand ramped from 0.5 m/s at 8 s to 0 at 12 s and held there. With the
+  // mirrored IS (ours, is_mirrored) the robot comes to stand and is still standing at 25 s
+  // (measured to 30 s: 9 strikes, torso at rest within 1 mm/s over 25-30 s). With Table 6.8's IS
+  // the stopped robot rocks back, IS calls a step, and it falls (measured: at 22.8 s).
+  const auto run = [](bool mirrored) {
+    sim::Scenario sc = biped_case_with("walk_0.5.yaml", std::string("  is_mirrored: ") + (mirrored ? "true" : "false"));
+    auto& o = std::any_cast<control::BipedControllerOptions&>(sc.controller.external);
+    o.velocity = {{0.0, 0.5}, {8.0, 0.5}, {12.0, 0.0}};
+    sim::WalkRecorder walk(sc.model);
+    const sim::RunSummary r = run_for(sc, 25.0, &walk);
+    return std::pair{walk.metrics(), r.final_state.Xdot[1].x};
+  };
+  const auto [stopped, v_end] = run(true);
+  EXPECT_FALSE(stopped.fell) << stopped.fall_cause << " at " << stopped.t_fall.value_or(-1);
+  EXPECT_GE(stopped.steps, 5);
+  EXPECT_LT(std::abs(v_end), 0.01);
+  EXPECT_TRUE(run(false).first.fell);
 }
 
 TEST(BipedController, KeepsWalkingThroughTheTransitionsOfAVelocitySchedule) {

@@ -74,7 +74,7 @@ std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::
   StateDetectionOptions sd;
   sd.boundary_width = static_cast<int>(bounded.size());
   sd.is_hysteresis = o.is_hysteresis;
-  sd.heel_off_latch = o.heel_off_latch, sd.toe_off = o.toe_off;
+  sd.heel_off_latch = o.heel_off_latch, sd.toe_off = o.toe_off, sd.is_mirrored = o.is_mirrored;
   for (int i = 0; i < 4; ++i)
     sd.tb_index[i] = static_cast<int>(std::find(bounded.begin(), bounded.end(), p.contacts[i].normal) - bounded.begin());
   g->add(std::make_unique<StateDetection>(p, est, sd));

@@ -64,6 +64,9 @@ struct BipedControllerOptions {
   bool heel_off_latch = true;
   /// Ours [m]: the rear heel given up in double support this far behind the torso (StateDetectionOptions::toe_off); 0: off.
   double toe_off = 0.25;
+  /// Ours: moving backwards with no forward walk demanded, IS mirrors the forward case
+  /// (StateDetectionOptions::is_mirrored).
+  bool is_mirrored = true;
   /// Ours [1/s^2]: the balance term of (6.29) while no step is wanted (ContactForcesOptions::
   /// balance_gain; 0 = the thesis), and whether it is one-sided (never against the demanded velocity).
   double balance_gain = 5.0;

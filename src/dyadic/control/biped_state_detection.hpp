@@ -33,6 +33,11 @@
 // TB_5_2 + ...), toe = interp{(d, 0), (d + 0.05, 1)}(sgn(v_d) (X1_1 - X4_1)) for the rear foot.
 // The thesis lifts a heel only when a step is demanded or the plan lifts it; a robot heavier than
 // its model kept its rear heel down, its rear leg straight, and stood in a wide stance.
+// Ours (`is_mirrored`): while the demanded velocity is <= 0 and the torso moves backwards, IS's
+// argument is -(2 (X1_1 + 0.18 Xdot1_1) - (X4_1 + X7_1)) - |X4_1 - X7_1|: a step once the capture
+// point passes behind the rear foot. Table 6.8's form for Xdot1_1 < 0 is positive as soon as the
+// capture point is ahead of the rear foot, so a robot that had stopped and rocked back by a few
+// cm/s was made to step (and fell, 4 of 5 stopping ramps). With a forward demand it is the thesis'.
 //
 // Inputs: the contact switches [model's contacts], the boundary flags [bounded dofs] (TB_a2 at
 // the contacts' normal dofs), its own output (previous cycle); the estimate through a shared
@@ -65,6 +70,7 @@ struct StateDetectionOptions {
   double is_hysteresis = 0.0;         ///< IS's band below its step at x = 0.02; 0: the thesis' IS
   bool heel_off_latch = true;         ///< a stepping heel that left once does not re-keep its ball
   double toe_off = 0.0;               ///< [m] the rear heel is given up this far behind the torso; 0: off
+  bool is_mirrored = false;           ///< at a demand <= 0 moving backwards, IS steps once the capture point passes the rear foot
   std::string velocity = "velocity demand";  ///< [1] its sign is the walking direction (toe_off)
 };
 
@@ -75,6 +81,7 @@ struct StateDetectionAdditions {
   bool is_prev = false;                  ///< the previous cycle's IS > 0.5
   std::array<double, 2> flat{1.0, 1.0};  ///< per foot: 0 drops Table 6.10's c_4 c_5 (heel_off_latch)
   std::array<double, 2> toe{0.0, 0.0};   ///< per foot: in double support, how far its heel is given up (toe_off)
+  bool is_mirrored = false;              ///< IS for Xdot1_1 < 0 mirrors the forward one (is_mirrored)
 };
 
 class StateDetection final : public Node {
