@@ -40,8 +40,9 @@
 // cm/s was made to step (and fell, 4 of 5 stopping ramps). With a forward demand it is the thesis'.
 //
 // Inputs: the contact switches [model's contacts], the boundary flags [bounded dofs] (TB_a2 at
-// the contacts' normal dofs), its own output (previous cycle); the estimate through a shared
-// EstimateKinematics. Output: `fuzzy` [Fuzzy::count].
+// the contacts' normal dofs), its own output (previous cycle), the velocity demand [1] (its sign
+// for toe_off and is_mirrored); the estimate through a shared EstimateKinematics. Outputs: `fuzzy`
+// [fuzzy::count], `contacts kept` [4].
 #pragma once
 
 #include <array>
