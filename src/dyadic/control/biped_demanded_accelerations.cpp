@@ -58,25 +58,27 @@ void DemandedAccelerations::evaluate(Signals& sig) {
   const double c4 = sw[p_.contacts[0].switch_index], c5 = sw[p_.contacts[1].switch_index];
   const double c9 = sw[p_.contacts[2].switch_index], c10 = sw[p_.contacts[3].switch_index];
   const double air_r = 1.0 - limit(0.0, 1.0, c4 + c5), air_l = 1.0 - limit(0.0, 1.0, c9 + c10);
+  // A standing foot (not stepping) on its ball alone, on its heel alone: right, left.
+  const double ball_only[2] = {c4 * (1.0 - c5) * (1.0 - f[SR]), c9 * (1.0 - c10) * (1.0 - f[SL])};
+  const double heel_only[2] = {c5 * (1.0 - c4) * (1.0 - f[SR]), c10 * (1.0 - c9) * (1.0 - f[SL])};
   // Bodies' rotations: damped to rest, the feet levelled (Table 6.14: stiffness 1, damping 1). A
   // foot in the air is levelled with the option's stiffness k and critical damping 2 sqrt(k).
   for (int i = 0; i < 10; ++i) {
     const int b = limbs_[i];
     const double om = s.omega[b].z;
-    const bool foot = b == p_.foot_r || b == p_.foot_l;
+    const int side = b == p_.foot_r ? 0 : b == p_.foot_l ? 1 : -1;  // the foot's, or -1
+    const bool foot = side >= 0;
     const bool arm = std::find(p_.arms.begin(), p_.arms.end(), b) != p_.arms.end();
-    const double air = b == p_.foot_r ? air_r : b == p_.foot_l ? air_l : 0.0;
+    const double air = side == 0 ? air_r : side == 1 ? air_l : 0.0;
     const double phi_b = 2.0 * std::atan2(s.R[b].b.z, s.R[b].a);
     const double k = 1.0 + (o_.foot_level_k - 1.0) * air;
     dem[W_BODY + i] = foot ? k * (0.0 - phi_b) - (k > 1.0 ? 2.0 * std::sqrt(k) : 1.0) * om : -om;
     w[W_BODY + i] = arm ? 1e-6 : 1e-8;  // Table G.3: legs 1e-8, arms 1e-6
     // Ours: a standing foot on its ball alone rolls over it only slowly (ball_damping).
-    const double on_ball = b == p_.foot_r ? c4 * (1.0 - c5) * (1.0 - f[SR]) : b == p_.foot_l ? c9 * (1.0 - c10) * (1.0 - f[SL]) : 0.0;
-    if (o_.ball_damping > 0 && on_ball > 0.5) dem[W_BODY + i] = -o_.ball_damping * om, w[W_BODY + i] = o_.ball_weight;
+    if (o_.ball_damping > 0 && foot && ball_only[side] > 0.5) dem[W_BODY + i] = -o_.ball_damping * om, w[W_BODY + i] = o_.ball_weight;
     // Ours: a standing foot on its heel alone is rolled toes-down onto its ball (heel_roll):
     // where the ground falls away ahead, Table 6.14's levelling held the ball off it.
-    const double on_heel = b == p_.foot_r ? c5 * (1.0 - c4) * (1.0 - f[SR]) : b == p_.foot_l ? c10 * (1.0 - c9) * (1.0 - f[SL]) : 0.0;
-    if (o_.heel_roll > 0 && on_heel > 0.5) dem[W_BODY + i] = 20.0 * (-o_.heel_roll - om), w[W_BODY + i] = o_.ball_weight;
+    if (o_.heel_roll > 0 && foot && heel_only[side] > 0.5) dem[W_BODY + i] = 20.0 * (-o_.heel_roll - om), w[W_BODY + i] = o_.ball_weight;
   }
   // Feet to the feet coordination's demands while in the air.
   const auto foot_x = [&](int b, double xd, double vd) {

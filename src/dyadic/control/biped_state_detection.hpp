@@ -29,8 +29,8 @@
 // bounces back onto the ground would otherwise keep the ball again for a cycle, and each flicker
 // switched the planned torques by 50-80 N m (the robot 1 % lighter than its model fell so).
 // Ours (`toe_off` d > 0): in double support (BP = 0), while a velocity is demanded, the rear
-// foot's heel is given up as the torso passes d ahead of it: TB_d5_2 = limit((1 - SR)(1 - toe)
-// TB_5_2 + ...), toe = interp{(d, 0), (d + 0.05, 1)}(sgn(v_d) (X1_1 - X4_1)) for the rear foot.
+// foot's heel is given up as the torso passes d ahead of it: TB_d5_2 = limit((1 - SR)(1 - (1 - BP)
+// toe) TB_5_2 + ...), toe = interp{(d, 0), (d + 0.05, 1)}(sgn(v_d) (X1_1 - X4_1)) for the rear foot.
 // The thesis lifts a heel only when a step is demanded or the plan lifts it; a robot heavier than
 // its model kept its rear heel down, its rear leg straight, and stood in a wide stance.
 // Ours (`is_mirrored`): while the demanded velocity is <= 0 and the torso moves backwards, IS's
@@ -72,7 +72,7 @@ struct StateDetectionOptions {
   bool heel_off_latch = true;         ///< a stepping heel that left once does not re-keep its ball
   double toe_off = 0.0;               ///< [m] the rear heel is given up this far behind the torso; 0: off
   bool is_mirrored = false;           ///< at a demand <= 0 moving backwards, IS steps once the capture point passes the rear foot
-  std::string velocity = "velocity demand";  ///< [1] its sign is the walking direction (toe_off)
+  std::string velocity = "velocity demand";  ///< [1] its sign is the walking direction (toe_off, is_mirrored)
 };
 
 /// Our additions to Tables 6.8-6.10, as compute() takes them (each neutral by default).
