@@ -12,7 +12,7 @@ other:
   holdout   2 postures (knees 0.15 / ankles -0.2 / hips 0.08, knees 0.05 / ankles -0.1) x
             0.2, 0.4, 0.6, 0.8, 1.0 m/s
   random    --runs N conditions drawn with --seed S (neither grid's points): the demanded velocity
-            uniform in [0.1, 1.1] m/s, the knees uniform in [0.03, 0.2] rad, the ankles at minus the
+            uniform in [0.1, 1.1] m/s (--velocities LO HI), the knees uniform in [0.03, 0.2] rad, the ankles at minus the
             knee minus [0.03, 0.1], the hips in [0, 0.1] (both legs alike); the share that walks
             comes with its 95 % (Wilson) interval, so that two variants can be told apart from noise
 
@@ -40,12 +40,12 @@ GRIDS = {
                 [{'knee_r': 0.15, 'knee_l': 0.15, 'ankle_r': -0.2, 'ankle_l': -0.2, 'hip_r': 0.08, 'hip_l': 0.08},
                  {'knee_r': 0.05, 'knee_l': 0.05, 'ankle_r': -0.1, 'ankle_l': -0.1}]),
 }
-def random_points(runs, seed):
+def random_points(runs, seed, velocities=(0.1, 1.1)):
     """(velocity, posture) pairs drawn from the ranges of the docstring, reproducible by seed."""
     rng = random.Random(seed)
     points = []
     for _ in range(runs):
-        v = round(rng.uniform(0.1, 1.1), 3)
+        v = round(rng.uniform(*velocities), 3)
         knee = round(rng.uniform(0.03, 0.2), 3)
         ankle = round(-knee - rng.uniform(0.03, 0.1), 3)
         hip = round(rng.uniform(0.0, 0.1), 3)
@@ -114,6 +114,8 @@ def main():
     ap.add_argument('--duration', type=float, default=12.0, help='[s] per run')
     ap.add_argument('--runs', type=int, default=40, help='--grid random: how many conditions')
     ap.add_argument('--seed', type=int, default=1, help='--grid random: the seed of the draws')
+    ap.add_argument('--velocities', type=float, nargs=2, default=[0.1, 1.1], metavar=('LO', 'HI'),
+                    help='--grid random: the range of the demanded velocity [m/s] (e.g. -0.5 -0.1 backwards)')
     ap.add_argument('--plant', choices=['native', 'mujoco'], help="the plant (default: the scenario's)")
     ap.add_argument('--dyadic', default=os.path.join(ROOT, 'build/apps/dyadic'))
     ap.add_argument('--json', help='write the results to this file')
@@ -126,7 +128,7 @@ def main():
     if a.runs < 1:
         ap.error('--runs must be >= 1')
     if a.grid == 'random':
-        points = [(v, k, p) for k, (v, p) in enumerate(random_points(a.runs, a.seed))]
+        points = [(v, k, p) for k, (v, p) in enumerate(random_points(a.runs, a.seed, a.velocities))]
     else:
         velocities, postures = GRIDS[a.grid]
         points = [(v, k, p) for k, p in enumerate(postures) for v in velocities]

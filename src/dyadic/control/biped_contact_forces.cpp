@@ -1,5 +1,6 @@
 #include "dyadic/control/biped_contact_forces.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
@@ -93,11 +94,18 @@ void DemandedContactForces::compute(const model::State& s, std::span<const doubl
   // accelerations handed on are ones the support can carry (an active set on f^_a2 >= floor).
   if (o_.realisable) {
     std::array<bool, 4> held{};
+    std::array<double, 4> floors{};
+    for (int c = 0; c < 4; ++c) floors[c] = o_.min_normal * f[TB_d4 + c];
+    if (o_.backward_heel_share > 0 && velocity < 0)  // ours: backward_heel_share
+      for (int foot = 0; foot < 2; ++foot) {
+        const int ball = 2 * foot, heel = 2 * foot + 1;
+        if (f[TB_d4 + ball] >= 0.5 && f[TB_d4 + heel] >= 0.5)
+          floors[heel] = std::max(floors[heel], o_.backward_heel_share * (lsq_.z()[fy(ball)] + lsq_.z()[fy(heel)]));
+      }
     for (int pass = 0; pass < 4; ++pass) {
       bool changed = false;
       for (int c = 0; c < 4; ++c) {
-        const double floor = o_.min_normal * f[TB_d4 + c];
-        if (!held[c] && lsq_.z()[fy(c)] < floor - 1e-9) v.zd[fy(c)] = floor, v.d0[fy(c)] = 1.0, held[c] = changed = true;
+        if (!held[c] && lsq_.z()[fy(c)] < floors[c] - 1e-9) v.zd[fy(c)] = floors[c], v.d0[fy(c)] = 1.0, held[c] = changed = true;
       }
       if (!changed) break;
       lsq_.solve();

@@ -47,6 +47,12 @@ struct ContactForcesOptions {
   /// contact points to keep (TB_d >= 0.5), x_com the whole robot's; 0 = the thesis' (6.29).
   double balance_gain = 5.0;
   bool balance_one_sided = true;  ///< ours: the balance term does not oppose a demanded velocity
+  /// Ours (0: off), only while the demanded velocity is < 0: in the realisable re-solve the heel of
+  /// a foot whose ball and heel are both kept is held at least at this share of the foot's load
+  /// (the first solve's f^_ball_2 + f^_heel_2). Walking backwards the demands put the centre of
+  /// pressure on the balls (the heels at 4 N), the ankle stands over the heel, and a heel lifted
+  /// before any step (docs/biped.md).
+  double backward_heel_share = 0.0;
   std::string fuzzy = "fuzzy", velocity = "velocity demand";
   std::string torso_demand = "torso demand", torso_weights = "torso weights";
   std::string force_demand = "contact force demand", force_weights = "contact force weights";

@@ -75,6 +75,7 @@ std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::
   sd.boundary_width = static_cast<int>(bounded.size());
   sd.is_hysteresis = o.is_hysteresis;
   sd.heel_off_latch = o.heel_off_latch, sd.toe_off = o.toe_off, sd.is_mirrored = o.is_mirrored;
+  sd.backward_start = o.backward_start, sd.backward_end = o.backward_end;
   for (int i = 0; i < 4; ++i)
     sd.tb_index[i] = static_cast<int>(std::find(bounded.begin(), bounded.end(), p.contacts[i].normal) - bounded.begin());
   g->add(std::make_unique<StateDetection>(p, est, sd));
@@ -84,10 +85,12 @@ std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::
   ContactForcesOptions cf;
   cf.height = o.height, cf.mu0 = m.dofs[p.contacts[0].tangent].friction;
   cf.balance_gain = o.balance_gain, cf.balance_one_sided = o.balance_one_sided;
+  cf.backward_heel_share = o.backward_heel_share;
   g->add(std::make_unique<DemandedContactForces>(m, p, est, cf));
   DemandedAccelerationsOptions da;
   da.swing_lift = o.swing_lift, da.foot_level_k = o.foot_level_k, da.knee_flex = o.knee_flex;
   da.ball_damping = o.ball_damping, da.ball_weight = o.ball_weight, da.heel_roll = o.heel_roll;
+  da.heel_down = o.backward_heel_down;
   auto& acc = g->add(std::make_unique<DemandedAccelerations>(m, p, est, da));
 
   // ---- execution ----------------------------------------------------------------------------

@@ -40,13 +40,14 @@ DemandedAccelerations::DemandedAccelerations(const model::Model& model, const Bi
   inputs_ = {{o_.fuzzy, fuzzy::count, "state detection"},
              {o_.feet, 6, "feet coordination (6.23)"},
              {o_.forces, 8, "demanded contact forces (6.32), (6.33)"},
-             {o_.contact, p_.num_switches, "contact switches (6.19)"}};
+             {o_.contact, p_.num_switches, "contact switches (6.19)"},
+             {o_.velocity, 1, "Xdot_d1_1 (its sign: walking backwards, heel_down)"}};
   outputs_ = {{o_.demand, COUNT, "Table 6.14"}, {o_.weights, COUNT, "Table 6.15, G.3"},
               {o_.contact_weights, 4, "Table 6.15: d_sddot' of the contacts"}};
 }
 
 void DemandedAccelerations::bind(const Signals& s) {
-  fuzzy_ = s.id(o_.fuzzy), feet_ = s.id(o_.feet), forces_ = s.id(o_.forces), contact_ = s.id(o_.contact);
+  fuzzy_ = s.id(o_.fuzzy), feet_ = s.id(o_.feet), forces_ = s.id(o_.forces), contact_ = s.id(o_.contact), vel_ = s.id(o_.velocity);
   demand_ = s.id(o_.demand), weights_ = s.id(o_.weights), cw_ = s.id(o_.contact_weights);
 }
 
@@ -57,6 +58,7 @@ void DemandedAccelerations::evaluate(Signals& sig) {
   auto dem = sig[demand_], w = sig[weights_], cw = sig[cw_];
   const double c4 = sw[p_.contacts[0].switch_index], c5 = sw[p_.contacts[1].switch_index];
   const double c9 = sw[p_.contacts[2].switch_index], c10 = sw[p_.contacts[3].switch_index];
+  const bool backward = sig[vel_][0] < 0.0 && s.Xdot[p_.torso].x < 0.0;  // demanded and moving
   const double air_r = 1.0 - limit(0.0, 1.0, c4 + c5), air_l = 1.0 - limit(0.0, 1.0, c9 + c10);
   // A standing foot (not stepping) on its ball alone, on its heel alone: right, left.
   const double ball_only[2] = {c4 * (1.0 - c5) * (1.0 - f[SR]), c9 * (1.0 - c10) * (1.0 - f[SL])};
@@ -78,7 +80,9 @@ void DemandedAccelerations::evaluate(Signals& sig) {
     if (o_.ball_damping > 0 && foot && ball_only[side] > 0.5) dem[W_BODY + i] = -o_.ball_damping * om, w[W_BODY + i] = o_.ball_weight;
     // Ours: a standing foot on its heel alone is rolled toes-down onto its ball (heel_roll):
     // where the ground falls away ahead, Table 6.14's levelling held the ball off it.
-    if (o_.heel_roll > 0 && foot && heel_only[side] > 0.5) dem[W_BODY + i] = 20.0 * (-o_.heel_roll - om), w[W_BODY + i] = o_.ball_weight;
+    // Ours: walking backwards, a foot that landed on its ball alone is rolled heel-down (heel_down).
+    if (o_.heel_down > 0 && backward && foot && ball_only[side] > 0.5) dem[W_BODY + i] = 20.0 * (o_.heel_down - om), w[W_BODY + i] = o_.ball_weight;
+    else if (o_.heel_roll > 0 && foot && heel_only[side] > 0.5) dem[W_BODY + i] = 20.0 * (-o_.heel_roll - om), w[W_BODY + i] = o_.ball_weight;
   }
   // Feet to the feet coordination's demands while in the air.
   const auto foot_x = [&](int b, double xd, double vd) {

@@ -45,6 +45,7 @@ namespace dyadic::control {
 
 struct DemandedAccelerationsOptions {
   std::string fuzzy = "fuzzy", feet = "feet demand", forces = "contact force demand", contact = "meas.contact";
+  std::string velocity = "velocity demand";  ///< [1] its sign: walking backwards (heel_down)
   std::string demand = "acceleration demand", weights = "acceleration weights", contact_weights = "contact weights";
   /// Ours: the stepping foot's vertical demand (Table 6.14) is weighted 1e-4 SR (1 - TB_d_ball)(1 - TB_d_heel)
   /// also while it still touches (Table 6.15 weights it only in the air), so its last contact lifts.
@@ -71,6 +72,12 @@ struct DemandedAccelerationsOptions {
   /// where the ground falls away under the ball (a slope down, the start of one up) that held the
   /// ball off the ground and the robot stood on its heel alone until it fell.
   double heel_roll = 0.0;
+  /// Ours [rad/s] (0: off), only while the demanded velocity is < 0 and the torso moves backwards
+  /// (estimated): a standing foot on its ball
+  /// alone is rolled heel-down at this rate, omegadot_d = 20 (heel_down - omega), weighted
+  /// `ball_weight`, instead of the ball damping. Walking backwards a foot lands on its ball; with
+  /// the damping its heel stayed up and the torso ran backwards over the ball (docs/biped.md).
+  double heel_down = 0.0;
 };
 
 class DemandedAccelerations final : public Node {
@@ -91,7 +98,7 @@ class DemandedAccelerations final : public Node {
   DemandedAccelerationsOptions o_;
   std::vector<std::string> columns_;
   std::vector<int> limbs_;  ///< the bodies other than the torso, in Model::bodies order
-  SignalId fuzzy_, feet_, forces_, contact_, demand_, weights_, cw_;
+  SignalId fuzzy_, feet_, forces_, contact_, vel_, demand_, weights_, cw_;
 };
 
 }  // namespace dyadic::control

@@ -43,12 +43,14 @@ void StateDetection::compute(double x1, double v1, double v1y, double x4, double
   static const Interp end_f{{0.0, 0.0}, {0.4, 0.0}, {0.6, 1.0}, {1.0, 1.0}};
   static const Interp st_f{{-1.5, 1.0}, {-1.0, 1.0}, {-0.7, 0.0}, {0.0, 0.0}};
   const double cp = 2.0 * (x1 + 0.18 * v1) - (x4 + x7);
-  const double is_x = ours.is_mirrored && v1 < 0 ? -cp - std::abs(x4 - x7) : cp - sgn(v1) * std::abs(x4 - x7);
+  const bool back = v1 < 0;
+  const double is_x = ours.is_mirrored && back ? -cp - std::abs(x4 - x7) + 2.0 * ours.backward_start : cp - sgn(v1) * std::abs(x4 - x7);
+  const double end_shift = back ? ours.backward_end : 0.0;
   out[IS] = ours.is_prev && ours.is_band > 0 && is_x > 0.02 - ours.is_band ? 1.0 : is_f(is_x);
   const double rl_x = std::abs(x1 - x4) - std::abs(x1 - x7);
   out[RL] = ours.rl >= 0 ? ours.rl : rl_f(rl_x);
-  out[ER] = end_f(sgn(v1) * (x4 + 0.05 * v4 - (x7 + 0.05 * v7)));
-  out[EL] = end_f(sgn(v1) * (x7 + 0.05 * v7 - (x4 + 0.05 * v4)));
+  out[ER] = end_f(sgn(v1) * (x4 + 0.05 * v4 - (x7 + 0.05 * v7)) + end_shift);
+  out[EL] = end_f(sgn(v1) * (x7 + 0.05 * v7 - (x4 + 0.05 * v4)) + end_shift);
   out[CR] = lim01(c[0] + c[1]);
   out[CL] = lim01(c[2] + c[3]);
   out[ST] = st_f(v1y);
@@ -97,6 +99,7 @@ void StateDetection::evaluate(Signals& sig) {
   ours.rl = o_.rl_hysteresis > 0 ? (right_ ? 1.0 : 0.0) : -1.0, ours.is_band = o_.is_hysteresis, ours.is_prev = is_prev;
   ours.is_mirrored = o_.is_mirrored && sig[vel_][0] <= 0.0;  // only where no forward walk is demanded
   ours.flat = {heel_left_[0] ? 0.0 : 1.0, heel_left_[1] ? 0.0 : 1.0};
+  if (sig[vel_][0] < 0.0) ours.backward_start = o_.backward_start, ours.backward_end = o_.backward_end;
   if (o_.toe_off > 0) ours.toe = toe_off(x1, x4, x7, sig[vel_][0], o_.toe_off);
   compute(x1, s.Xdot[p_.torso].x, s.Xdot[p_.torso].y, x4, s.Xdot[p_.foot_r].x, x7, s.Xdot[p_.foot_l].x, c, tb, tbd, out, ours);
   auto kept = sig[kept_];

@@ -38,6 +38,11 @@
 // point passes behind the rear foot. Table 6.8's form for Xdot1_1 < 0 is positive as soon as the
 // capture point is ahead of the rear foot, so a robot that had stopped and rocked back by a few
 // cm/s was made to step (and fell, 4 of 5 stopping ramps). With a forward demand it is the thesis'.
+// Ours (`backward_start` s, `backward_end` e, only while the demanded velocity is < 0 and the torso
+// moves backwards): IS's mirrored argument gains 2 s (a step once the capture point passes s ahead
+// of the rear foot's centre) and ER's, EL's arguments gain e (the step ends e earlier). The ankle
+// stands over the heel, 0.1 m behind the foot's centre, so a backward single support has no foot
+// behind the ankle to brake on: it must start earlier and be shorter than a forward one.
 //
 // Inputs: the contact switches [model's contacts], the boundary flags [bounded dofs] (TB_a2 at
 // the contacts' normal dofs), its own output (previous cycle), the velocity demand [1] (its sign
@@ -72,6 +77,8 @@ struct StateDetectionOptions {
   bool heel_off_latch = true;         ///< a stepping heel that left once does not re-keep its ball
   double toe_off = 0.0;               ///< [m] the rear heel is given up this far behind the torso; 0: off
   bool is_mirrored = false;           ///< at a demand <= 0 moving backwards, IS steps once the capture point passes the rear foot
+  double backward_start = 0.0;        ///< [m] walking backwards (demand < 0), a step called this much earlier
+  double backward_end = 0.0;          ///< [m] walking backwards (demand < 0), a step ended this much earlier
   std::string velocity = "velocity demand";  ///< [1] its sign is the walking direction (toe_off, is_mirrored)
 };
 
@@ -83,6 +90,7 @@ struct StateDetectionAdditions {
   std::array<double, 2> flat{1.0, 1.0};  ///< per foot: 0 drops Table 6.10's c_4 c_5 (heel_off_latch)
   std::array<double, 2> toe{0.0, 0.0};   ///< per foot: in double support, how far its heel is given up (toe_off)
   bool is_mirrored = false;              ///< IS for Xdot1_1 < 0 mirrors the forward one (is_mirrored)
+  double backward_start = 0.0, backward_end = 0.0;  ///< for Xdot1_1 < 0 (backward_start, backward_end)
 };
 
 class StateDetection final : public Node {

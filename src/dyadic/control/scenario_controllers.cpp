@@ -156,7 +156,8 @@ std::any read_astrom_furuta(const Reader& r, const Field& f, const sim::Scenario
 std::any read_biped(const Reader& r, const Field& f, const sim::Scenario& sc) {
   const Map m(r, f, "a biped_hierarchical controller", {"type", "delay", "velocity", "height", "lead", "step_height", "contact_eps",
                                                             "dynamics_d1", "foot_level_k", "friction_margin", "static_speed", "knee_flex", "release_force", "is_hysteresis", "mean_gain", "mean_tau",
-                                                            "balance_gain", "balance_one_sided", "hold_off_contacts", "ball_damping", "ball_weight", "heel_off_latch", "toe_off", "heel_roll", "is_mirrored"});
+                                                            "balance_gain", "balance_one_sided", "hold_off_contacts", "ball_damping", "ball_weight", "heel_off_latch", "toe_off", "heel_roll", "is_mirrored",
+                                                            "backward_heel_share", "backward_heel_down", "backward_start", "backward_end"});
   BipedControllerOptions o;
   o.period = sc.sampling_period;
   if (auto v = m.optional("velocity")) {
@@ -192,6 +193,13 @@ std::any read_biped(const Reader& r, const Field& f, const sim::Scenario& sc) {
   if (auto v = m.optional("toe_off")) o.toe_off = r.nonnegative(*v);
   if (auto v = m.optional("heel_roll")) o.heel_roll = r.nonnegative(*v);
   if (auto v = m.optional("is_mirrored")) o.is_mirrored = r.boolean(*v);
+  if (auto v = m.optional("backward_heel_share")) {
+    o.backward_heel_share = r.nonnegative(*v);
+    if (o.backward_heel_share > 1.0) r.fail(*v, "must be at most 1 (a share of the foot's load)");
+  }
+  if (auto v = m.optional("backward_heel_down")) o.backward_heel_down = r.nonnegative(*v);
+  if (auto v = m.optional("backward_start")) o.backward_start = r.nonnegative(*v);
+  if (auto v = m.optional("backward_end")) o.backward_end = r.nonnegative(*v);
   try {
     build_biped_controller(sc.controller_model(), sc.measurement.dofs, o);
   } catch (const std::invalid_argument& e) {
