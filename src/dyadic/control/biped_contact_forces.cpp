@@ -92,6 +92,7 @@ void DemandedContactForces::compute(const model::State& s, std::span<const doubl
   // Our change: the balances with free forces can ask a foot to pull (Example 6.3's situation).
   // Hold every vertical force that falls below its floor at the floor and solve again, so the
   // accelerations handed on are ones the support can carry (an active set on f^_a2 >= floor).
+  std::array<bool, 4> shared{};  // ours: the heels held at a share of their foot's load
   if (o_.realisable) {
     std::array<bool, 4> held{};
     std::array<double, 4> floors{};
@@ -99,8 +100,9 @@ void DemandedContactForces::compute(const model::State& s, std::span<const doubl
     if (o_.backward_heel_share > 0 && velocity < 0)  // ours: backward_heel_share
       for (int foot = 0; foot < 2; ++foot) {
         const int ball = 2 * foot, heel = 2 * foot + 1;
-        if (f[TB_d4 + ball] >= 0.5 && f[TB_d4 + heel] >= 0.5)
-          floors[heel] = std::max(floors[heel], o_.backward_heel_share * (lsq_.z()[fy(ball)] + lsq_.z()[fy(heel)]));
+        if (f[TB_d4 + ball] < 0.5 || f[TB_d4 + heel] < 0.5) continue;
+        floors[heel] = std::max(floors[heel], o_.backward_heel_share * (lsq_.z()[fy(ball)] + lsq_.z()[fy(heel)]));
+        shared[heel] = true;
       }
     for (int pass = 0; pass < 4; ++pass) {
       bool changed = false;
@@ -127,6 +129,7 @@ void DemandedContactForces::compute(const model::State& s, std::span<const doubl
     force[2 * c] = limit(-o_.mu0 * fn, o_.mu0 * fn, z[fx(c)]);                                 // (6.32)
     force_w[2 * c] = d_f1(std::abs(z[fx(c)]) - o_.mu0 * z[fy(c)]);
     force_w[2 * c + 1] = d_f2(fn);
+    if (shared[c]) force_w[2 * c + 1] = std::max(force_w[2 * c + 1], o_.backward_heel_weight);  // ours
   }
   // Table 6.13: the torso's demands count more while both feet stand and neither steps.
   const double both = f[CR] * f[CL] * (1.0 - f[SR]) * (1.0 - f[SL]);

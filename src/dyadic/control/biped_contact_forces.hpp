@@ -53,6 +53,9 @@ struct ContactForcesOptions {
   /// pressure on the balls (the heels at 4 N), the ankle stands over the heel, and a heel lifted
   /// before any step (docs/biped.md).
   double backward_heel_share = 0.0;
+  /// Ours: such a heel's vertical force is demanded of the dynamical constraints with at least this
+  /// weight (Table 6.13's d_fa2 is about 3e-9 at 170 N: the plan lifted the heel regardless).
+  double backward_heel_weight = 0.0;
   std::string fuzzy = "fuzzy", velocity = "velocity demand";
   std::string torso_demand = "torso demand", torso_weights = "torso weights";
   std::string force_demand = "contact force demand", force_weights = "contact force weights";

@@ -85,7 +85,7 @@ std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::
   ContactForcesOptions cf;
   cf.height = o.height, cf.mu0 = m.dofs[p.contacts[0].tangent].friction;
   cf.balance_gain = o.balance_gain, cf.balance_one_sided = o.balance_one_sided;
-  cf.backward_heel_share = o.backward_heel_share;
+  cf.backward_heel_share = o.backward_heel_share, cf.backward_heel_weight = o.backward_heel_weight;
   g->add(std::make_unique<DemandedContactForces>(m, p, est, cf));
   DemandedAccelerationsOptions da;
   da.swing_lift = o.swing_lift, da.foot_level_k = o.foot_level_k, da.knee_flex = o.knee_flex;

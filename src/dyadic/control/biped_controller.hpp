@@ -68,10 +68,12 @@ struct BipedControllerOptions {
   /// (StateDetectionOptions::is_mirrored).
   bool is_mirrored = true;
   /// Ours, only while the demanded velocity is < 0 (docs/biped.md "Stopping and walking backwards"):
-  /// the kept heel's share of its foot's load (ContactForcesOptions::backward_heel_share), the heel
+  /// the kept heel's share of its foot's load and that force's least weight
+  /// (ContactForcesOptions::backward_heel_share, backward_heel_weight), the heel
   /// of a foot on its ball alone rolled down [rad/s] (DemandedAccelerationsOptions::heel_down), a
   /// step called and ended earlier [m] (StateDetectionOptions::backward_start, backward_end).
-  double backward_heel_share = 0.2, backward_heel_down = 1.5, backward_start = 0.03, backward_end = 0.05;
+  double backward_heel_share = 0.2, backward_heel_weight = 1e-7, backward_heel_down = 1.5, backward_start = 0.03,
+         backward_end = 0.05;
   /// Ours [1/s^2]: the balance term of (6.29) while no step is wanted (ContactForcesOptions::
   /// balance_gain; 0 = the thesis), and whether it is one-sided (never against the demanded velocity).
   double balance_gain = 5.0;

@@ -157,7 +157,7 @@ std::any read_biped(const Reader& r, const Field& f, const sim::Scenario& sc) {
   const Map m(r, f, "a biped_hierarchical controller", {"type", "delay", "velocity", "height", "lead", "step_height", "contact_eps",
                                                             "dynamics_d1", "foot_level_k", "friction_margin", "static_speed", "knee_flex", "release_force", "is_hysteresis", "mean_gain", "mean_tau",
                                                             "balance_gain", "balance_one_sided", "hold_off_contacts", "ball_damping", "ball_weight", "heel_off_latch", "toe_off", "heel_roll", "is_mirrored",
-                                                            "backward_heel_share", "backward_heel_down", "backward_start", "backward_end"});
+                                                            "backward_heel_share", "backward_heel_weight", "backward_heel_down", "backward_start", "backward_end"});
   BipedControllerOptions o;
   o.period = sc.sampling_period;
   if (auto v = m.optional("velocity")) {
@@ -197,6 +197,7 @@ std::any read_biped(const Reader& r, const Field& f, const sim::Scenario& sc) {
     o.backward_heel_share = r.nonnegative(*v);
     if (o.backward_heel_share > 1.0) r.fail(*v, "must be at most 1 (a share of the foot's load)");
   }
+  if (auto v = m.optional("backward_heel_weight")) o.backward_heel_weight = r.nonnegative(*v);
   if (auto v = m.optional("backward_heel_down")) o.backward_heel_down = r.nonnegative(*v);
   if (auto v = m.optional("backward_start")) o.backward_start = r.nonnegative(*v);
   if (auto v = m.optional("backward_end")) o.backward_end = r.nonnegative(*v);
