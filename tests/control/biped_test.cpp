@@ -3,6 +3,7 @@
 // estimate of the information processing level, and the standing biped in closed loop.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <any>
 #include <cmath>
 #include <fstream>
@@ -13,6 +14,7 @@
 
 #include "dyadic/control/biped_contact_forces.hpp"
 #include "dyadic/control/biped_controller.hpp"
+#include "dyadic/control/biped_demanded_accelerations.hpp"
 #include "dyadic/control/biped_feet_coordination.hpp"
 #include "dyadic/control/biped_state_detection.hpp"
 #include "dyadic/control/boundary_test.hpp"
@@ -165,6 +167,29 @@ TEST(BipedStateDetection, MovingBackwardsAMirroredIsStepsOnlyBehindTheRearFoot) 
     control::StateDetection::compute(x1, 0.5, 0.0, 0.3, 0.0, -0.24, 0.0, on, on, on, out, {.is_mirrored = true});
     EXPECT_EQ(out[fz::IS], thesis) << x1;
   }
+}
+
+TEST(BipedStateDetection, BackwardsAStepIsCalledAndEndedEarlier) {
+  // The front foot at 0.3, the rear one at -0.24, the torso at -0.2 moving back at 0.05 m/s: the
+  // mirrored IS's argument is -(2 (-0.2 - 0.009) - 0.06) - 0.54 = -0.062 (no step); with
+  // backward_start 0.05 it gains 0.1 and is 0.038 > 0.02 (a step once the capture point passes
+  // 0.04 m ahead of the rear foot's centre).
+  std::array<double, fz::count> out{};
+  const std::array<double, 4> on{1, 1, 1, 1};
+  control::StateDetection::compute(-0.2, -0.05, 0.0, 0.3, 0.0, -0.24, 0.0, on, on, on, out, {.is_mirrored = true});
+  EXPECT_EQ(out[fz::IS], 0.0);
+  control::StateDetection::compute(-0.2, -0.05, 0.0, 0.3, 0.0, -0.24, 0.0, on, on, on, out,
+                                   {.is_mirrored = true, .backward_start = 0.05});
+  EXPECT_EQ(out[fz::IS], 1.0);
+  // The right foot 0.5 m behind the left: Table 6.8's ER = interp{(0.4, 0), (0.6, 1)}(0.5) = 0.5;
+  // with backward_end 0.05 its argument is 0.55, ER = 0.75. Moving forward nothing changes.
+  control::StateDetection::compute(-0.2, -0.3, 0.0, -0.5, 0.0, 0.0, 0.0, on, on, on, out, {.is_mirrored = true});
+  EXPECT_DOUBLE_EQ(out[fz::ER], 0.5);
+  control::StateDetection::compute(-0.2, -0.3, 0.0, -0.5, 0.0, 0.0, 0.0, on, on, on, out,
+                                   {.is_mirrored = true, .backward_start = 0.05, .backward_end = 0.05});
+  EXPECT_DOUBLE_EQ(out[fz::ER], 0.75);
+  control::StateDetection::compute(-0.2, 0.3, 0.0, 0.5, 0.0, 0.0, 0.0, on, on, on, out, {.backward_start = 0.05, .backward_end = 0.05});
+  EXPECT_DOUBLE_EQ(out[fz::ER], 0.5);
 }
 
 TEST(BipedStateDetection, StumblingFromTheTorsoFallingSpeed) {
@@ -322,6 +347,89 @@ TEST(BipedContactForces, TheBalanceTermNeverHoldsTheRobotBackAgainstTheDemandedV
   EXPECT_LT(torso_demand(false, 0.1), 2.0 * std::sqrt(5.0) * 0.1 - 0.1);
   EXPECT_LT(torso_demand(true, 0.0), -0.05);
   EXPECT_DOUBLE_EQ(torso_demand(true, 0.0), torso_demand(false, 0.0));
+}
+
+TEST(BipedContactForces, WalkingBackwardsTheKeptHeelsCarryTheirShareWithTheirWeight) {
+  // The robot standing at rest with a demand of -0.5 m/s: (6.29) asks 2 sqrt 5 * 0.5 = 2.2 m/s^2
+  // backwards (clipped at 2), which needs the centre of pressure ahead of the centre of mass: the
+  // heels come out at their floor. With backward_heel_share 0.3 (ours) each heel is held at 0.3 of
+  // its foot's first-solve load and its vertical force is weighted at least backward_heel_weight;
+  // forwards the share changes nothing.
+  const model::Model m = biped();
+  const control::BipedParts parts(m);
+  auto est = std::make_shared<control::EstimateKinematics>(m);
+  const model::State s = standing_state();
+  std::array<double, fz::count> fuzzy{};
+  fuzzy[fz::CR] = fuzzy[fz::CL] = 1.0;
+  for (int i = 0; i < 4; ++i) fuzzy[fz::TB_d4 + i] = 1.0;
+  struct Out {
+    std::vector<double> z;
+    std::array<double, 8> f{}, fw{};
+  };
+  const auto solve = [&](double share, double velocity) {
+    control::ContactForcesOptions o;
+    o.backward_heel_share = share, o.backward_heel_weight = share > 0 ? 1e-7 : 0.0;
+    control::DemandedContactForces node(m, parts, est, o);
+    std::array<double, 3> torso{}, torso_w{};
+    Out r;
+    node.compute(s, fuzzy, velocity, torso, torso_w, r.f, r.fw);
+    r.z.assign(node.z().begin(), node.z().end());
+    return r;
+  };
+  const Out off = solve(0.0, -0.5), on = solve(0.3, -0.5);
+  for (int foot = 0; foot < 2; ++foot) {
+    const int ball = 4 + 4 * foot, heel = 6 + 4 * foot;  // z: f^ of ball_r, heel_r, ball_l, heel_l from 3
+    EXPECT_LT(off.z[heel], 5.0) << foot;
+    EXPECT_GT(on.z[heel], 0.25 * (on.z[ball] + on.z[heel])) << foot;
+    // Above 100 N Table 6.13's d_fa2 is below 1e-8: the heel's weight is backward_heel_weight.
+    EXPECT_GT(on.f[4 * foot + 3], 100.0) << foot;
+    EXPECT_DOUBLE_EQ(on.fw[4 * foot + 3], 1e-7) << foot;
+  }
+  const Out fwd_off = solve(0.0, 0.5), fwd_on = solve(0.3, 0.5);
+  EXPECT_EQ(fwd_off.z, fwd_on.z);
+  EXPECT_EQ(fwd_off.fw, fwd_on.fw);
+}
+
+TEST(BipedDemandedAccelerations, WalkingBackwardsAFootOnItsBallAloneIsRolledHeelDown) {
+  // The standing robot, its right heel's switch off (the right foot on its ball alone, not
+  // stepping), the torso moving back at 0.3 m/s, the right foot turning at 0.2 rad/s. Demanded
+  // -0.5 m/s, ours (heel_down 1.5): omegadot_d = 20 (1.5 - 0.2) = 26 with the ball weight. At a
+  // forward demand the ball damping instead: -10 * 0.2 = -2.
+  const model::Model m = biped();
+  const control::BipedParts parts(m);
+  auto est = std::make_shared<control::EstimateKinematics>(m);
+  model::State s = standing_state();
+  s.Xdot[parts.torso].x = -0.3;
+  s.omega[parts.foot_r].z = 0.2;
+  const mechanics::StateVector sv(m);
+  std::vector<double> v(sv.size());
+  sv.pack(s, v);
+  est->update(v);
+  const auto demand = [&](double velocity) {
+    control::Graph g;
+    g.input("fuzzy", fz::count), g.input("feet demand", 6), g.input("contact force demand", 8);
+    g.input("meas.contact", parts.num_switches), g.input("velocity demand", 1);
+    control::DemandedAccelerationsOptions o;
+    o.ball_damping = 10.0, o.heel_down = 1.5;
+    auto& node = g.add(std::make_unique<control::DemandedAccelerations>(m, parts, est, o));
+    g.finalize();
+    control::Signals& sig = g.signals();
+    auto sw = sig[sig.id("meas.contact")];
+    for (int c = 0; c < 4; ++c) sw[parts.contacts[c].switch_index] = c == 1 ? 0.0 : 1.0;  // heel_r off
+    sig[sig.id("velocity demand")][0] = velocity;
+    g.cycle();
+    const auto& cols = node.demand_columns();
+    const auto at = std::find(cols.begin(), cols.end(), "ddrot:" + m.bodies[parts.foot_r].name + ".z");
+    EXPECT_NE(at, cols.end());
+    const auto i = static_cast<std::size_t>(at - cols.begin());
+    return std::pair{sig[sig.id("acceleration demand")][i], sig[sig.id("acceleration weights")][i]};
+  };
+  const auto [back, back_w] = demand(-0.5);
+  EXPECT_NEAR(back, 20.0 * (1.5 - 0.2), 1e-12);
+  EXPECT_DOUBLE_EQ(back_w, 3e-7);
+  const auto [fwd, fwd_w] = demand(0.5);
+  EXPECT_NEAR(fwd, -10.0 * 0.2, 1e-12);
+  EXPECT_DOUBLE_EQ(fwd_w, 3e-7);
 }
 
 namespace {
