@@ -12,6 +12,7 @@ runs:
   - {name: walk_1.0}
   - {name: walk_1.2}
   - {name: schedule}
+  - {name: walk_back_0.4}        # beyond the thesis: walking backwards
   - {name: passive}              # no controller: the reference of the fall detection
   - name: mujoco_walk_0.5        # skipped in a build without the MuJoCo plant
     scenario: walk_0.5_mujoco    # walk_0.5 with debounced contact switches

@@ -194,6 +194,25 @@ TEST(WalkRecorder, CountsTheStrikesAndTheCostOfTransportOfHandMadeSamples) {
   EXPECT_EQ(j["fell"], false);
 }
 
+// Walking backwards costs as walking forwards: the distance either way (abs) divides the work.
+TEST(WalkRecorder, TheCostOfTransportOfABackwardWalkUsesTheDistanceTravelled) {
+  const Scenario sc = standing();
+  const model::Model& m = sc.model;
+  HandSample h(sc);
+  const int torso = body(m, "torso");
+  const double x0 = h.st.X[torso].x;
+  WalkRecorder rec(m, WalkOptions{});
+  h.u[0] = 10.0, h.qdot[m.dof_index("hip_r")] = 2.0;  // 20 W, held over six periods of 0.1 s
+  for (long long k = 0; k <= 6; ++k) {
+    h.st.X[torso].x = x0 - 0.1 * static_cast<double>(k);  // -1 m/s
+    rec.on_sample(h.at(k, 0.1 * static_cast<double>(k)));
+  }
+  const WalkMetrics w = rec.metrics();
+  EXPECT_NEAR(w.distance, -0.6, 1e-12);
+  ASSERT_TRUE(w.cost_of_transport.has_value());
+  EXPECT_NEAR(*w.cost_of_transport, 6 * 20.0 * 0.1 / (87.6 * 9.81 * 0.6), 1e-12);
+}
+
 // A foot down again within min_swing (0.1 s) of leaving the ground bounced: not a new strike.
 TEST(WalkRecorder, ABounceIsNotAStrike) {
   const Scenario sc = standing();

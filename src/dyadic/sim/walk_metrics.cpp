@@ -170,7 +170,8 @@ WalkMetrics WalkRecorder::metrics() const {
     if (steps_after_settle_ > 0) m.step_length = dx / static_cast<double>(steps_after_settle_);
   }
   m.work = work_;
-  if (m.distance > 0.01 && mass_ > 0.0 && g_ > 0.0) m.cost_of_transport = work_ / (mass_ * g_ * m.distance);
+  // Either way: walking backwards costs work too.
+  if (std::abs(m.distance) > 0.01 && mass_ > 0.0 && g_ > 0.0) m.cost_of_transport = work_ / (mass_ * g_ * std::abs(m.distance));
   m.max_penetration = std::max(max_penetration_, 0.0);
   return m;
 }

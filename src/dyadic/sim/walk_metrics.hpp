@@ -57,7 +57,7 @@ struct WalkMetrics {
   std::optional<double> step_length;     ///< the same x / the strikes after `settle` [m]
   std::optional<double> step_frequency;  ///< strikes after `settle` per second [1/s]
   double work = 0.0;                     ///< sum over actuators and samples of |u p| dt [J]
-  std::optional<double> cost_of_transport;  ///< work / (m_total |g| distance), distance > 0.01 m
+  std::optional<double> cost_of_transport;  ///< work / (m_total |g| |distance|), |distance| > 0.01 m
   double max_penetration = 0.0;   ///< largest depth of a contact point below its surface [m]
 };
 

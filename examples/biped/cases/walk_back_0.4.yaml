@@ -1,0 +1,34 @@
+# The biped walking backwards at the demanded -0.4 m/s (beyond the thesis: docs/biped.md,
+# "Stopping and walking backwards"), from a standing start. Format: docs/scenario-format.md.
+#
+# Posture (as examples/scenarios/biped_standing.yaml): both feet flat side by side (they overlap in
+# the plane), knees bent by 0.1 rad, shanks leaning forward by 0.15 rad, torso upright.
+name: walk_back_0.4
+version: 1
+model: ../biped.yaml
+
+duration: 30                        # [s]
+sampling_period: 0.01               # [s] 100 Hz (section 6.2.1)
+
+initial:
+  ball_r.2.t1: 0.2                  # foot centres at x = 0
+  ball_l.2.t1: 0.2
+  knee_r: 0.1
+  knee_l: 0.1
+  ankle_r: -0.15
+  ankle_l: -0.15
+  hip_r: 0.05
+  hip_l: 0.05
+  elbow_1: -0.2
+  elbow_2: -0.2
+
+measurement:                        # what the thesis' robot measures: the actuated joints (+ contact switches)
+  dofs: [hip_r, knee_r, ankle_r, hip_l, knee_l, ankle_l, shoulder_1, elbow_1, shoulder_2, elbow_2]
+
+controller:
+  type: biped_hierarchical
+  velocity: -0.4                    # [m/s] the demanded horizontal torso velocity (backwards)
+  delay: 1                          # u computed for t + T (6.6) takes effect one period later
+
+report:                            # dyadic report (docs/scenario-format.md, "report")
+  title: "Walking backwards, demanded -0.4 m/s (beyond the thesis)"
