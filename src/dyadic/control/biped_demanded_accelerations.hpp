@@ -73,10 +73,10 @@ struct DemandedAccelerationsOptions {
   /// ball off the ground and the robot stood on its heel alone until it fell.
   double heel_roll = 0.0;
   /// Ours [rad/s] (0: off), only while the demanded velocity is < 0 and the torso moves backwards
-  /// (estimated): a standing foot on its ball
-  /// alone is rolled heel-down at this rate, omegadot_d = 20 (heel_down - omega), weighted
-  /// `ball_weight`, instead of the ball damping. Walking backwards a foot lands on its ball; with
-  /// the damping its heel stayed up and the torso ran backwards over the ball (docs/biped.md).
+  /// (estimated): a standing foot on its ball alone is rolled heel-down at this rate, omegadot_d =
+  /// 20 (heel_down - omega), weighted `ball_weight`, instead of the ball damping. Walking backwards
+  /// a foot lands on its ball; with the damping its heel stayed up and the torso ran backwards over
+  /// the ball (docs/biped.md).
   double heel_down = 0.0;
 };
 
