@@ -432,6 +432,62 @@ TEST(BipedDemandedAccelerations, WalkingBackwardsAFootOnItsBallAloneIsRolledHeel
   EXPECT_DOUBLE_EQ(fwd_w, 3e-7);
 }
 
+TEST(BipedDemandedAccelerations, WalkingForwardsAStanceHeelLiftedUnderTheTorsoIsRolledBackDown) {
+  // The standing robot (torso above the heels, the balls 0.2 m ahead), its right foot on its ball
+  // alone (heel switch off, not stepping), turning at 0.2 rad/s, the left foot in the air; demanded
+  // +0.5 m/s. Ours (heel_down_forward): the torso is over the foot and the capture point
+  // x1 + 0.18 v1 lies behind the ball, so omegadot_d = 20 (1.5 - 0.2) = 26 with the ball weight. The ball damping (-10 * 0.2)
+  // instead: in double support, with the capture point near the ball (v1 = 1 m/s), for a foot that
+  // landed on its ball (its heel not down since it was in the air), and with the option off.
+  const model::Model m = biped();
+  const control::BipedParts parts(m);
+  auto est = std::make_shared<control::EstimateKinematics>(m);
+  const mechanics::StateVector sv(m);
+  struct Case {
+    double v1 = 0.0;
+    bool on = true, left_down = false, landed_on_ball = false;
+  };
+  const auto demand = [&](const Case& c) {
+    model::State s = standing_state();
+    s.Xdot[parts.torso].x = c.v1;
+    s.omega[parts.foot_r].z = 0.2;
+    std::vector<double> v(sv.size());
+    sv.pack(s, v);
+    est->update(v);
+    const double x1 = s.X[parts.torso].x, heel = parts.contacts[1].point(s).x, ball = parts.contacts[0].point(s).x;
+    EXPECT_NEAR(ball - heel, 0.2, 1e-9);
+    EXPECT_GT(x1, heel + 0.05);
+    control::Graph g;
+    g.input("fuzzy", fz::count), g.input("feet demand", 6), g.input("contact force demand", 8);
+    g.input("meas.contact", parts.num_switches), g.input("velocity demand", 1);
+    control::DemandedAccelerationsOptions o;
+    o.ball_damping = 10.0, o.heel_down = 1.5, o.heel_down_forward = c.on;
+    auto& node = g.add(std::make_unique<control::DemandedAccelerations>(m, parts, est, o));
+    g.finalize();
+    control::Signals& sig = g.signals();
+    auto sw = sig[sig.id("meas.contact")];
+    sig[sig.id("velocity demand")][0] = 0.5;
+    if (c.landed_on_ball) {  // a cycle with the right foot in the air first
+      for (int k = 0; k < 4; ++k) sw[parts.contacts[k].switch_index] = 0.0;
+      g.cycle();
+    }
+    for (int k = 0; k < 4; ++k) sw[parts.contacts[k].switch_index] = k == 0 || (k >= 2 && c.left_down) ? 1.0 : 0.0;
+    g.cycle();
+    const auto& cols = node.demand_columns();
+    const auto at = std::find(cols.begin(), cols.end(), "ddrot:" + m.bodies[parts.foot_r].name + ".z");
+    EXPECT_NE(at, cols.end());
+    const auto i = static_cast<std::size_t>(at - cols.begin());
+    return std::pair{sig[sig.id("acceleration demand")][i], sig[sig.id("acceleration weights")][i]};
+  };
+  const auto [down, down_w] = demand({});
+  EXPECT_NEAR(down, 20.0 * (1.5 - 0.2), 1e-12);
+  EXPECT_DOUBLE_EQ(down_w, 3e-7);
+  EXPECT_NEAR(demand({.left_down = true}).first, -10.0 * 0.2, 1e-12);
+  EXPECT_NEAR(demand({.v1 = 1.0}).first, -10.0 * 0.2, 1e-12);
+  EXPECT_NEAR(demand({.landed_on_ball = true}).first, -10.0 * 0.2, 1e-12);
+  EXPECT_NEAR(demand({.on = false}).first, -10.0 * 0.2, 1e-12);
+}
+
 namespace {
 // The dynamical constraints of the biped standing on its four (active) contacts, u free, with one
 // demand and optionally force floors on the contacts, their tangential dofs held static too

@@ -74,6 +74,9 @@ struct BipedControllerOptions {
   /// step called and ended earlier [m] (StateDetectionOptions::backward_start, backward_end).
   double backward_heel_share = 0.2, backward_heel_weight = 1e-7, backward_heel_down = 1.5, backward_start = 0.03,
          backward_end = 0.05;
+  /// Ours: walking forwards, a stance foot's heel lifted under the torso is rolled back down at
+  /// backward_heel_down's rate (DemandedAccelerationsOptions::heel_down_forward).
+  bool heel_down_forward = true;
   /// Ours [1/s^2]: the balance term of (6.29) while no step is wanted (ContactForcesOptions::
   /// balance_gain; 0 = the thesis), and whether it is one-sided (never against the demanded velocity).
   double balance_gain = 5.0;

@@ -63,6 +63,20 @@ void DemandedAccelerations::evaluate(Signals& sig) {
   // A standing foot (not stepping) on its ball alone, on its heel alone: right, left.
   const double ball_only[2] = {c4 * (1.0 - c5) * (1.0 - f[SR]), c9 * (1.0 - c10) * (1.0 - f[SL])};
   const double heel_only[2] = {c5 * (1.0 - c4) * (1.0 - f[SR]), c10 * (1.0 - c9) * (1.0 - f[SL])};
+  // Whether each foot's heel has touched since the foot was last in the air (a ball-first landing has not).
+  for (int side = 0; side < 2; ++side) {
+    if (sw[p_.contacts[2 * side + 1].switch_index] > 0.5) heel_was_down_[side] = true;
+    else if ((side == 0 ? air_r : air_l) > 0.5) heel_was_down_[side] = false;
+  }
+  // Ours (heel_down_forward): foot `side` stands on its ball alone in single support, its heel was
+  // down since it landed, the torso is over the foot (at least 0.05 m ahead of its heel: not a foot
+  // just set down ahead of the torso) and Table 6.8's capture point x1 + 0.18 v1 lies behind the
+  // ball. The ball cannot hold the torso there, so the heel is rolled back down.
+  const auto heel_down_forward = [&](int side) {
+    if (!o_.heel_down_forward || !heel_was_down_[side] || (side == 0 ? air_l : air_r) < 0.5) return false;
+    const double x1 = s.X[p_.torso].x, ball = p_.contacts[2 * side].point(s).x, heel = p_.contacts[2 * side + 1].point(s).x;
+    return x1 > heel + 0.05 && x1 + 0.18 * s.Xdot[p_.torso].x < ball;
+  };
   // Bodies' rotations: damped to rest, the feet levelled (Table 6.14: stiffness 1, damping 1). A
   // foot in the air is levelled with the option's stiffness k and critical damping 2 sqrt(k).
   for (int i = 0; i < 10; ++i) {
@@ -80,8 +94,10 @@ void DemandedAccelerations::evaluate(Signals& sig) {
     if (o_.ball_damping > 0 && foot && ball_only[side] > 0.5) dem[W_BODY + i] = -o_.ball_damping * om, w[W_BODY + i] = o_.ball_weight;
     // Ours: a standing foot on its heel alone is rolled toes-down onto its ball (heel_roll):
     // where the ground falls away ahead, Table 6.14's levelling held the ball off it.
-    // Ours: walking backwards, a foot that landed on its ball alone is rolled heel-down (heel_down).
-    if (o_.heel_down > 0 && backward && foot && ball_only[side] > 0.5) dem[W_BODY + i] = 20.0 * (o_.heel_down - om), w[W_BODY + i] = o_.ball_weight;
+    // Ours: walking backwards, a foot that landed on its ball alone is rolled heel-down (heel_down);
+    // forwards only a stance foot whose heel lifted under the torso (heel_down_forward).
+    if (o_.heel_down > 0 && foot && ball_only[side] > 0.5 && (backward || heel_down_forward(side)))
+      dem[W_BODY + i] = 20.0 * (o_.heel_down - om), w[W_BODY + i] = o_.ball_weight;
     else if (o_.heel_roll > 0 && foot && heel_only[side] > 0.5) dem[W_BODY + i] = 20.0 * (-o_.heel_roll - om), w[W_BODY + i] = o_.ball_weight;
   }
   // Feet to the feet coordination's demands while in the air.

@@ -33,6 +33,7 @@
 // `acceleration weights` [count] (entries: demand_column()), `contact weights` [4].
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -78,6 +79,12 @@ struct DemandedAccelerationsOptions {
   /// a foot lands on its ball; with the damping its heel stayed up and the torso ran backwards over
   /// the ball (docs/biped.md).
   double heel_down = 0.0;
+  /// Ours, walking forwards: the same heel-down roll (at the rate heel_down) for a stance foot on
+  /// its ball alone in single support whose heel was down since it landed, with the torso over the
+  /// foot (at least 0.05 m ahead of the heel) and Table 6.8's capture point x1 + 0.18 v1 behind the
+  /// ball. There the ball cannot hold the torso: a robot lighter than its model, or noisy joint
+  /// rates, lifted the stance heel at the first step and it fell backwards (docs/biped.md).
+  bool heel_down_forward = false;
 };
 
 class DemandedAccelerations final : public Node {
@@ -86,6 +93,7 @@ class DemandedAccelerations final : public Node {
                         DemandedAccelerationsOptions options, std::string name = "demanded accelerations");
   void bind(const Signals& signals) override;
   void evaluate(Signals& signals) override;
+  void reset() override { heel_was_down_ = {true, true}; }
 
   /// The dynamical task's column (Task::column_name) of each entry of the demand signal.
   const std::vector<std::string>& demand_columns() const { return columns_; }
@@ -99,6 +107,7 @@ class DemandedAccelerations final : public Node {
   std::vector<std::string> columns_;
   std::vector<int> limbs_;  ///< the bodies other than the torso, in Model::bodies order
   SignalId fuzzy_, feet_, forces_, contact_, vel_, demand_, weights_, cw_;
+  std::array<bool, 2> heel_was_down_{true, true};  ///< per foot: its heel touched since it was last in the air
 };
 
 }  // namespace dyadic::control
