@@ -26,6 +26,12 @@ add_test(NAME control.biped_grid_script
          COMMAND /usr/bin/python3 -m unittest ${CMAKE_CURRENT_SOURCE_DIR}/python/test_biped_grid.py
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# The model-error and noise script (python/biped_model_error.py): the scaled robot and its scenario.
+add_test(NAME control.biped_model_error_script
+         COMMAND /usr/bin/python3 -m unittest ${CMAKE_CURRENT_SOURCE_DIR}/python/test_biped_model_error.py
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(control.biped_model_error_script PROPERTIES ENVIRONMENT "DYADIC_EXE=$<TARGET_FILE:dyadic>")
+
 # The biped report script (python/report_biped.py) on synthetic results.
 add_test(NAME control.report_biped_script
          COMMAND /usr/bin/python3 -m unittest ${CMAKE_CURRENT_SOURCE_DIR}/python/test_report_biped.py
