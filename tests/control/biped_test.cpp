@@ -390,6 +390,18 @@ TEST(BipedContactForces, WalkingBackwardsTheKeptHeelsCarryTheirShareWithTheirWei
   EXPECT_EQ(fwd_off.fw, fwd_on.fw);
 }
 
+namespace {
+// The right foot's demanded roll acceleration and its weight, after a cycle of the node's graph.
+std::pair<double, double> right_foot_roll(const model::Model& m, const control::BipedParts& parts, control::Signals& sig,
+                                          const control::DemandedAccelerations& node) {
+  const auto& cols = node.demand_columns();
+  const auto at = std::find(cols.begin(), cols.end(), "ddrot:" + m.bodies[parts.foot_r].name + ".z");
+  EXPECT_NE(at, cols.end());
+  const auto i = static_cast<std::size_t>(at - cols.begin());
+  return {sig[sig.id("acceleration demand")][i], sig[sig.id("acceleration weights")][i]};
+}
+}  // namespace
+
 TEST(BipedDemandedAccelerations, WalkingBackwardsAFootOnItsBallAloneIsRolledHeelDown) {
   // The standing robot, its right heel's switch off (the right foot on its ball alone, not
   // stepping), the torso moving back at 0.3 m/s, the right foot turning at 0.2 rad/s. Demanded
@@ -418,11 +430,7 @@ TEST(BipedDemandedAccelerations, WalkingBackwardsAFootOnItsBallAloneIsRolledHeel
     for (int c = 0; c < 4; ++c) sw[parts.contacts[c].switch_index] = c == 1 ? 0.0 : 1.0;  // heel_r off
     sig[sig.id("velocity demand")][0] = velocity;
     g.cycle();
-    const auto& cols = node.demand_columns();
-    const auto at = std::find(cols.begin(), cols.end(), "ddrot:" + m.bodies[parts.foot_r].name + ".z");
-    EXPECT_NE(at, cols.end());
-    const auto i = static_cast<std::size_t>(at - cols.begin());
-    return std::pair{sig[sig.id("acceleration demand")][i], sig[sig.id("acceleration weights")][i]};
+    return right_foot_roll(m, parts, sig, node);
   };
   const auto [back, back_w] = demand(-0.5);
   EXPECT_NEAR(back, 20.0 * (1.5 - 0.2), 1e-12);
@@ -473,11 +481,7 @@ TEST(BipedDemandedAccelerations, WalkingForwardsAStanceHeelLiftedUnderTheTorsoIs
     }
     for (int k = 0; k < 4; ++k) sw[parts.contacts[k].switch_index] = k == 0 || (k >= 2 && c.left_down) ? 1.0 : 0.0;
     g.cycle();
-    const auto& cols = node.demand_columns();
-    const auto at = std::find(cols.begin(), cols.end(), "ddrot:" + m.bodies[parts.foot_r].name + ".z");
-    EXPECT_NE(at, cols.end());
-    const auto i = static_cast<std::size_t>(at - cols.begin());
-    return std::pair{sig[sig.id("acceleration demand")][i], sig[sig.id("acceleration weights")][i]};
+    return right_foot_roll(m, parts, sig, node);
   };
   const auto [down, down_w] = demand({});
   EXPECT_NEAR(down, 20.0 * (1.5 - 0.2), 1e-12);
