@@ -244,6 +244,24 @@ TEST(BipedFeetCoordination, Example68StepStartsByLiftingAndThenGuidesTheFoot) {
   EXPECT_NEAR(z[1], -0.02, 1e-12);
 }
 
+TEST(BipedFeetCoordination, WalkingBackwardsRuleSevenLeadsByTheBackwardLead) {
+  // Ours (backward_lead): while the demanded velocity is < 0, rule 7 places the stepping foot at
+  // 2 (X1 + 1.0 Xdot1) - X_d7_1 instead of 2 (X1 + 0.8 Xdot1) - X_d7_1; rule 8 is unchanged.
+  model::Model m = biped();
+  control::BipedParts parts{m};
+  auto est = std::make_shared<control::EstimateKinematics>(m);
+  control::FeetCoordination feet{parts, est, {.backward_lead = 1.0}};
+  std::array<double, fz::count> fuzzy{};
+  fuzzy[fz::SR_d] = fuzzy[fz::BP] = 1.0;  // the right foot in the air, a right step
+  std::array<double, 6> z{};
+  feet.solve(0.1, -0.4, 0.2, -0.1, fuzzy, z, true);
+  EXPECT_NEAR(z[2], -0.1, 1e-9);
+  EXPECT_NEAR(z[0], 2.0 * (0.1 - 1.0 * 0.4) + 0.1, 1e-9);  // -0.5: 0.6 m behind the torso
+  EXPECT_NEAR(z[4], 2.0 * -0.4, 1e-9);
+  feet.solve(0.1, -0.4, 0.2, -0.1, fuzzy, z, false);  // a forward walk demanded: the thesis' 0.8 s
+  EXPECT_NEAR(z[0], 2.0 * (0.1 - 0.8 * 0.4) + 0.1, 1e-9);
+}
+
 // ---- Demanded Contact Forces (6.25)-(6.33)
 
 model::State standing_state() {
@@ -1027,11 +1045,11 @@ TEST(BipedController, StopsAndStandsAfterAVelocityRampToZero) {
 TEST(BipedController, WalksBackwardsAtFourTenthsOfAMetrePerSecond) {
   // walk_0.5's start with a demand of -0.4 m/s. With the backward laws (ours: the kept heel's
   // share of its foot's load and its weight, a foot on its ball rolled heel-down, steps called
-  // and ended earlier; docs/biped.md) no fall in 30 s, backward strikes at the demand (measured:
-  // 29 strikes, mean -0.40 m/s after 5 s, step length -0.40 m). Without them the torso runs back
+  // and ended earlier, rule 7's longer lead; docs/biped.md) no fall in 30 s, backward strikes at
+  // the demand (measured: 26 strikes, mean -0.39 m/s after 5 s). Without them the torso runs back
   // over a ball and falls (measured: at 3.8 s).
   const auto run = [](bool backward) {
-    sim::Scenario sc = biped_case_with("walk_0.5.yaml", backward ? "" : "  backward_heel_share: 0\n  backward_heel_weight: 0\n  backward_heel_down: 0\n  backward_start: 0\n  backward_end: 0");
+    sim::Scenario sc = biped_case_with("walk_0.5.yaml", backward ? "" : "  backward_heel_share: 0\n  backward_heel_weight: 0\n  backward_heel_down: 0\n  backward_start: 0\n  backward_end: 0\n  backward_lead: 0.8");
     auto& o = std::any_cast<control::BipedControllerOptions&>(sc.controller.external);
     o.velocity = {{0.0, -0.4}};
     sim::WalkRecorder walk(sc.model);
@@ -1047,6 +1065,26 @@ TEST(BipedController, WalksBackwardsAtFourTenthsOfAMetrePerSecond) {
   const sim::WalkMetrics off = run(false);
   EXPECT_TRUE(off.fell);
   EXPECT_LT(off.t_fall.value_or(99.0), 5.0);
+}
+
+TEST(BipedController, WalksBackwardsAtAQuarterMetrePerSecondWithTheBackwardLead) {
+  // walk_0.5's start, a demand of -0.25 m/s. With rule 7's lead at 1.0 s while walking backwards
+  // (ours, backward_lead) no fall in 30 s (measured: 20 strikes, mean -0.26 m/s); with the
+  // thesis' 0.8 s the first backward step does not catch the torso (measured: falls at 1.6 s).
+  const auto run = [](double lead) {
+    sim::Scenario sc = biped_case_with("walk_0.5.yaml", "  backward_lead: " + std::to_string(lead));
+    std::any_cast<control::BipedControllerOptions&>(sc.controller.external).velocity = {{0.0, -0.25}};
+    return walk_for(sc, 30.0);
+  };
+  const sim::WalkMetrics back = run(1.0);
+  EXPECT_FALSE(back.fell) << back.fall_cause << " at " << back.t_fall.value_or(-1);
+  EXPECT_GE(back.steps, 15);
+  ASSERT_TRUE(back.mean_velocity.has_value());
+  EXPECT_LT(*back.mean_velocity, -0.2);
+  EXPECT_GT(*back.mean_velocity, -0.35);
+  const sim::WalkMetrics thesis = run(0.8);
+  EXPECT_TRUE(thesis.fell);
+  EXPECT_LT(thesis.t_fall.value_or(99.0), 5.0);
 }
 
 TEST(BipedController, RejectsABackwardHeelShareAboveOneWithItsLine) {

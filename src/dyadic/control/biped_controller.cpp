@@ -81,6 +81,7 @@ std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::
   g->add(std::make_unique<StateDetection>(p, est, sd));
   FeetCoordinationOptions fc;
   fc.lead = o.lead, fc.step_height = o.step_height;
+  fc.backward_lead = o.backward_lead, fc.velocity = "velocity demand";
   g->add(std::make_unique<FeetCoordination>(p, est, fc));
   ContactForcesOptions cf;
   cf.height = o.height, cf.mu0 = m.dofs[p.contacts[0].tangent].friction;

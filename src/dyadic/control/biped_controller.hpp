@@ -74,6 +74,8 @@ struct BipedControllerOptions {
   /// step called and ended earlier [m] (StateDetectionOptions::backward_start, backward_end).
   double backward_heel_share = 0.2, backward_heel_weight = 1e-7, backward_heel_down = 1.5, backward_start = 0.03,
          backward_end = 0.05;
+  /// Ours [s], only while the demanded velocity is < 0: rule 7's lead (FeetCoordinationOptions::backward_lead).
+  double backward_lead = 1.0;
   /// Ours: walking forwards, a stance foot's heel lifted under the torso is rolled back down at
   /// backward_heel_down's rate (DemandedAccelerationsOptions::heel_down_forward).
   bool heel_down_forward = true;

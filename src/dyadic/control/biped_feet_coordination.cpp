@@ -19,13 +19,18 @@ FeetCoordination::FeetCoordination(const BipedParts& parts, std::shared_ptr<cons
                                    FeetCoordinationOptions o, std::string name)
     : Node(std::move(name), Level::coordination), p_(parts), est_(std::move(estimate)), o_(std::move(o)), lsq_(feet_pattern()) {
   inputs_ = {{o_.fuzzy, fuzzy::count, "state detection"}};
+  if (!o_.velocity.empty()) inputs_.push_back({o_.velocity, 1, "Xdot_d1_1 (its sign: walking backwards)"});
   outputs_ = {{o_.output, 6, "X_d4_1 X_d4_2 X_d7_1 X_d7_2 Xdot_d4_1 Xdot_d7_1 (6.23)"}};
   std::fill(lsq_.values().a.begin(), lsq_.values().a.end(), -1.0);
 }
 
-void FeetCoordination::bind(const Signals& s) { fuzzy_ = s.id(o_.fuzzy), out_ = s.id(o_.output); }
+void FeetCoordination::bind(const Signals& s) {
+  fuzzy_ = s.id(o_.fuzzy), out_ = s.id(o_.output);
+  if (!o_.velocity.empty()) vel_ = s.id(o_.velocity);
+}
 
-void FeetCoordination::solve(double x1, double v1, double x4, double x7, std::span<const double> f, std::span<double> z) {
+void FeetCoordination::solve(double x1, double v1, double x4, double x7, std::span<const double> f, std::span<double> z,
+                             bool backward) {
   using namespace fuzzy;
   lsq::ProblemData& v = lsq_.values();
   const double rest_r = 0.01 * (1.0 - f[BP] * f[SR_d]), rest_l = 0.01 * (1.0 - f[BP] * f[SL_d]);
@@ -42,14 +47,16 @@ void FeetCoordination::solve(double x1, double v1, double x4, double x7, std::sp
   v.d0[V4] = rest_r, v.d0[V7] = rest_l;                               // rules 5, 6 (z_d = 0)
   const double step = f[BP] * (f[SR_d] + f[SL_d]);
   v.d1[0] = v.d1[1] = step;                                           // rules 7, 8
-  v.b[0] = 2.0 * (x1 + o_.lead * v1), v.b[1] = 2.0 * v1;
+  const double lead = backward && o_.backward_lead >= 0 ? o_.backward_lead : o_.lead;  // ours: backward_lead
+  v.b[0] = 2.0 * (x1 + lead * v1), v.b[1] = 2.0 * v1;
   lsq_.solve();
   std::copy(lsq_.z().begin(), lsq_.z().end(), z.begin());
 }
 
 void FeetCoordination::evaluate(Signals& sig) {
   const model::State& s = est_->state();
-  solve(s.X[p_.torso].x, s.Xdot[p_.torso].x, s.X[p_.foot_r].x, s.X[p_.foot_l].x, sig[fuzzy_], sig[out_]);
+  const bool backward = !o_.velocity.empty() && sig[vel_][0] < 0.0;
+  solve(s.X[p_.torso].x, s.Xdot[p_.torso].x, s.X[p_.foot_r].x, s.X[p_.foot_l].x, sig[fuzzy_], sig[out_], backward);
 }
 
 }  // namespace dyadic::control
