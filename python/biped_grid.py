@@ -79,10 +79,28 @@ def scenario_text(base, duration, velocity, posture, keys):
         text, n = re.subn(rf'^  {re.escape(dof)}: [^ #\n]+', f'  {dof}: {value}', text, flags=re.M)
         if n != 1:
             sys.exit(f'biped_grid: {path} has no initial value of {dof} to replace')
+    return with_controller_keys(text, keys, path)
+
+
+def parse_keys(ap, raw):
+    """The command line's key=value arguments as (key, value) pairs (ap.error on any other)."""
+    keys = []
+    for kv in raw:
+        if '=' not in kv:
+            ap.error(f'"{kv}" is not key=value')
+        keys.append(tuple(kv.split('=', 1)))
+    return keys
+
+
+def with_controller_keys(text, keys, path):
+    """The scenario text with each controller key set: replaced where the file has it, else added after
+    the controller's velocity line."""
     for key, value in keys:
         text, n = re.subn(rf'^  {re.escape(key)}: .*$', f'  {key}: {value}', text, flags=re.M)
-        if n == 0:  # a new controller key: after the controller's velocity line
-            text = re.sub(r'^(  velocity: .*)$', lambda m: f'{m.group(1)}\n  {key}: {value}', text, count=1, flags=re.M)
+        if n == 0:
+            text, n = re.subn(r'^(  velocity: .*)$', lambda m: f'{m.group(1)}\n  {key}: {value}', text, count=1, flags=re.M)
+            if n != 1:
+                sys.exit(f'{path}: no "  velocity:" line of a controller to add {key} after')
     return text
 
 
@@ -120,11 +138,7 @@ def main():
     ap.add_argument('--dyadic', default=os.path.join(ROOT, 'build/apps/dyadic'))
     ap.add_argument('--json', help='write the results to this file')
     a = ap.parse_args()
-    keys = []
-    for kv in a.keys:
-        if '=' not in kv:
-            ap.error(f'"{kv}" is not key=value')
-        keys.append(tuple(kv.split('=', 1)))
+    keys = parse_keys(ap, a.keys)
     if a.runs < 1:
         ap.error('--runs must be >= 1')
     if a.grid == 'random':

@@ -26,7 +26,7 @@ import tempfile
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
-from biped_grid import wilson  # noqa: E402
+from biped_grid import parse_keys, wilson, with_controller_keys  # noqa: E402
 
 MASS = re.compile(r'mass:\s*([-+0-9.eE]+),\s*inertia:\s*([-+0-9.eE]+)')
 
@@ -55,10 +55,7 @@ def scenario_text(base_path, robot_model, nominal_model, duration, noise, seed, 
         names = [d.strip() for d in dofs.group(1).split(',')]
         block = '  noise: {%s}\n  seed: %d\n' % (', '.join('%s: {q: %g, qdot: %g}' % (d, noise, 10 * noise) for d in names), seed)
         text = text[:dofs.end()] + '\n' + block.rstrip('\n') + text[dofs.end():]
-    if keys:
-        lines = ''.join('  %s: %s\n' % tuple(k.split('=', 1)) for k in keys)
-        text = re.sub(r'^(controller:\n  type: .*\n)', lambda m: m.group(1) + lines, text, count=1, flags=re.M)
-    return text
+    return with_controller_keys(text, keys, base_path)
 
 
 def run(dyadic, work, tag, text):
@@ -86,6 +83,7 @@ def main():
     ap.add_argument('--dyadic', default=os.path.join(ROOT, 'build/apps/dyadic'))
     ap.add_argument('--json', help='write the results to this file')
     a = ap.parse_args()
+    keys = parse_keys(ap, a.keys)
     base = os.path.abspath(a.scenario)
     m = re.search(r'^model: (.*)$', open(base).read(), flags=re.M)
     nominal = os.path.normpath(os.path.join(os.path.dirname(base), m.group(1).strip()))
@@ -103,7 +101,7 @@ def main():
             robot = os.path.join(work, tag + '_robot.yaml')
             with open(robot, 'w') as f:
                 f.write(scaled_model(model_text, factors))
-        jobs.append((tag, scenario_text(base, robot, nominal, a.duration, a.noise, a.seed + k, a.keys)))
+        jobs.append((tag, scenario_text(base, robot, nominal, a.duration, a.noise, a.seed + k, keys)))
     with concurrent.futures.ThreadPoolExecutor(max(1, a.jobs)) as ex:
         results = list(ex.map(lambda j: run(a.dyadic, work, *j), jobs))
     for r in results:

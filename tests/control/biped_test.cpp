@@ -1050,11 +1050,8 @@ TEST(BipedController, WalksBackwardsAtFourTenthsOfAMetrePerSecond) {
   // over a ball and falls (measured: at 3.8 s).
   const auto run = [](bool backward) {
     sim::Scenario sc = biped_case_with("walk_0.5.yaml", backward ? "" : "  backward_heel_share: 0\n  backward_heel_weight: 0\n  backward_heel_down: 0\n  backward_start: 0\n  backward_end: 0\n  backward_lead: 0.8");
-    auto& o = std::any_cast<control::BipedControllerOptions&>(sc.controller.external);
-    o.velocity = {{0.0, -0.4}};
-    sim::WalkRecorder walk(sc.model);
-    run_for(sc, 30.0, &walk);
-    return walk.metrics();
+    std::any_cast<control::BipedControllerOptions&>(sc.controller.external).velocity = {{0.0, -0.4}};
+    return walk_for(sc, 30.0);
   };
   const sim::WalkMetrics back = run(true);
   EXPECT_FALSE(back.fell) << back.fall_cause << " at " << back.t_fall.value_or(-1);

@@ -40,7 +40,7 @@ class Scenario(unittest.TestCase):
         robot = os.path.join(work, "robot.yaml")
         with open(robot, "w") as f:
             f.write(me.scaled_model(open(MODEL).read(), robot_factors))
-        text = me.scenario_text(BASE, robot, MODEL, 0.05, noise, 7, ["heel_down_forward=false"])
+        text = me.scenario_text(BASE, robot, MODEL, 0.05, noise, 7, [("heel_down_forward", "false")])
         self.assertIn("model: %s\ncontroller_model: %s\n" % (robot, MODEL), text)
         self.assertIn("  heel_down_forward: false\n", text)
         case = os.path.join(work, "case.yaml")
