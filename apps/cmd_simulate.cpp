@@ -45,7 +45,7 @@ constexpr const char* kFooter =
     "A progress bar appears on stderr (if it is a terminal) once the run takes more than a second.";
 
 struct SimulateOptions {
-  std::string file, out, plant = "native", trace;
+  std::string file, out, plant, trace;  // plant empty: the scenario's plant.backend, else native
   bool plot = false, quiet = false;
 };
 
@@ -94,10 +94,14 @@ int run_simulate(const SimulateOptions& o) {
   // A controller that believes other limits than the plant has is the scenario's choice
   // (controller_model); say so, also with --quiet.
   for (const std::string& d : sim::limit_differences(sc)) fmt::print(stderr, "simulate: actuator limits differ: {}\n", d);
+  // --plant over a plant the scenario names is the user's choice; say so, also with --quiet.
+  const std::string& plant = o.plant.empty() ? sc.plant_backend() : o.plant;
+  if (sc.backend && *sc.backend != plant)
+    fmt::print(stderr, "simulate: --plant {} instead of the scenario's plant.backend {}\n", plant, *sc.backend);
   ProgressBar bar(!o.quiet);
   const RunFiles files{fs::path(o.out), build_info()};
   const sim::RunSummary r =
-      run_scenario(sc, o.plant, &files, nullptr,
+      run_scenario(sc, plant, &files, nullptr,
                    [&](long long k, long long periods) { bar.update(k, periods, sc.sampling_period); },
                    control::split_signal_list(o.trace))
           .summary;
@@ -131,9 +135,9 @@ Command add_simulate_command(CLI::App& app) {
   cmd->footer(kFooter);
   cmd->add_option("SCENARIO", o->file, "scenario file")->required()->type_name("YAML");
   cmd->add_option("--out", o->out, "output directory (created if missing)")->required()->type_name("DIR");
-  cmd->add_option("--plant", o->plant, "the plant backend: native | mujoco")
-      ->check(CLI::IsMember({"native", "mujoco"}))
-      ->capture_default_str();
+  cmd->add_option("--plant", o->plant,
+                  "the plant backend: native | mujoco (default: the scenario's plant.backend, else native)")
+      ->check(CLI::IsMember({"native", "mujoco"}));
   cmd->add_option("--trace", o->trace,
                   "also write DIR/controller.csv: per cycle the controller graph's signals of this comma-separated "
                   "list, or 'all' (names: dyadic controller show SCENARIO)")

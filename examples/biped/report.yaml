@@ -1,6 +1,6 @@
 # The runs of `dyadic report biped` (docs/biped-report.md), in the report's order: per run its name
 # (its directory cases/<name>/ of the report), the case file it runs (`scenario`, without .yaml, in
-# cases/ or --cases DIR; default the name) and the plant (native or mujoco; default native). A run's
+# cases/ or --cases DIR; default the name) and the plant (native or mujoco; default the case file's plant.backend, else native). A run's
 # title, the thesis' statement and figures are its case file's `report:` block, or the run's own
 # `report:` block where a case file is run again (on the MuJoCo plant). Format:
 # docs/scenario-format.md, "Report lists".

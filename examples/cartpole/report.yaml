@@ -1,6 +1,6 @@
 # The runs of `dyadic report cartpole` (docs/cartpole.md), in the report's order: per run its name
 # (its directory cases/<name>/ of the report), the case file it runs (`scenario`, without .yaml, in
-# cases/ or --cases DIR; default the name), the plant (native or mujoco; default native) and the
+# cases/ or --cases DIR; default the name), the plant (native or mujoco; default the case file's plant.backend, else native) and the
 # controller's label in the report. A run's title, table (group), start, the thesis' statement,
 # numbers and tolerances are its case file's `report:` block, or the run's own `report:` block
 # where one case file is run twice (the baselines, the MuJoCo runs). Format:

@@ -19,14 +19,14 @@ using dyadic::testing::lines_of;
 
 class SimulateMujoco : public dyadic::testing::DyadicProcessTest {
  protected:
-  void write_scenario(const std::string& mujoco) {
+  void write_scenario(const std::string& mujoco, const std::string& plant_keys = "") {
     write("stiff.yaml",
           "name: stiff\nspace: planar\nbodies:\n  - {name: rod, mass: 1.0, inertia: 1/12}\nhinges:\n"
           "  - name: pivot\n    alpha: ground\n    beta: rod\n    links:\n      - offset: [0, -0.5]\n"
           "      - {rotation: pin, dof: {name: swing, spring: {stiffness: 1e6}}}\n");
     write("stiff_run.yaml",
           "model: stiff.yaml\nduration: 1\nsampling_period: 0.01\ninitial: {swing: 0.1}\n"
-          "measurement: {dofs: [swing]}\ncontroller: {type: zero}\nplant: {mujoco: " + mujoco + "}\n");
+          "measurement: {dofs: [swing]}\ncontroller: {type: zero}\nplant: {" + plant_keys + "mujoco: " + mujoco + "}\n");
   }
 };
 
@@ -83,6 +83,23 @@ TEST_F(SimulateMujoco, AStableStepRunsThrough) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "");
   EXPECT_FALSE(std::filesystem::exists(dir_ / "MUJOCO_LOG.TXT"));
+}
+
+// A scenario that names its plant (plant.backend) runs there without --plant; --plant overrides
+// it, with one line on stderr (also with --quiet), and summary.json says which plant ran.
+TEST_F(SimulateMujoco, TheScenariosBackendIsThePlantUnlessPlantOverridesIt) {
+  write_scenario("{timestep: 1e-4, integrator: RK4}", "backend: mujoco, ");
+  const auto r = run("simulate stiff_run.yaml --out out --quiet");
+  if (r.err.find("not part of this build") != std::string::npos) GTEST_SKIP() << r.err;
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(nlohmann::json::parse(dyadic::testing::read_text(dir_ / "out" / "summary.json"))["plant"], "mujoco");
+  const auto n = run("simulate stiff_run.yaml --out out2 --plant native --quiet");
+  EXPECT_EQ(n.exit_code, 0) << n.err;
+  EXPECT_EQ(n.err, "simulate: --plant native instead of the scenario's plant.backend mujoco\n");
+  EXPECT_EQ(nlohmann::json::parse(dyadic::testing::read_text(dir_ / "out2" / "summary.json"))["plant"], "native");
+  const auto same = run("simulate stiff_run.yaml --out out3 --plant mujoco --quiet");
+  EXPECT_EQ(same.err, "");
 }
 
 }  // namespace

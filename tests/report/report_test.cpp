@@ -129,13 +129,27 @@ TEST(ReportList, ReadsRunsWithDefaultsAndOwnBlocks) {
   EXPECT_EQ(l.benchmark, "cartpole");
   ASSERT_EQ(l.runs.size(), 2u);
   EXPECT_EQ(l.runs[0].scenario, "case1");
-  EXPECT_EQ(l.runs[0].plant, "native");
+  EXPECT_EQ(l.runs[0].plant, "");  // the case file's plant.backend, else native (run_plant)
   EXPECT_FALSE(l.runs[0].report);
   EXPECT_EQ(l.runs[1].scenario, "case4");
   EXPECT_EQ(l.runs[1].plant, "mujoco");
   ASSERT_TRUE(l.runs[1].report);
   EXPECT_EQ(l.runs[1].report->start, "B");
   EXPECT_EQ(l.runs[1].report->thesis, "stabilised");
+}
+
+TEST(ReportList, ARunsPlantIsItsOwnElseTheCaseFilesElseNative) {
+  const report::ReportList l = report::load_report_list_string(
+      "benchmark: biped\nruns:\n  - {name: a}\n  - {name: b, plant: native}\n  - {name: c, plant: mujoco}\n", "r.yaml");
+  sim::Scenario named, unnamed;
+  named.backend = "mujoco";
+  EXPECT_EQ(report::run_plant(l.runs[0], unnamed), "native");
+  EXPECT_EQ(report::run_plant(l.runs[0], named), "mujoco");
+  EXPECT_EQ(report::run_plant(l.runs[1], named), "native");  // the list's plant wins
+  EXPECT_EQ(report::run_plant(l.runs[2], unnamed), "mujoco");
+  // The MuJoCo case file names its plant, so `dyadic simulate` runs it there without --plant.
+  const sim::Scenario m = control::load_scenario_file(kExamples + "/biped/cases/walk_0.5_mujoco.yaml");
+  EXPECT_EQ(m.plant_backend(), "mujoco");
 }
 
 TEST(ReportList, Errors) {

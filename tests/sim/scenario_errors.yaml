@@ -161,6 +161,8 @@ cases:
   # PlantAndOutput
   - {append: "plant: {method: euler}\n",
      line: 14, field: "plant.method", message: "expected kutta_merson or rk4, got 'euler'"}
+  - {append: "plant: {backend: gazebo}\n",
+     line: 14, field: "plant.backend", message: "expected native or mujoco, got 'gazebo'"}
   - {append: "plant: {mujoco: {integrator: rk4}}\n",
      line: 14, field: "plant.mujoco.integrator", message: "expected Euler, RK4 or implicit, got 'rk4'"}
   - {append: "output: {csv_every: 0}\n",

@@ -129,6 +129,8 @@ TEST(Scenario, DefaultsAreAsDocumented) {
   EXPECT_EQ(s.measurement.seed, 1u);
   EXPECT_EQ(s.controller.type, ControllerSpec::Type::zero);
   EXPECT_EQ(s.plant.method, NativePlantOptions::Method::kutta_merson);
+  EXPECT_FALSE(s.backend);  // the file names no plant: the caller's choice, else native
+  EXPECT_EQ(s.plant_backend(), "native");
   EXPECT_EQ(s.initial_q, (std::vector<double>{0.0}));
   EXPECT_TRUE(std::isinf(s.u_lower[0]) && s.u_lower[0] < 0);
   EXPECT_EQ(s.model_file, kExamples + "/pendulum.yaml");
@@ -187,12 +189,14 @@ TEST(Scenario, PlantLimitsOutputAndConstantInputs) {
   const Scenario s = load(R"(model: double_pendulum.yaml
 duration: 1
 sampling_period: 0.01
-plant: {method: rk4, rk4_step: 0.0005, rtol: 1e-9, atol: 1e-11, max_step: 0.005, projection_tol: 1e-13,
+plant: {backend: mujoco, method: rk4, rk4_step: 0.0005, rtol: 1e-9, atol: 1e-11, max_step: 0.005, projection_tol: 1e-13,
         mujoco: {timestep: 0.0002, integrator: implicit, contacts: false, drop_hinges: [elbow]}}
 actuator_limits: {tau2: [-3, ~]}
 controller: {type: constant, u: {tau2: 1.5}}
 output: {csv_every: 10}
 )");
+  EXPECT_EQ(s.backend, "mujoco");
+  EXPECT_EQ(s.plant_backend(), "mujoco");
   EXPECT_EQ(s.plant.method, NativePlantOptions::Method::rk4);
   EXPECT_EQ(s.plant.rk4_step, 0.0005);
   EXPECT_EQ(s.plant.rtol, 1e-9);

@@ -1,4 +1,5 @@
-# walk_0.5 for the MuJoCo plant (`dyadic simulate walk_0.5_mujoco.yaml --plant mujoco`): the same
+# walk_0.5 for the MuJoCo plant (`dyadic simulate walk_0.5_mujoco.yaml` runs it there; `--plant
+# native` runs it on the native plant instead, with a line on stderr saying so): the same
 # robot, start and controller, with debounced contact switches. MuJoCo's soft contacts chatter: a
 # loaded foot's ball leaves the ground by micrometres every other sample, and a landing ball
 # bounces off between samples, so undebounced switches flicker and the estimate and the boundary
@@ -10,6 +11,7 @@ model: ../biped.yaml
 
 duration: 30                        # [s]
 sampling_period: 0.01               # [s] 100 Hz (section 6.2.1)
+plant: {backend: mujoco}
 
 initial:
   ball_r.2.t1: 0.2                  # foot centres at x = 0

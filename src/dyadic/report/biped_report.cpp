@@ -233,24 +233,25 @@ json run_report(const ReportOptions& o) {
   int i = 0;
   for (const ReportRun& c : all) {
     ++i;
-    if (c.plant == "mujoco" && !sim::plant_available("mujoco")) {
-      progress(i, static_cast<int>(all.size()), c.name, c.plant, "skipped: the MuJoCo plant is not part of this build");
+    sim::Scenario sc = load_case(dir, c.scenario);
+    const std::string& plant = run_plant(c, sc);
+    if (plant == "mujoco" && !sim::plant_available("mujoco")) {
+      progress(i, static_cast<int>(all.size()), c.name, plant, "skipped: the MuJoCo plant is not part of this build");
       continue;
     }
-    sim::Scenario sc = load_case(dir, c.scenario);
     const sim::ReportInfo& info = report_info(list, c, sc);
     if (o.quick && sc.duration > kQuickDuration) set_duration(sc, kQuickDuration);
     if (!skel) skel = skeleton(sc);
     const double scheduled = static_cast<double>(sc.periods) * sc.sampling_period;
     const RunFiles files{out / "cases" / c.name, o.build};
     json j;
-    j["name"] = c.name, j["title"] = info.title, j["plant"] = c.plant, j["dir"] = "cases/" + c.name;
+    j["name"] = c.name, j["title"] = info.title, j["plant"] = plant, j["dir"] = "cases/" + c.name;
     j["scenario"] = sc.file, j["controller"] = sim::controller_name(sc.controller);
     j["thesis"] = info.thesis, j["thesis_figures"] = info.figures;
     j["duration"] = scheduled, j["sampling_period"] = sc.sampling_period;
     j["demanded_velocity"] = demanded_velocity(sc);
     try {
-      const Outcome r = run_biped(sc, c.plant, &files);
+      const Outcome r = run_biped(sc, plant, &files);
       const sim::WalkMetrics& w = *r.run.walk;
       j.update(run_fields(r.run.summary));
       j["walk"] = walk_json(w);
@@ -259,14 +260,14 @@ json run_report(const ReportOptions& o) {
       const json& dv = j["demanded_velocity"];
       j["agrees"] = agreement(info, ending(w, r.run.summary, dv.empty() ? 0.0 : dv.back()[1].get<double>()), {}).agrees;
       j["error"] = nullptr;
-      progress(i, static_cast<int>(all.size()), c.name, c.plant,
+      progress(i, static_cast<int>(all.size()), c.name, plant,
                fmt::format("{} (wall {:.1f} s)", j["ours"].get<std::string>(), r.run.summary.wall_seconds));
     } catch (const std::runtime_error& e) {
       // The controller failed (e.g. a non-finite input): this case has no result, the others go on.
       j["completed"] = false, j["error"] = e.what();
       j["ours"] = std::string("no result: ") + e.what();
       j["agrees"] = nullptr;
-      progress(i, static_cast<int>(all.size()), c.name, c.plant, j["ours"].get<std::string>());
+      progress(i, static_cast<int>(all.size()), c.name, plant, j["ours"].get<std::string>());
     }
     jc.push_back(j);
   }

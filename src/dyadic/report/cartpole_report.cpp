@@ -158,16 +158,17 @@ json run_report(const ReportOptions& o) {
   int i = 0;
   for (const ReportRun& c : list.runs) {
     ++i;
-    if (c.plant == "mujoco" && !sim::plant_available("mujoco")) continue;
     const std::string file = (fs::path(cases_dir) / (c.scenario + ".yaml")).string();
     const sim::Scenario sc = load_case(cases_dir, c.scenario);
+    const std::string& plant = run_plant(c, sc);
+    if (plant == "mujoco" && !sim::plant_available("mujoco")) continue;
     const sim::ReportInfo& info = report_info(list, c, sc);
     const RunFiles files{out / "cases" / c.name, o.build};
-    const RunResult r = run_case(sc, c.plant, &files);
+    const RunResult r = run_case(sc, plant, &files);
     const Score& s = r.score;
-    progress(i, n, c.name, c.plant, statement(s, r.summary));
+    progress(i, n, c.name, plant, statement(s, r.summary));
     json j;
-    j["name"] = c.name, j["title"] = info.title, j["controller"] = c.controller, j["plant"] = c.plant, j["start"] = info.start;
+    j["name"] = c.name, j["title"] = info.title, j["controller"] = c.controller, j["plant"] = plant, j["start"] = info.start;
     j["figure_group"] = info.group;
     if (const json g = groups(info); !g.is_null()) j["groups"] = g;
     j["dir"] = "cases/" + c.name, j["scenario"] = file, j["thesis"] = info.thesis, j["success"] = s.success;

@@ -35,7 +35,6 @@ ReportList read(const YAML::Node& root, const std::string& filename) {
       if (other.name == run.name) r.fail(name, fmt::format("duplicate run name (first given at line {})", other.line));
     run.scenario = run.name;
     if (auto v = m.optional("scenario")) run.scenario = r.name(*v);
-    run.plant = "native";
     if (auto v = m.optional("plant")) {
       run.plant = r.text(*v);
       if (run.plant != "native" && run.plant != "mujoco")
@@ -56,6 +55,10 @@ ReportList load_report_list_string(const std::string& text, const std::string& f
 }
 
 ReportList load_report_list(const std::string& path) { return load_report_list_string(yaml::read_file(path), path); }
+
+const std::string& run_plant(const ReportRun& run, const sim::Scenario& scenario) {
+  return run.plant.empty() ? scenario.plant_backend() : run.plant;
+}
 
 const sim::ReportInfo& report_info(const ReportList& list, const ReportRun& run, const sim::Scenario& scenario) {
   if (run.report) return *run.report;

@@ -32,6 +32,11 @@ const std::string& controller_name(const ControllerSpec& c) {
   return c.type == ControllerSpec::Type::external ? c.external_type : builtin[static_cast<int>(c.type)];
 }
 
+const std::string& Scenario::plant_backend() const {
+  static const std::string native = "native";
+  return backend ? *backend : native;
+}
+
 namespace {
 
 using model::Model;
@@ -47,7 +52,7 @@ const std::vector<std::string> kTopKeys = {"name",    "version",         "model"
                                            "actuator_limits", "measurement", "controller", "disturbances", "ground",
                                            "output", "report"};
 const std::vector<std::string> kInitialKeys = {"position", "rate"};
-const std::vector<std::string> kPlantKeys = {"method",   "rtol",           "atol",  "max_step",
+const std::vector<std::string> kPlantKeys = {"backend", "method",   "rtol",           "atol",  "max_step",
                                              "rk4_step", "projection_tol", "mujoco"};
 const std::vector<std::string> kMujocoKeys = {"timestep", "integrator", "drop_hinges", "contacts", "on_warning"};
 const std::vector<std::string> kMeasurementKeys = {"dofs", "noise", "seed", "contact_tolerance", "contact_debounce"};
@@ -253,6 +258,11 @@ void ScenarioLoader::read_initial(const Field& f) {
 void ScenarioLoader::read_plant(const Field& f) {
   const Map m(*this, f, "the plant options", kPlantKeys);
   NativePlantOptions& o = sc_.plant;
+  if (auto v = m.optional("backend")) {
+    sc_.backend = text(*v);
+    if (*sc_.backend != "native" && *sc_.backend != "mujoco")
+      fail(*v, fmt::format("expected native or mujoco, got {}", quote(*sc_.backend)));
+  }
   if (auto v = m.optional("method")) {
     const std::string s = text(*v);
     if (s == "kutta_merson")

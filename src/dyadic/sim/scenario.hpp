@@ -93,6 +93,11 @@ struct Scenario {
   /// instant >= duration (duration / T is rounded to the nearest whole number when within 1e-9 of it).
   long long periods = 0;
 
+  /// `plant.backend`: the plant the scenario is meant for ("native" or "mujoco"); absent: not
+  /// named, the caller's choice (`dyadic simulate --plant`, a report list's `plant`, else native).
+  std::optional<std::string> backend;
+  /// The plant to run: `backend`, else native.
+  const std::string& plant_backend() const;
   NativePlantOptions plant;               ///< `plant:` (the native plant's integrator)
   MujocoSpec mujoco;                      ///< `plant.mujoco:`
   std::vector<double> u_lower, u_upper;   ///< per actuator: the model's limits, `actuator_limits` applied
