@@ -34,24 +34,14 @@ sim::Scenario scenario_with(const std::string& file, const Config& c) {
   sim::Scenario sc = sim::load_scenario_file(file);
   if (c.backend == "native") sc.plant.rtol = sc.plant.atol = c.tol;
   else sc.mujoco.timestep = c.tol;
+  // An unstable MuJoCo setting is a result here (its error column shows it), not a failure of the
+  // benchmark: MuJoCo's warnings are counted instead of stopping the run.
+  sc.mujoco.on_warning = "count";
   return sc;
 }
 
-// make_plant, except that a MuJoCo plant counts MuJoCo's warnings instead of stopping: an unstable
-// setting is a result here (its error column shows it), not a failure of the benchmark.
-std::unique_ptr<sim::Plant> make_bench_plant(const std::string& backend, const sim::Scenario& sc) {
-  if (backend != "mujoco") return sim::make_plant(backend, sc);
-  sim::MujocoPlantOptions o;
-  if (sc.mujoco.timestep) o.timestep = *sc.mujoco.timestep;
-  if (sc.mujoco.integrator) o.integrator = *sc.mujoco.integrator;
-  if (!sc.mujoco.drop_hinges.empty()) o.drop_hinges = sc.mujoco.drop_hinges;
-  if (sc.mujoco.contacts) o.contacts = *sc.mujoco.contacts;
-  o.on_warning = sim::MujocoPlantOptions::OnWarning::count;
-  return std::make_unique<sim::MujocoPlant>(sc.model, o);
-}
-
 sim::RunSummary run_once(const sim::Scenario& sc, const std::string& backend, long* warnings = nullptr) {
-  auto plant = make_bench_plant(backend, sc);
+  auto plant = sim::make_plant(backend, sc);
   auto controller = sim::make_controller(sc);
   sim::Sensors sensors(sc.model, sc.measurement);
   sim::RunSetup setup = sim::run_setup(sc);

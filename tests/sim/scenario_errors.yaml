@@ -163,6 +163,8 @@ cases:
      line: 14, field: "plant.method", message: "expected kutta_merson or rk4, got 'euler'"}
   - {append: "plant: {backend: gazebo}\n",
      line: 14, field: "plant.backend", message: "expected native or mujoco, got 'gazebo'"}
+  - {append: "plant: {mujoco: {contact_timeconst: 0}}\n",
+     line: 14, field: "plant.mujoco.contact_timeconst", message: "must be > 0"}
   - {append: "plant: {mujoco: {integrator: rk4}}\n",
      line: 14, field: "plant.mujoco.integrator", message: "expected Euler, RK4 or implicit, got 'rk4'"}
   - {append: "output: {csv_every: 0}\n",

@@ -190,7 +190,7 @@ TEST(Scenario, PlantLimitsOutputAndConstantInputs) {
 duration: 1
 sampling_period: 0.01
 plant: {backend: mujoco, method: rk4, rk4_step: 0.0005, rtol: 1e-9, atol: 1e-11, max_step: 0.005, projection_tol: 1e-13,
-        mujoco: {timestep: 0.0002, integrator: implicit, contacts: false, drop_hinges: [elbow]}}
+        mujoco: {timestep: 0.0002, integrator: implicit, contacts: false, contact_timeconst: 0.02, drop_hinges: [elbow]}}
 actuator_limits: {tau2: [-3, ~]}
 controller: {type: constant, u: {tau2: 1.5}}
 output: {csv_every: 10}
@@ -206,6 +206,7 @@ output: {csv_every: 10}
   EXPECT_EQ(s.mujoco.timestep, 0.0002);
   EXPECT_EQ(s.mujoco.integrator, "implicit");
   EXPECT_EQ(s.mujoco.contacts, false);
+  EXPECT_EQ(s.mujoco.contact_timeconst, 0.02);
   EXPECT_EQ(s.mujoco.drop_hinges, (std::vector<std::string>{"elbow"}));
   EXPECT_EQ(s.u_lower[1], -3.0);
   EXPECT_TRUE(std::isinf(s.u_upper[1]));

@@ -325,6 +325,7 @@ std::unique_ptr<Plant> make_plant(const std::string& backend, const Scenario& sc
     if (sc.mujoco.integrator) o.integrator = *sc.mujoco.integrator;
     if (!sc.mujoco.drop_hinges.empty()) o.drop_hinges = sc.mujoco.drop_hinges;
     if (sc.mujoco.contacts) o.contacts = *sc.mujoco.contacts;
+    if (sc.mujoco.contact_timeconst) o.contact_timeconst = *sc.mujoco.contact_timeconst;
     o.ground = sc.ground;
     if (sc.mujoco.on_warning)
       o.on_warning = *sc.mujoco.on_warning == "count" ? MujocoPlantOptions::OnWarning::count : MujocoPlantOptions::OnWarning::stop;

@@ -54,7 +54,8 @@ const std::vector<std::string> kTopKeys = {"name",    "version",         "model"
 const std::vector<std::string> kInitialKeys = {"position", "rate"};
 const std::vector<std::string> kPlantKeys = {"backend", "method",   "rtol",           "atol",  "max_step",
                                              "rk4_step", "projection_tol", "mujoco"};
-const std::vector<std::string> kMujocoKeys = {"timestep", "integrator", "drop_hinges", "contacts", "on_warning"};
+const std::vector<std::string> kMujocoKeys = {"timestep", "integrator", "drop_hinges", "contacts", "contact_timeconst",
+                                             "on_warning"};
 const std::vector<std::string> kMeasurementKeys = {"dofs", "noise", "seed", "contact_tolerance", "contact_debounce"};
 const std::vector<std::string> kNoiseKeys = {"q", "qdot"};
 const std::vector<std::string> kControllerKeys = {"type", "delay", "u", "gains"};
@@ -298,6 +299,7 @@ void ScenarioLoader::read_plant(const Field& f) {
       }
     }
     if (auto v = mm.optional("contacts")) j.contacts = boolean(*v);
+    if (auto v = mm.optional("contact_timeconst")) j.contact_timeconst = positive(*v);
     if (auto v = mm.optional("on_warning")) {
       j.on_warning = text(*v);
       if (*j.on_warning != "stop" && *j.on_warning != "count")

@@ -58,6 +58,7 @@ struct MujocoSpec {
   std::optional<std::string> integrator;    ///< "Euler", "RK4" or "implicit"
   std::vector<std::string> drop_hinges;     ///< hinge names of the plant's model
   std::optional<bool> contacts;             ///< ground-contact hinges as MuJoCo contacts
+  std::optional<double> contact_timeconst;  ///< [s] > 0: the contacts' solref time constant
   std::optional<std::string> on_warning;    ///< "stop" (end the run at an instability) or "count"
 };
 
