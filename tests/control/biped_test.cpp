@@ -1092,7 +1092,7 @@ TEST(BipedController, RejectsABackwardHeelShareAboveOneWithItsLine) {
     const std::string what = e.what();
     EXPECT_NE(what.find("walk_0.5.yaml:"), std::string::npos) << what;
     EXPECT_NE(what.find("backward_heel_share"), std::string::npos) << what;
-    EXPECT_NE(what.find("must be at most 1"), std::string::npos) << what;
+    EXPECT_NE(what.find("must be in [0, 1] (a share of the foot's load), got 1.5"), std::string::npos) << what;
   }
 }
 
@@ -1233,7 +1233,14 @@ TEST(BipedScenario, VelocityScheduleAndItsErrors) {
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("walk.yaml:6"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("friction_margin"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("at most 1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("must be in [0, 1] (a fraction of the friction cone), got 1.5"), std::string::npos)
+        << e.what();
+  }
+  try {
+    control::load_scenario_string(head + "controller: {type: biped_hierarchical, friction_margin: -0.1}\n", "walk.yaml");
+    FAIL() << "a negative friction margin must be rejected";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("must be in [0, 1]"), std::string::npos) << e.what();
   }
 }
 

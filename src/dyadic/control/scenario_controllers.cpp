@@ -177,10 +177,7 @@ std::any read_biped(const Reader& r, const Field& f, const sim::Scenario& sc) {
   if (auto v = m.optional("foot_level_k")) o.foot_level_k = r.positive(*v);
   if (auto v = m.optional("ball_damping")) o.ball_damping = r.nonnegative(*v);
   if (auto v = m.optional("ball_weight")) o.ball_weight = r.positive(*v);
-  if (auto v = m.optional("friction_margin")) {
-    o.friction_margin = r.nonnegative(*v);
-    if (o.friction_margin > 1.0) r.fail(*v, "must be at most 1 (a fraction of the friction cone)");
-  }
+  if (auto v = m.optional("friction_margin")) o.friction_margin = r.fraction(*v, "a fraction of the friction cone");
   if (auto v = m.optional("static_speed")) o.static_speed = r.positive(*v);
   if (auto v = m.optional("knee_flex")) o.knee_flex = r.nonnegative(*v);
   if (auto v = m.optional("release_force")) o.release_force = r.nonnegative(*v);
@@ -194,10 +191,7 @@ std::any read_biped(const Reader& r, const Field& f, const sim::Scenario& sc) {
   if (auto v = m.optional("toe_off")) o.toe_off = r.nonnegative(*v);
   if (auto v = m.optional("heel_roll")) o.heel_roll = r.nonnegative(*v);
   if (auto v = m.optional("is_mirrored")) o.is_mirrored = r.boolean(*v);
-  if (auto v = m.optional("backward_heel_share")) {
-    o.backward_heel_share = r.nonnegative(*v);
-    if (o.backward_heel_share > 1.0) r.fail(*v, "must be at most 1 (a share of the foot's load)");
-  }
+  if (auto v = m.optional("backward_heel_share")) o.backward_heel_share = r.fraction(*v, "a share of the foot's load");
   if (auto v = m.optional("backward_heel_weight")) o.backward_heel_weight = r.nonnegative(*v);
   if (auto v = m.optional("backward_heel_down")) o.backward_heel_down = r.nonnegative(*v);
   if (auto v = m.optional("backward_start")) o.backward_start = r.nonnegative(*v);

@@ -308,6 +308,12 @@ double Reader::positive(const Field& f) const {
   return v;
 }
 
+double Reader::fraction(const Field& f, const std::string& what) const {
+  const double v = number(f);
+  if (!(v >= 0 && v <= 1)) fail(f, fmt::format("must be in [0, 1] ({}), got {}", what, v));
+  return v;
+}
+
 bool Reader::boolean(const Field& f) const {
   if (f.node.IsScalar() && f.node.Tag() == "?") {
     const std::string& s = f.node.Scalar();

@@ -67,6 +67,9 @@ class Reader {
   double number(const Field& f) const;
   double nonnegative(const Field& f) const;
   double positive(const Field& f) const;
+  /// A number in [0, 1]; `what` says what it is a fraction of (in the message, e.g. "a share of
+  /// the foot's load").
+  double fraction(const Field& f, const std::string& what) const;
   /// true/True/TRUE or false/False/FALSE (unquoted).
   bool boolean(const Field& f) const;
   /// The items of a list, with paths "path[i]".
