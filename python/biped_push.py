@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Push thresholds of a biped scenario by bisection (docs/biped.md, "Pushes").
 
-Adds `disturbances: [{t: T, body: torso, impulse: [p, 0]}]` to the scenario and runs `dyadic
-simulate` for T + --after seconds; a run survives if walk.fell is false. For each direction
+Adds `disturbances: [{t: T, body: torso, impulse: [p, 0]}]` to the scenario (with --pulse D a
+force pulse of the same p instead, `{force: [p / D, 0], duration: D}`: the pushes of `dyadic report
+biped --compare` are pulses of 0.1 s at 5 s) and runs `dyadic simulate` for T + --after seconds
+(at least to the pulse's end); a run survives if walk.fell is false. For each direction
 (backward, p < 0, and forward, p > 0) it finds the threshold from below: pushes of --start,
 2 --start, 4 --start ... until the first that falls, then halving between the last one survived
 and it until the bracket is narrower than --tol. A walk is chaotic and the threshold is not
@@ -10,6 +12,7 @@ monotone (a larger push can be survived where a smaller one fell): the bracket i
 fall from below lies on this sequence of pushes, and every push tried is in the JSON.
 
   python3 python/biped_push.py examples/biped/cases/walk_0.5.yaml --t 3
+  python3 python/biped_push.py examples/biped/cases/walk_0.5.yaml --t 5 --pulse 0.1   # as the report
   python3 python/biped_push.py examples/biped/cases/simbicon.yaml --t 10 --json out/push.json
 """
 import argparse
@@ -23,10 +26,18 @@ import tempfile
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
-def survives(dyadic, work, base_text, base_dir, t, after, impulse, body):
-    text = re.sub(r'^duration: \S+', f'duration: {t + after}', base_text, flags=re.M)
+def disturbance(t, body, push, pulse):
+    """The scenario's disturbances: block for a push of `push` N s at t, an impulse (pulse 0) or a
+    force of push / pulse N for `pulse` s."""
+    if pulse > 0:
+        return f'\ndisturbances:\n  - {{t: {t}, body: {body}, force: [{push / pulse!r}, 0], duration: {pulse!r}}}\n'
+    return f'\ndisturbances:\n  - {{t: {t}, body: {body}, impulse: [{push!r}, 0]}}\n'
+
+
+def survives(dyadic, work, base_text, base_dir, t, after, impulse, body, pulse=0.0):
+    text = re.sub(r'^duration: \S+', f'duration: {t + max(after, pulse)}', base_text, flags=re.M)
     text = re.sub(r'^model: (\S+)', lambda m: f'model: {os.path.join(base_dir, m.group(1))}', text, flags=re.M)
-    text += f'\ndisturbances:\n  - {{t: {t}, body: {body}, impulse: [{impulse}, 0]}}\n'
+    text += disturbance(t, body, impulse, pulse)
     tag = f'push_{impulse:+.3f}'
     case = os.path.join(work, tag + '.yaml')
     with open(case, 'w') as f:
@@ -48,7 +59,7 @@ def bisect(dyadic, work, base_text, base_dir, a, sign):
     ok, bad, tried = 0.0, None, []
     p = a.start
     while p <= a.max + 1e-9:
-        survived, _ = survives(dyadic, work, base_text, base_dir, a.t, a.after, sign * p, a.body)
+        survived, _ = survives(dyadic, work, base_text, base_dir, a.t, a.after, sign * p, a.body, a.pulse)
         tried.append((sign * p, survived))
         print(f'  {sign * p:+8.2f} N s: {"survived" if survived else "fell"}', flush=True)
         if not survived:
@@ -59,7 +70,7 @@ def bisect(dyadic, work, base_text, base_dir, a, sign):
         return {'survived': sign * ok, 'fell': None, 'tried': tried}
     while bad - ok > a.tol:
         mid = 0.5 * (ok + bad)
-        survived, _ = survives(dyadic, work, base_text, base_dir, a.t, a.after, sign * mid, a.body)
+        survived, _ = survives(dyadic, work, base_text, base_dir, a.t, a.after, sign * mid, a.body, a.pulse)
         tried.append((sign * mid, survived))
         print(f'  {sign * mid:+8.2f} N s: {"survived" if survived else "fell"}', flush=True)
         if survived:
@@ -75,15 +86,19 @@ def main():
     ap.add_argument('--t', type=float, default=3.0, help='[s] the time of the push')
     ap.add_argument('--after', type=float, default=5.0, help='[s] how long the robot must stay up after it')
     ap.add_argument('--body', default='torso')
+    ap.add_argument('--pulse', type=float, default=0.0, metavar='D',
+                    help='[s] push with a force of p / D for D s instead of an impulse (the report: 0.1)')
     ap.add_argument('--start', type=float, default=10.0, help='[N s] the first push, doubled until one falls')
     ap.add_argument('--max', type=float, default=320.0, help='[N s] the largest push tried')
     ap.add_argument('--tol', type=float, default=2.0, help='[N s] the bracket width to stop at')
     ap.add_argument('--dyadic', default=os.path.join(ROOT, 'build/apps/dyadic'))
     ap.add_argument('--json', help='write the brackets to this file')
     a = ap.parse_args()
+    if a.pulse < 0:
+        ap.error('--pulse must be >= 0')
     base_text = open(a.scenario).read()
     base_dir = os.path.dirname(os.path.abspath(a.scenario))
-    result = {'scenario': a.scenario, 't': a.t, 'after': a.after, 'body': a.body}
+    result = {'scenario': a.scenario, 't': a.t, 'after': a.after, 'body': a.body, 'pulse': a.pulse or None}
     with tempfile.TemporaryDirectory() as work:
         for name, sign in (('backward', -1.0), ('forward', 1.0)):
             print(f'{name}:', flush=True)

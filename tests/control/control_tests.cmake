@@ -32,6 +32,12 @@ add_test(NAME control.biped_model_error_script
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(control.biped_model_error_script PROPERTIES ENVIRONMENT "DYADIC_EXE=$<TARGET_FILE:dyadic>")
 
+# The push script (python/biped_push.py): impulses and force pulses as the plant applies them.
+add_test(NAME control.biped_push_script
+         COMMAND /usr/bin/python3 -m unittest ${CMAKE_CURRENT_SOURCE_DIR}/python/test_biped_push.py
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(control.biped_push_script PROPERTIES ENVIRONMENT "DYADIC_EXE=$<TARGET_FILE:dyadic>")
+
 # The biped report script (python/report_biped.py) on synthetic results.
 add_test(NAME control.report_biped_script
          COMMAND /usr/bin/python3 -m unittest ${CMAKE_CURRENT_SOURCE_DIR}/python/test_report_biped.py
