@@ -13,6 +13,7 @@ runs:
   - {name: walk_1.2}
   - {name: schedule}
   - {name: walk_back_0.4}        # beyond the thesis: walking backwards
+  - {name: turn_back}            # beyond the thesis: forwards, then a smooth turn to backwards
   - {name: passive}              # no controller: the reference of the fall detection
   - name: mujoco_walk_0.5        # skipped in a build without the MuJoCo plant
     scenario: walk_0.5_mujoco    # walk_0.5 with debounced contact switches
@@ -21,6 +22,7 @@ runs:
       title: "Walking, demanded 0.5 m/s, on the MuJoCo plant (debounced switches)"
       thesis: "tuned case, steady state after the second step"
       figures: "6.28-6.30"
+  - {name: walk_back_0.4_mujoco} # on MuJoCo (the case file's plant.backend); skipped in a build without it
   - name: simbicon               # the baseline (docs/biped.md, "The SIMBICON baseline"): not the thesis'
     report:
       title: "SIMBICON baseline at 1 kHz (measures the full state)"

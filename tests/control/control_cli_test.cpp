@@ -146,9 +146,15 @@ TEST_F(ControlCli, ReportBipedQuickHasEveryCaseAndReportsTheFall) {
   std::map<std::string, nlohmann::json> by;
   for (const auto& c : j["cases"]) by[c["name"]] = c;
   const bool mujoco = by.count("mujoco_walk_0.5") > 0;
-  EXPECT_EQ(j["cases"].size(), mujoco ? 11u : 10u);
-  for (const char* n : {"stand", "walk_0.1", "walk_0.5", "walk_1.0", "walk_1.2", "schedule", "walk_back_0.4", "passive",
-                        "simbicon", "simbicon_100hz"}) {
+  EXPECT_EQ(j["cases"].size(), mujoco ? 13u : 11u);
+  if (mujoco) {  // the MuJoCo runs: one named by the list, one by its case file's plant.backend
+    EXPECT_EQ(by["mujoco_walk_0.5"]["plant"], "mujoco");
+    ASSERT_TRUE(by.count("walk_back_0.4_mujoco"));
+    EXPECT_EQ(by["walk_back_0.4_mujoco"]["plant"], "mujoco");
+  }
+  EXPECT_EQ(by["turn_back"]["plant"], "native");
+  for (const char* n : {"stand", "walk_0.1", "walk_0.5", "walk_1.0", "walk_1.2", "schedule", "walk_back_0.4", "turn_back",
+                        "passive", "simbicon", "simbicon_100hz"}) {
     ASSERT_TRUE(by.count(n)) << n;
     const auto& c = by[n];
     for (const char* key : {"title", "plant", "thesis", "completed", "ended", "t_end", "walk", "max_abs_u", "contacts",
