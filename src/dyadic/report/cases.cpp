@@ -32,7 +32,7 @@ ReportList load_benchmark_list(const std::string& file, const std::string& bench
 }
 
 void progress(int i, int n, const std::string& name, const std::string& plant, const std::string& text) {
-  fmt::print(stderr, "[{:2}/{}] {:<18} {:<7} {}\n", i, n, name, plant, text);
+  fmt::print(stderr, "[{:2}/{}] {:<20} {:<7} {}\n", i, n, name, plant, text);
 }
 
 }  // namespace dyadic::report
