@@ -1045,11 +1045,12 @@ TEST(BipedController, StopsAndStandsAfterAVelocityRampToZero) {
 TEST(BipedController, WalksBackwardsAtFourTenthsOfAMetrePerSecond) {
   // walk_0.5's start with a demand of -0.4 m/s. With the backward laws (ours: the kept heel's
   // share of its foot's load and its weight, a foot on its ball rolled heel-down, steps called
-  // and ended earlier, rule 7's longer lead; docs/biped.md) no fall in 30 s, backward strikes at
-  // the demand (measured: 26 strikes, mean -0.39 m/s after 5 s). Without them the torso runs back
+  // and ended earlier, rule 7's longer lead, the rear knee bent in a wide stance; docs/biped.md)
+  // no fall in 30 s, backward strikes at the demand (measured: 26 strikes, mean -0.37 m/s after
+  // 5 s). Without them the torso runs back
   // over a ball and falls (measured: at 3.8 s).
   const auto run = [](bool backward) {
-    sim::Scenario sc = biped_case_with("walk_0.5.yaml", backward ? "" : "  backward_heel_share: 0\n  backward_heel_weight: 0\n  backward_heel_down: 0\n  backward_start: 0\n  backward_end: 0\n  backward_lead: 0.8");
+    sim::Scenario sc = biped_case_with("walk_0.5.yaml", backward ? "" : "  backward_heel_share: 0\n  backward_heel_weight: 0\n  backward_heel_down: 0\n  backward_start: 0\n  backward_end: 0\n  backward_lead: 0.8\n  backward_knee_bend: 0");
     std::any_cast<control::BipedControllerOptions&>(sc.controller.external).velocity = {{0.0, -0.4}};
     return walk_for(sc, 30.0);
   };
@@ -1082,6 +1083,27 @@ TEST(BipedController, WalksBackwardsAtAQuarterMetrePerSecondWithTheBackwardLead)
   const sim::WalkMetrics thesis = run(0.8);
   EXPECT_TRUE(thesis.fell);
   EXPECT_LT(thesis.t_fall.value_or(99.0), 5.0);
+}
+
+TEST(BipedController, TurnsFromAForwardToABackwardWalkWithTheRearKneeBent) {
+  // walk_0.5's start, 0.5 m/s until 8 s, then linearly to -0.5 m/s at 14 s. The forward walk stops
+  // in a wide stance (feet about 0.68 m apart); with the rear stance knee bent there (ours,
+  // backward_knee_bend) the robot walks back (measured: 24 strikes, ends 2.4 m behind its start,
+  // -0.21 m/s); without it the two stance knees held at pi/18 keep the torso where it stopped
+  // (measured: 8 strikes, no fall, 4.6 m ahead of the start).
+  const auto run = [](double bend) {
+    sim::Scenario sc = biped_case_with("walk_0.5.yaml", "  backward_knee_bend: " + std::to_string(bend));
+    std::any_cast<control::BipedControllerOptions&>(sc.controller.external).velocity = {{0.0, 0.5}, {8.0, 0.5}, {14.0, -0.5}};
+    return walk_for(sc, 30.0);
+  };
+  const sim::WalkMetrics bent = run(4.0);
+  EXPECT_FALSE(bent.fell) << bent.fall_cause << " at " << bent.t_fall.value_or(-1);
+  EXPECT_GE(bent.steps, 18);
+  EXPECT_LT(bent.distance, 0.0);  // back past where it started
+  const sim::WalkMetrics held = run(0.0);
+  EXPECT_FALSE(held.fell);
+  EXPECT_LE(held.steps, 10);
+  EXPECT_GT(held.distance, 4.0);  // it never came back
 }
 
 TEST(BipedController, RejectsABackwardHeelShareAboveOneWithItsLine) {

@@ -92,6 +92,7 @@ std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::
   da.swing_lift = o.swing_lift, da.foot_level_k = o.foot_level_k, da.knee_flex = o.knee_flex;
   da.ball_damping = o.ball_damping, da.ball_weight = o.ball_weight, da.heel_roll = o.heel_roll;
   da.heel_down = o.backward_heel_down, da.heel_down_forward = o.heel_down_forward;
+  da.knee_bend = o.backward_knee_bend, da.knee_width = o.backward_knee_width;
   auto& acc = g->add(std::make_unique<DemandedAccelerations>(m, p, est, da));
 
   // ---- execution ----------------------------------------------------------------------------

@@ -76,6 +76,10 @@ struct BipedControllerOptions {
          backward_end = 0.05;
   /// Ours [s], only while the demanded velocity is < 0: rule 7's lead (FeetCoordinationOptions::backward_lead).
   double backward_lead = 1.0;
+  /// Ours, only while the demanded velocity is < 0: the rear stance knee bent in a wide stance the
+  /// torso is held in [rad per m of width beyond backward_knee_width m]
+  /// (DemandedAccelerationsOptions::knee_bend, knee_width); 0 = off.
+  double backward_knee_bend = 4.0, backward_knee_width = 0.2;
   /// Ours: walking forwards, a stance foot's heel lifted under the torso is rolled back down at
   /// backward_heel_down's rate (DemandedAccelerationsOptions::heel_down_forward).
   bool heel_down_forward = true;

@@ -85,6 +85,13 @@ struct DemandedAccelerationsOptions {
   /// ball. There the ball cannot hold the torso: a robot lighter than its model, or noisy joint
   /// rates, lifted the stance heel at the first step and it fell backwards (docs/biped.md).
   bool heel_down_forward = false;
+  /// Ours [rad per m] (0: off), only while the demanded velocity is < 0, both feet touch and the
+  /// torso moves backwards at less than half the demand: the rear foot's knee (the leading one
+  /// walking backwards) is bent towards pi/18 + knee_bend (w - knee_width), w the feet's distance,
+  /// instead of Table 6.14's pi/18. In the wide stance a forward walk stops in, the two stance knees
+  /// held at pi/18 kept the torso from moving back (docs/biped.md).
+  double knee_bend = 0.0;
+  double knee_width = 0.2;  ///< [m] the stance width from which knee_bend bends the knee
 };
 
 class DemandedAccelerations final : public Node {

@@ -158,7 +158,7 @@ std::any read_biped(const Reader& r, const Field& f, const sim::Scenario& sc) {
                                                             "dynamics_d1", "foot_level_k", "friction_margin", "static_speed", "knee_flex", "release_force", "is_hysteresis", "mean_gain", "mean_tau",
                                                             "balance_gain", "balance_one_sided", "hold_off_contacts", "ball_damping", "ball_weight", "heel_off_latch", "toe_off", "heel_roll", "is_mirrored",
                                                             "backward_heel_share", "backward_heel_weight", "backward_heel_down", "backward_start", "backward_end", "heel_down_forward",
-                                                            "backward_lead"});
+                                                            "backward_lead", "backward_knee_bend", "backward_knee_width"});
   BipedControllerOptions o;
   o.period = sc.sampling_period;
   if (auto v = m.optional("velocity")) {
@@ -198,6 +198,8 @@ std::any read_biped(const Reader& r, const Field& f, const sim::Scenario& sc) {
   if (auto v = m.optional("backward_end")) o.backward_end = r.nonnegative(*v);
   if (auto v = m.optional("heel_down_forward")) o.heel_down_forward = r.boolean(*v);
   if (auto v = m.optional("backward_lead")) o.backward_lead = r.nonnegative(*v);
+  if (auto v = m.optional("backward_knee_bend")) o.backward_knee_bend = r.nonnegative(*v);
+  if (auto v = m.optional("backward_knee_width")) o.backward_knee_width = r.nonnegative(*v);
   try {
     build_biped_controller(sc.controller_model(), sc.measurement.dofs, o);
   } catch (const std::invalid_argument& e) {
