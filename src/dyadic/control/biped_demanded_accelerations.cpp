@@ -124,25 +124,23 @@ void DemandedAccelerations::evaluate(Signals& sig) {
   const double dir = sgn(s.Xdot[p_.torso].x), x1 = s.X[p_.torso].x;
   dem[X_THIGH_R] = 0.3 * dem[X_FOOT_R], w[X_THIGH_R] = w[X_FOOT_R] * behind(dir * (x1 - s.X[p_.thigh_r].x));
   dem[X_THIGH_L] = 0.3 * dem[X_FOOT_L], w[X_THIGH_L] = w[X_FOOT_L] * behind(dir * (x1 - s.X[p_.thigh_l].x));
-  const auto knee = [&](int d, double step) {
+  // Table 6.14's knee law: stiff towards pi/18 while stepping, softer towards `stance` while standing.
+  const auto knee = [&](int d, double step, double stance) {
     const double q = phi(d), v = rate(d);
-    return step * (200.0 * (k10 - q) - 2.0 * std::sqrt(200.0) * v) + (1.0 - step) * (50.0 * (k10 - q) - 2.0 * std::sqrt(50.0) * v);
+    return step * (200.0 * (k10 - q) - 2.0 * std::sqrt(200.0) * v) + (1.0 - step) * (50.0 * (stance - q) - 2.0 * std::sqrt(50.0) * v);
   };
-  static const Interp knee_w{{0.0, 1e-10}, {5.0, 1e-10}, {10.0, 1e-6}, {15.0, 1e-5}, {20.0, 1e-4}, {50.0, 1e-4}};
-  dem[KNEE_R] = knee(p_.knee_r, f[SR]), w[KNEE_R] = f[SR] * knee_w(dem[KNEE_R]) + 1e-6 * (1.0 - f[SR]);
-  dem[KNEE_L] = knee(p_.knee_l, f[SL]), w[KNEE_L] = f[SL] * knee_w(dem[KNEE_L]) + 1e-6 * (1.0 - f[SL]);
-  // Ours (knee_bend): held back in a wide stance, the leading (rear) stance knee bends so that the
-  // torso can move back over that foot; its stepping part (SR, SL) keeps Table 6.14's law.
-  const double vd = sig[vel_][0];
-  if (o_.knee_bend > 0 && vd < 0 && s.Xdot[p_.torso].x > 0.5 * vd && air_r < 0.5 && air_l < 0.5) {
-    const bool right_rear = s.X[p_.foot_r].x < s.X[p_.foot_l].x;
-    const int d = right_rear ? p_.knee_r : p_.knee_l;
-    const double step = right_rear ? f[SR] : f[SL];
+  // Ours (knee_bend): held back in a wide stance, the rear stance knee bends towards
+  // pi/18 + knee_bend (w - knee_width), w the feet's distance, so that the torso can move back over
+  // that foot; the front knee and every stepping part keep Table 6.14's pi/18.
+  double stance_r = k10, stance_l = k10;
+  if (o_.knee_bend > 0 && sig[vel_][0] < 0 && s.Xdot[p_.torso].x > 0.5 * sig[vel_][0] && air_r < 0.5 && air_l < 0.5) {
     const double width = std::abs(s.X[p_.foot_r].x - s.X[p_.foot_l].x);
-    const double target = k10 + o_.knee_bend * std::max(0.0, width - o_.knee_width);
-    double& kd = dem[right_rear ? KNEE_R : KNEE_L];
-    kd = step * kd + (1.0 - step) * (50.0 * (target - phi(d)) - 2.0 * std::sqrt(50.0) * rate(d));
+    const double bent = k10 + o_.knee_bend * std::max(0.0, width - o_.knee_width);
+    (s.X[p_.foot_r].x < s.X[p_.foot_l].x ? stance_r : stance_l) = bent;
   }
+  static const Interp knee_w{{0.0, 1e-10}, {5.0, 1e-10}, {10.0, 1e-6}, {15.0, 1e-5}, {20.0, 1e-4}, {50.0, 1e-4}};
+  dem[KNEE_R] = knee(p_.knee_r, f[SR], stance_r), w[KNEE_R] = f[SR] * knee_w(dem[KNEE_R]) + 1e-6 * (1.0 - f[SR]);
+  dem[KNEE_L] = knee(p_.knee_l, f[SL], stance_l), w[KNEE_L] = f[SL] * knee_w(dem[KNEE_L]) + 1e-6 * (1.0 - f[SL]);
   if (o_.knee_flex > k10) {  // ours: a stepping foot that still touches flexes its knee first
     const auto flex = [&](int d) { return 200.0 * (o_.knee_flex - phi(d)) - 2.0 * std::sqrt(200.0) * rate(d); };
     const double touch_r = lift_r * (1.0 - air_r), touch_l = lift_l * (1.0 - air_l);
