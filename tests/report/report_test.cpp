@@ -129,7 +129,7 @@ TEST(ReportList, ReadsRunsWithDefaultsAndOwnBlocks) {
   EXPECT_EQ(l.benchmark, "cartpole");
   ASSERT_EQ(l.runs.size(), 2u);
   EXPECT_EQ(l.runs[0].scenario, "case1");
-  EXPECT_EQ(l.runs[0].plant, "");  // the case file's plant.backend, else native (run_plant)
+  EXPECT_EQ(l.runs[0].plant, "");  // the case file's plant.backend, else native (Scenario::plant_backend)
   EXPECT_FALSE(l.runs[0].report);
   EXPECT_EQ(l.runs[1].scenario, "case4");
   EXPECT_EQ(l.runs[1].plant, "mujoco");
@@ -143,10 +143,10 @@ TEST(ReportList, ARunsPlantIsItsOwnElseTheCaseFilesElseNative) {
       "benchmark: biped\nruns:\n  - {name: a}\n  - {name: b, plant: native}\n  - {name: c, plant: mujoco}\n", "r.yaml");
   sim::Scenario named, unnamed;
   named.backend = "mujoco";
-  EXPECT_EQ(report::run_plant(l.runs[0], unnamed), "native");
-  EXPECT_EQ(report::run_plant(l.runs[0], named), "mujoco");
-  EXPECT_EQ(report::run_plant(l.runs[1], named), "native");  // the list's plant wins
-  EXPECT_EQ(report::run_plant(l.runs[2], unnamed), "mujoco");
+  EXPECT_EQ(unnamed.plant_backend(l.runs[0].plant), "native");
+  EXPECT_EQ(named.plant_backend(l.runs[0].plant), "mujoco");
+  EXPECT_EQ(named.plant_backend(l.runs[1].plant), "native");  // the list's plant wins
+  EXPECT_EQ(unnamed.plant_backend(l.runs[2].plant), "mujoco");
   // The MuJoCo case file names its plant, so `dyadic simulate` runs it there without --plant.
   const sim::Scenario m = control::load_scenario_file(kExamples + "/biped/cases/walk_0.5_mujoco.yaml");
   EXPECT_EQ(m.plant_backend(), "mujoco");

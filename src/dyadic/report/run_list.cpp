@@ -56,10 +56,6 @@ ReportList load_report_list_string(const std::string& text, const std::string& f
 
 ReportList load_report_list(const std::string& path) { return load_report_list_string(yaml::read_file(path), path); }
 
-const std::string& run_plant(const ReportRun& run, const sim::Scenario& scenario) {
-  return run.plant.empty() ? scenario.plant_backend() : run.plant;
-}
-
 const sim::ReportInfo& report_info(const ReportList& list, const ReportRun& run, const sim::Scenario& scenario) {
   if (run.report) return *run.report;
   if (scenario.report) return *scenario.report;

@@ -15,7 +15,7 @@ namespace dyadic::report {
 struct ReportRun {
   std::string name;        ///< the run's name (its directory cases/<name>/)
   std::string scenario;    ///< the case file, without ".yaml", in the cases directory (default: name)
-  std::string plant;       ///< "native", "mujoco" or empty (the case file's plant.backend; run_plant)
+  std::string plant;       ///< "native", "mujoco" or empty (the case file's: Scenario::plant_backend)
   std::string controller;  ///< the controller's label in the report (may be empty)
   std::optional<sim::ReportInfo> report;  ///< the run's own `report:` block; absent: the case file's
   int line = 1;            ///< where the run is written in the list
@@ -31,9 +31,6 @@ struct ReportList {
 /// controller, report). Run names must be unique.
 ReportList load_report_list(const std::string& path);
 ReportList load_report_list_string(const std::string& yaml, const std::string& filename = "<string>");
-
-/// The plant a run is made on: its `plant`, else the case file's `plant.backend`, else native.
-const std::string& run_plant(const ReportRun& run, const sim::Scenario& scenario);
 
 /// The metadata of a run: its own block or, else, the case file's `report:` block (neither: an
 /// error at the run's line of the list).
