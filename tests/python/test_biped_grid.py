@@ -2,14 +2,13 @@
 
     /usr/bin/python3 -m unittest tests/python/test_biped_grid.py
 """
-import importlib.util
 import os
+import sys
 import unittest
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-spec = importlib.util.spec_from_file_location("biped_grid", os.path.join(ROOT, "python", "biped_grid.py"))
-grid = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(grid)
+sys.path.insert(0, os.path.join(ROOT, "python"))  # the scripts under test
+import biped_grid as grid  # noqa: E402
 
 
 class RandomPoints(unittest.TestCase):

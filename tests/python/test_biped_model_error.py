@@ -4,17 +4,16 @@ the controller's nominal model, joint noise, controller keys) as `dyadic simulat
     DYADIC_EXE=build/apps/dyadic /usr/bin/python3 -m unittest tests/python/test_biped_model_error.py
 """
 import csv
-import importlib.util
 import os
 import subprocess
+import sys
 import tempfile
 import unittest
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 DYADIC = os.environ.get("DYADIC_EXE", os.path.join(ROOT, "build", "apps", "dyadic"))
-spec = importlib.util.spec_from_file_location("biped_model_error", os.path.join(ROOT, "python", "biped_model_error.py"))
-me = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(me)
+sys.path.insert(0, os.path.join(ROOT, "python"))  # the scripts under test
+import biped_model_error as me  # noqa: E402
 MODEL = os.path.join(ROOT, "examples", "biped", "biped.yaml")
 BASE = os.path.join(ROOT, "examples", "biped", "cases", "walk_0.5.yaml")
 

@@ -3,17 +3,16 @@
 
     DYADIC_EXE=build/apps/dyadic /usr/bin/python3 -m unittest tests/python/test_biped_push.py
 """
-import importlib.util
 import json
 import os
+import sys
 import tempfile
 import unittest
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 DYADIC = os.environ.get("DYADIC_EXE", os.path.join(ROOT, "build", "apps", "dyadic"))
-spec = importlib.util.spec_from_file_location("biped_push", os.path.join(ROOT, "python", "biped_push.py"))
-bp = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(bp)
+sys.path.insert(0, os.path.join(ROOT, "python"))  # the scripts under test
+import biped_push as bp  # noqa: E402
 CASES = os.path.join(ROOT, "examples", "biped", "cases")
 STAND = os.path.join(CASES, "stand.yaml")
 
