@@ -1216,7 +1216,8 @@ TEST(BipedController, WalksTenStepsAtHalfAMeterPerSecondOnTheMujocoPlant) {
   // correction it fell at 12.26 s after 15, and with the switches as read at 1.4 s after 2).
   if (!sim::plant_available("mujoco")) GTEST_SKIP() << "the MuJoCo plant is not part of this build";
   const sim::Scenario sc = control::load_scenario_file(kExamples + "/biped/cases/walk_0.5_mujoco.yaml");
-  ASSERT_EQ(sc.measurement.contact_debounce, 2);
+  ASSERT_EQ(sc.measurement.contact_debounce_on, 1);
+  ASSERT_EQ(sc.measurement.contact_debounce_off, 2);
   sim::WalkRecorder walk(sc.model);
   run_for(sc, 20.0, &walk, "mujoco");
   const sim::WalkMetrics w = walk.metrics();

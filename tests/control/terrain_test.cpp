@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <string>
+#include <utility>
 
 #include "dyadic/control/biped_controller.hpp"
 #include "dyadic/control/scenario_controllers.hpp"
@@ -22,12 +23,14 @@ struct Walked {
   sim::RunSummary run;
 };
 
-// The case's first `seconds` on the native plant, scored on its ground.
-Walked walk_case(const std::string& name, double seconds, void (*change)(control::BipedControllerOptions&) = nullptr) {
-  sim::Scenario sc = control::load_scenario_file(kExamples + "/biped/cases/" + name + ".yaml");
-  if (change) change(std::any_cast<control::BipedControllerOptions&>(sc.controller.external));
+sim::Scenario load_case(const std::string& name) {
+  return control::load_scenario_file(kExamples + "/biped/cases/" + name + ".yaml");
+}
+
+// The scenario's first `seconds` on `plant`, scored on its ground.
+Walked walk_scenario(sim::Scenario sc, double seconds, const std::string& plant_name = "native") {
   sc.periods = sim::sampling_periods(seconds, sc.sampling_period);
-  auto plant = sim::make_plant("native", sc);
+  auto plant = sim::make_plant(plant_name, sc);
   auto c = sim::make_controller(sc);
   sim::Sensors sensors(sc.model, sc.measurement);
   sim::WalkOptions o;
@@ -37,6 +40,13 @@ Walked walk_case(const std::string& name, double seconds, void (*change)(control
   if (!w.run.completed) walk.plant_failed(w.run.ended_t);
   w.walk = walk.metrics();
   return w;
+}
+
+// The case's first `seconds` on the native plant, its controller's options changed by `change`.
+Walked walk_case(const std::string& name, double seconds, void (*change)(control::BipedControllerOptions&) = nullptr) {
+  sim::Scenario sc = load_case(name);
+  if (change) change(std::any_cast<control::BipedControllerOptions&>(sc.controller.external));
+  return walk_scenario(std::move(sc), seconds);
 }
 
 // The four contact points (x, height) at the end of a run: x = s'_t - 0.1 (examples/biped/biped.yaml).
@@ -65,10 +75,33 @@ TEST(BipedTerrain, AStepUpOfThreeCentimetresIsWalkedOver) {
   EXPECT_TRUE(w.run.completed);
   EXPECT_FALSE(w.walk.fell) << w.walk.fall_cause << " at " << w.walk.t_fall.value_or(-1);
   EXPECT_GE(w.walk.steps, 8);
-  const Feet f = feet(control::load_scenario_file(kExamples + "/biped/cases/step_up_3cm.yaml"), w.run);
+  const Feet f = feet(load_case("step_up_3cm"), w.run);
   EXPECT_GT(f.min_x, 2.01);
   EXPECT_GT(f.min_y, 0.03 - 1e-9);
   EXPECT_LT(w.walk.max_penetration, 1e-9);
+}
+
+// The same step on the MuJoCo plant, with walk_0.5_mujoco.yaml's switches: a touch taken at once
+// and a release after two samples. Switches that need two samples for a touch too miss the
+// swing ball's single-sample touches (it bounces on MuJoCo's contacts) and the robot falls
+// (measured: 30 s walks, 29 strikes, 16.3 m; debounced both ways it falls at 4.4 s).
+TEST(BipedTerrain, AStepUpOfThreeCentimetresIsWalkedOverOnTheMujocoPlant) {
+  if (!sim::plant_available("mujoco")) GTEST_SKIP() << "the MuJoCo plant is not part of this build";
+  sim::Scenario sc = load_case("step_up_3cm");
+  const sim::SensorOptions as_mujoco = load_case("walk_0.5_mujoco").measurement;
+  ASSERT_EQ(as_mujoco.contact_debounce_on, 1);
+  ASSERT_EQ(as_mujoco.contact_debounce_off, 2);
+  sc.measurement.contact_debounce_on = 1, sc.measurement.contact_debounce_off = 2;
+  const Walked w = walk_scenario(sc, 20.0, "mujoco");
+  EXPECT_TRUE(w.run.completed);
+  EXPECT_FALSE(w.walk.fell) << w.walk.fall_cause << " at " << w.walk.t_fall.value_or(-1);
+  EXPECT_GE(w.walk.steps, 8);
+  const Feet f = feet(sc, w.run);
+  EXPECT_GT(f.min_x, 2.01);
+  EXPECT_GT(f.min_y, 0.03 - 1e-3);  // MuJoCo's soft contacts: within a millimetre of the top
+  sc.measurement.contact_debounce_on = 2;
+  const Walked both = walk_scenario(sc, 10.0, "mujoco");
+  EXPECT_TRUE(both.walk.fell);
 }
 
 TEST(BipedTerrain, AStepDownOfThreeCentimetresIsWalkedOver) {

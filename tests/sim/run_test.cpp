@@ -317,17 +317,30 @@ TEST(Sensors, ContactSwitches) {
 
 // contact_debounce n: a switch follows its contact only after n consecutive samples read the other
 // way; a one-sample chatter never reaches the controller, a real change arrives n - 1 samples late.
-TEST(Sensors, DebouncedContactSwitches) {
+// The biped's four contact switches with the given debounce, the right foot down and the left up.
+struct BipedSwitches {
+  BipedSwitches(int on, int off) : sensors(m, options(on, off)), st(m) {
+    s_of(0) = s_of(1) = 0.0, s_of(2) = s_of(3) = 1e-3;
+    sensors.reset(st);
+  }
+  static SensorOptions options(int on, int off) {
+    SensorOptions o;
+    o.dofs = {0};
+    o.contact_debounce_on = on, o.contact_debounce_off = off;
+    return o;
+  }
+  double& s_of(int c) { return st.s[m.dofs[sensors.contact_dofs()[c]].index_in_kind]; }  ///< contact c's normal coordinate
+  std::vector<char> read() { return sensors.measure(0, st, {}).contact; }
+
   const model::Model m = model::load_model_file(kExamples + "/biped/biped.yaml");
-  SensorOptions o;
-  o.dofs = {0};
-  o.contact_debounce = 2;
-  Sensors sensors(m, o);
-  model::State st(m);
-  const auto s_of = [&](int c) -> double& { return st.s[m.dofs[sensors.contact_dofs()[c]].index_in_kind]; };
-  s_of(0) = s_of(1) = 0.0, s_of(2) = s_of(3) = 1e-3;  // right foot down, left up
-  sensors.reset(st);
-  const auto read = [&] { return sensors.measure(0, st, {}).contact; };
+  Sensors sensors;
+  model::State st;
+};
+
+TEST(Sensors, DebouncedContactSwitches) {
+  BipedSwitches b(2, 2);
+  const auto s_of = [&](int c) -> double& { return b.s_of(c); };
+  const auto read = [&] { return b.read(); };
   EXPECT_EQ(read(), (std::vector<char>{1, 1, 0, 0}));  // the first sample as read
   s_of(0) = 2e-6;                                       // the ball chatters off for one sample
   EXPECT_EQ(read(), (std::vector<char>{1, 1, 0, 0}));
@@ -343,11 +356,34 @@ TEST(Sensors, DebouncedContactSwitches) {
   s_of(1) = 1e-3;
   EXPECT_EQ(read(), (std::vector<char>{1, 1, 1, 0}));
   EXPECT_EQ(read(), (std::vector<char>{1, 0, 1, 0}));
-  sensors.reset(st);                                    // a reset starts from the reading again
+  b.sensors.reset(b.st);                                // a reset starts from the reading again
   s_of(1) = 0.0;
   EXPECT_EQ(read(), (std::vector<char>{1, 1, 1, 0}));
-  o.contact_debounce = 0;
-  EXPECT_THROW(Sensors(m, o), std::invalid_argument);
+  EXPECT_THROW(Sensors(b.m, BipedSwitches::options(0, 1)), std::invalid_argument);
+  EXPECT_THROW(Sensors(b.m, BipedSwitches::options(1, 0)), std::invalid_argument);
+}
+
+// contact_debounce {on: 1, off: 2}: a touch reaches the controller at once, even a one-sample
+// touch of a bouncing ball; a release only when it has lasted two samples.
+TEST(Sensors, ATouchAtOnceAReleaseDebounced) {
+  BipedSwitches b(1, 2);
+  const auto s_of = [&](int c) -> double& { return b.s_of(c); };
+  const auto read = [&] { return b.read(); };
+  EXPECT_EQ(read(), (std::vector<char>{1, 1, 0, 0}));
+  s_of(2) = 0.0;                                        // the left ball touches: on at once
+  EXPECT_EQ(read(), (std::vector<char>{1, 1, 1, 0}));
+  s_of(2) = 1e-3;                                       // and bounces off: still on
+  EXPECT_EQ(read(), (std::vector<char>{1, 1, 1, 0}));
+  s_of(2) = 0.0;                                        // back down before the release counts
+  EXPECT_EQ(read(), (std::vector<char>{1, 1, 1, 0}));
+  s_of(2) = 1e-3;                                       // a real lift-off: off one sample late
+  EXPECT_EQ(read(), (std::vector<char>{1, 1, 1, 0}));
+  EXPECT_EQ(read(), (std::vector<char>{1, 1, 0, 0}));
+  s_of(3) = 0.0;                                        // a one-sample touch of the left heel
+  EXPECT_EQ(read(), (std::vector<char>{1, 1, 0, 1}));
+  s_of(3) = 1e-3;
+  EXPECT_EQ(read(), (std::vector<char>{1, 1, 0, 1}));
+  EXPECT_EQ(read(), (std::vector<char>{1, 1, 0, 0}));
 }
 
 TEST(Sensors, SlidesAndRatesMeasuredAsTheyAre) {

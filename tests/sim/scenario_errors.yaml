@@ -69,6 +69,10 @@ cases:
      line: 10, field: "measurement.seed", message: "expected a whole number >= 0, got '-1'"}
   - {replace: "seed: 42", with: "contact_debounce: 0",
      line: 10, field: "measurement.contact_debounce", message: "must be between 1 and 100 samples, got 0"}
+  - {replace: "seed: 42", with: "contact_debounce: {on: 1, off: 101}",
+     line: 10, field: "measurement.contact_debounce.off", message: "must be between 1 and 100 samples, got 101"}
+  - {replace: "seed: 42", with: "contact_debounce: {on: 1, offf: 2}",
+     line: 10, field: "measurement.contact_debounce.offf", message: "unknown key (did you mean 'off'?)"}
   - {replace: "seed: 42", with: "seed: 1.5",
      line: 10, field: "measurement.seed", message: "expected a whole number >= 0, got '1.5'"}
   - {replace: "seed: 42", with: "seed: 99999999999999999999999",

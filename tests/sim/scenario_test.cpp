@@ -121,12 +121,31 @@ TEST(Scenario, ReportBlockIsReadAsWritten) {
   EXPECT_TRUE(t.report->thesis_numbers.empty());
 }
 
+TEST(Scenario, ContactDebounceIsOneNumberForBothOrOnePerDirection) {
+  const auto with = [](const std::string& line) {
+    std::string text = base_scenario();
+    text.replace(text.find("seed: 42"), 8, line);
+    return load(text).measurement;
+  };
+  const SensorOptions both = with("contact_debounce: 3");
+  EXPECT_EQ(both.contact_debounce_on, 3);
+  EXPECT_EQ(both.contact_debounce_off, 3);
+  const SensorOptions each = with("contact_debounce: {on: 1, off: 2}");
+  EXPECT_EQ(each.contact_debounce_on, 1);
+  EXPECT_EQ(each.contact_debounce_off, 2);
+  const SensorOptions off_only = with("contact_debounce: {off: 4}");
+  EXPECT_EQ(off_only.contact_debounce_on, 1);
+  EXPECT_EQ(off_only.contact_debounce_off, 4);
+}
+
 TEST(Scenario, DefaultsAreAsDocumented) {
   const Scenario s = load("model: pendulum.yaml\nduration: 1\nsampling_period: 0.1\n");
   EXPECT_EQ(s.periods, 10);
   EXPECT_EQ(s.measurement.dofs, (std::vector<int>{0}));  // every dof
   EXPECT_EQ(s.measurement.sigma_q, (std::vector<double>{0.0}));
   EXPECT_EQ(s.measurement.seed, 1u);
+  EXPECT_EQ(s.measurement.contact_debounce_on, 1);  // switches as read
+  EXPECT_EQ(s.measurement.contact_debounce_off, 1);
   EXPECT_EQ(s.controller.type, ControllerSpec::Type::zero);
   EXPECT_EQ(s.plant.method, NativePlantOptions::Method::kutta_merson);
   EXPECT_FALSE(s.backend);  // the file names no plant: the caller's choice, else native

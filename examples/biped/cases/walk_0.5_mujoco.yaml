@@ -3,8 +3,10 @@
 # robot, start and controller, with debounced contact switches. MuJoCo's soft contacts chatter: a
 # loaded foot's ball leaves the ground by micrometres every other sample, and a landing ball
 # bounces off between samples, so undebounced switches flicker and the estimate and the boundary
-# flags with them (docs/biped.md, "On the MuJoCo plant"). On the native plant (rigid contacts) the
-# debounce only delays each change by a sample; walk_0.5 there keeps the switches as read.
+# flags with them (docs/biped.md, "On the MuJoCo plant"). A touch is taken at once (a ball that
+# bounces has landed) and a release only once it has lasted two samples. On the native plant
+# (rigid contacts) the debounce only delays each lift-off by a sample; walk_0.5 there keeps the
+# switches as read.
 name: walk_0.5_mujoco
 version: 1
 model: ../biped.yaml
@@ -27,12 +29,9 @@ initial:
 
 measurement:                        # what the thesis' robot measures: the actuated joints (+ contact switches)
   dofs: [hip_r, knee_r, ankle_r, hip_l, knee_l, ankle_l, shoulder_1, elbow_1, shoulder_2, elbow_2]
-  contact_debounce: 2               # a switch changes after two samples that agree (MuJoCo's contacts chatter)
+  contact_debounce: {on: 1, off: 2} # a touch at once, a release after two samples (MuJoCo's contacts chatter)
 
 controller:
   type: biped_hierarchical
   velocity: 0.5                     # [m/s] the demanded horizontal torso velocity
   delay: 1                          # u computed for t + T (6.6) takes effect one period later
-  heel_roll: 0                      # MuJoCo loads a flat-landed foot on its heel alone (its ball's switch
-                                    # reads off at a 2 um gap): rolling that foot toes-down pushed
-                                    # the robot over at 6.3 s (docs/biped.md)

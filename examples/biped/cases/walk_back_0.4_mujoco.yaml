@@ -1,6 +1,6 @@
-# walk_back_0.4 on the MuJoCo plant, with walk_0.5_mujoco.yaml's debounced switches and heel_roll:
-# 0 (beyond the thesis: docs/biped.md, "Stopping and walking backwards", where it says why this
-# falls within 2 s on MuJoCo while the native plant walks it). Format: docs/scenario-format.md.
+# walk_back_0.4 on the MuJoCo plant, with walk_0.5_mujoco.yaml's debounced switches (beyond the
+# thesis: docs/biped.md, "Stopping and walking backwards", where it says why this falls within
+# 3 s on MuJoCo while the native plant walks it). Format: docs/scenario-format.md.
 name: walk_back_0.4_mujoco
 version: 1
 model: ../biped.yaml
@@ -23,15 +23,12 @@ initial:
 
 measurement:                        # what the thesis' robot measures: the actuated joints (+ contact switches)
   dofs: [hip_r, knee_r, ankle_r, hip_l, knee_l, ankle_l, shoulder_1, elbow_1, shoulder_2, elbow_2]
-  contact_debounce: 2               # a switch changes after two samples that agree (MuJoCo's contacts chatter)
+  contact_debounce: {on: 1, off: 2} # a touch at once, a release after two samples (MuJoCo's contacts chatter)
 
 controller:
   type: biped_hierarchical
   velocity: -0.4                    # [m/s] the demanded horizontal torso velocity (backwards)
   delay: 1                          # u computed for t + T (6.6) takes effect one period later
-  heel_roll: 0                      # MuJoCo loads a flat-landed foot on its heel alone (its ball's switch
-                                    # reads off at a 2 um gap): rolling that foot toes-down pushed
-                                    # the robot over at 6.3 s (docs/biped.md)
 
 report:                            # dyadic report (docs/scenario-format.md, "report")
   title: "Walking backwards, demanded -0.4 m/s, on the MuJoCo plant (beyond the thesis)"

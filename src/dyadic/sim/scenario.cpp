@@ -57,6 +57,7 @@ const std::vector<std::string> kPlantKeys = {"backend", "method",   "rtol",     
 const std::vector<std::string> kMujocoKeys = {"timestep", "integrator", "drop_hinges", "contacts", "contact_timeconst",
                                              "on_warning"};
 const std::vector<std::string> kMeasurementKeys = {"dofs", "noise", "seed", "contact_tolerance", "contact_debounce"};
+const std::vector<std::string> kDebounceKeys = {"on", "off"};
 const std::vector<std::string> kNoiseKeys = {"q", "qdot"};
 const std::vector<std::string> kControllerKeys = {"type", "delay", "u", "gains"};
 const std::vector<std::string> kGainKeys = {"actuator", "dof", "kp", "kd", "q_ref"};
@@ -356,10 +357,20 @@ void ScenarioLoader::read_measurement(const Field& f) {
   }
   if (auto s = m.optional("seed")) o.seed = whole(*s);
   if (auto c = m.optional("contact_tolerance")) o.contact_tolerance = nonnegative(*c);
+  // contact_debounce: n (a touch and a release alike) or {on: n, off: n}.
+  const auto samples = [&](const Field& c) {
+    const unsigned long long n = whole(c);
+    if (n < 1 || n > 100) fail(c, fmt::format("must be between 1 and 100 samples, got {}", n));
+    return static_cast<int>(n);
+  };
   if (auto c = m.optional("contact_debounce")) {
-    const unsigned long long n = whole(*c);
-    if (n < 1 || n > 100) fail(*c, fmt::format("must be between 1 and 100 samples, got {}", n));
-    o.contact_debounce = static_cast<int>(n);
+    if (c->node.IsMap()) {
+      const Map dm(*this, *c, "the contact switches' debounce (samples)", kDebounceKeys);
+      if (auto on = dm.optional("on")) o.contact_debounce_on = samples(*on);
+      if (auto off = dm.optional("off")) o.contact_debounce_off = samples(*off);
+    } else {
+      o.contact_debounce_on = o.contact_debounce_off = samples(*c);
+    }
   }
 }
 

@@ -108,7 +108,8 @@ Sensors::Sensors(const model::Model& model, SensorOptions options)
   y_.q.resize(n);
   y_.qdot.resize(n);
   y_.contact.resize(contact_dofs_.size());
-  if (options_.contact_debounce < 1) throw std::invalid_argument("Sensors: contact_debounce must be >= 1");
+  if (options_.contact_debounce_on < 1 || options_.contact_debounce_off < 1)
+    throw std::invalid_argument("Sensors: contact_debounce_on and _off must be >= 1");
   other_.assign(contact_dofs_.size(), 0);
 }
 
@@ -136,9 +137,10 @@ const Measurement& Sensors::measure(double t, const model::State& state, std::sp
     const bool touching = state.s[model_.dofs[d].index_in_kind] <= surface + options_.contact_tolerance;
     const bool is_held = !held.empty() && held[d] != 0;
     const char raw = touching || is_held ? 1 : 0;
-    // Debounce: the switch follows the contact once it has read the other way n times running.
+    // Debounce: the switch follows the contact once it has read the other way n times running
+    // (n of a touch, n of a release).
     other_[c] = first_ || raw == y_.contact[c] ? 0 : other_[c] + 1;
-    if (first_ || other_[c] >= options_.contact_debounce) y_.contact[c] = raw, other_[c] = 0;
+    if (first_ || other_[c] >= (raw ? options_.contact_debounce_on : options_.contact_debounce_off)) y_.contact[c] = raw, other_[c] = 0;
   }
   first_ = false;
   return y_;

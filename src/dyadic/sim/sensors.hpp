@@ -10,9 +10,9 @@
 //  * contact switches (6.19): one per contact normal dof of the model (Model::dofs order), 1 if
 //    s' <= lower + contact_tolerance (the contact surface is the dof's lower bound, 0 unless the
 //    model says otherwise; raised by h(x) under the contact point on a ground profile, a switch on
-//    the foot that touches the real ground) or if the plant reports the dof held, else 0; with contact_debounce
-//    n > 1 a switch changes only after n consecutive samples have read the other way (the first
-//    sample after a reset is taken as read);
+//    the foot that touches the real ground) or if the plant reports the dof held, else 0; with
+//    contact_debounce_on (_off) n > 1 a switch turns on (off) only after n consecutive samples
+//    have read the other way (the first sample after a reset is taken as read);
 //  * noise: q and qdot of every measured dof get independent Gaussian noise N(0, sigma^2) with the
 //    dof's own sigmas, drawn from a std::mt19937_64 seeded by the scenario. The draws happen for
 //    every measured dof in order (q, then qdot), whatever its sigma, so changing one sigma does not
@@ -68,10 +68,13 @@ struct SensorOptions {
   std::vector<double> sigma_qdot;  ///< per measured dof, >= 0 [rad/s or m/s]; empty: all 0
   std::uint64_t seed = 1;          ///< of the noise generator
   double contact_tolerance = 1e-9; ///< [m] a contact normal dof this close to its surface is "in contact"
-  /// A switch changes its reading only when the contact has read the other way at this many
-  /// consecutive samples (1: every sample as read). A soft plant's contacts chatter (MuJoCo's
-  /// loaded foot leaves the ground by micrometres every other sample); a debounced switch does not.
-  int contact_debounce = 1;
+  /// A switch turns on only when its contact has read touching at `contact_debounce_on`
+  /// consecutive samples, and off only when it has read free at `contact_debounce_off` (1: every
+  /// sample as read). A soft plant's contacts chatter (MuJoCo's loaded foot leaves the ground by
+  /// micrometres every other sample, a landing ball bounces off between samples): a release
+  /// debounced and a touch taken at once sees neither as a lift-off.
+  int contact_debounce_on = 1;
+  int contact_debounce_off = 1;
   /// The ground profile the contacts touch (scenario `ground:`; flat by default). Only the
   /// switches use it: the measured q and qdot are the hinge coordinates, whatever the ground.
   model::GroundProfile ground{};
