@@ -22,6 +22,7 @@
 #include "dyadic/control/graph_controller.hpp"
 #include "dyadic/control/model_signals.hpp"
 #include "dyadic/control/scenario_controllers.hpp"
+#include "dyadic/control/steady_state_fusion.hpp"
 #include "dyadic/model/load_model.hpp"
 #include "dyadic/sim/run.hpp"
 #include "dyadic/sim/walk_metrics.hpp"
@@ -811,6 +812,79 @@ TEST(BipedEstimate, AContactThatIsOnHoldsItsPointThroughTheExtrapolation) {
   EXPECT_NEAR(e.sdot[m.dofs[n].index_in_kind], 0.01 * 30.0, 1e-12);
 }
 
+TEST(BipedEstimate, FusedRatesAreTakenAsMeasuredInTheCycleOfAnImpact) {
+  // With a fusion (here p = 0 for the rates: the prediction alone) a measured rate reaches the
+  // estimate only in a cycle in which a contact switch has come on, i.e. at an impact, which the
+  // predicted rates know nothing of; a switch going off is no impact.
+  sim::Scenario sc = control::load_scenario_file(kExamples + "/biped/cases/stand.yaml");
+  const size_t nm = sc.measurement.dofs.size();
+  control::FusionGains& f = std::any_cast<control::BipedControllerOptions&>(sc.controller.external).fusion;
+  f.p_q.assign(nm, 1.0), f.p_qdot.assign(nm, 0.0), f.k_q_qdot.assign(nm, 0.0), f.k_qdot_q.assign(nm, 0.0);
+  const model::Model& m = sc.model;
+  auto g = control::make_graph(sc);
+  auto& s = g->signals();
+  auto sw = s[s.id("meas.contact")];
+  std::fill(sw.begin(), sw.end(), 1.0);
+  control::Node* update = g->order()[0];
+  ASSERT_EQ(update->name(), "update & extrapolation");
+  update->evaluate(s);  // the first cycle: built from the measurement, every rate 0
+  const int knee = m.dof_index("knee_r");
+  const auto i = static_cast<size_t>(std::find(sc.measurement.dofs.begin(), sc.measurement.dofs.end(), knee) - sc.measurement.dofs.begin());
+  ASSERT_LT(i, nm);
+  const mechanics::StateVector sv(m);
+  model::State e(m);
+  const auto rate_after = [&](double measured, double switch2) {
+    std::copy(s[s.id("extrapolated")].begin(), s[s.id("extrapolated")].end(), s[s.id("estimate")].begin());
+    s[s.id("meas.qdot")][i] = measured;
+    sw[2] = switch2;
+    update->evaluate(s);
+    sv.unpack(s[s.id("extrapolated")], e);
+    return e.theta[m.dofs[knee].index_in_kind];
+  };
+  EXPECT_EQ(rate_after(0.7, 1.0), 0.0);  // no impact: the prediction (accelerations 0)
+  EXPECT_EQ(rate_after(0.7, 0.0), 0.0);  // a switch goes off: still the prediction
+  EXPECT_EQ(rate_after(0.7, 1.0), 0.7);  // it comes on: the measurement as read
+  EXPECT_EQ(rate_after(0.9, 1.0), 0.7);  // the next cycle: the prediction again
+}
+
+namespace {
+
+// A biped scenario's first lines up to its controller (line 6), and the message of loading `text`
+// as walk.yaml (empty if it loads).
+const std::string kBipedHead = "version: 1\nmodel: " + kExamples + "/biped/biped.yaml\nduration: 1\nsampling_period: 0.01\n"
+                               "measurement: {dofs: [hip_r, knee_r, ankle_r, hip_l, knee_l, ankle_l, shoulder_1, elbow_1, shoulder_2, elbow_2]}\n";
+std::string load_error(const std::string& text) {
+  try {
+    control::load_scenario_string(text, "walk.yaml");
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return {};
+}
+
+}  // namespace
+
+TEST(BipedScenario, FusionIsTheSteadyStateGainOfItsSigmas) {
+  const std::string& head = kBipedHead;
+  const sim::Scenario sc = control::load_scenario_string(
+      head + "controller: {type: biped_hierarchical, fusion: {steady_state: {sigma_q: 0.01, sigma_qdot: 0.1, sigma_a: 10}}}\n");
+  const control::FusionGains& f = std::any_cast<const control::BipedControllerOptions&>(sc.controller.external).fusion;
+  const control::FusionGain k = control::steady_state_gain(0.01, 0.01, 0.1, 10.0);
+  ASSERT_EQ(f.p_q.size(), 10u);
+  for (size_t i = 0; i < 10; ++i) {
+    EXPECT_EQ(f.p_q[i], k.qq);
+    EXPECT_EQ(f.k_q_qdot[i], k.qv);
+    EXPECT_EQ(f.k_qdot_q[i], k.vq);
+    EXPECT_EQ(f.p_qdot[i], k.vv);
+  }
+  EXPECT_TRUE(std::any_cast<const control::BipedControllerOptions&>(
+                  control::load_scenario_string(head + "controller: {type: biped_hierarchical}\n").controller.external)
+                  .fusion.p_q.empty());  // default: the thesis' p = 1
+  const std::string e = load_error(head + "controller: {type: biped_hierarchical, fusion: 1.5}\n");
+  EXPECT_NE(e.find("walk.yaml:6"), std::string::npos) << e;
+  EXPECT_NE(e.find("must lie in [0, 1]"), std::string::npos) << e;
+}
+
 TEST(BipedEstimate, AContactThatIsOffCanBeHeldOnTheSurface) {
   // hold_off_contacts (ours, off by default): the whole robot estimated 1 cm low while every switch
   // is off (the extrapolation clamps the contact slides to the surface). The thesis' weights
@@ -1227,20 +1301,32 @@ TEST(BipedController, WalksTenStepsAtHalfAMeterPerSecondOnTheMujocoPlant) {
   EXPECT_NEAR(*w.mean_velocity, 0.5, 0.1);
 }
 
+TEST(BipedController, WithNoisyJointsTheFusionKeepsAOneMetrePerSecondWalkUp) {
+  // walk_1.0 with joint noise sigma 0.005 rad (0.05 rad/s on the rates), measurement seed 4:
+  // measured as read (the thesis' p = 1) the robot falls at 5.07 s; with the steady-state fusion
+  // of those sigmas it walks (30 s: 38 strikes). Over seeds 1-20, 16 of 20 walk against 6.
+  sim::Scenario sc = biped_case_with("walk_1.0.yaml", "  fusion: {steady_state: {sigma_q: 0.005, sigma_qdot: 0.05, sigma_a: 10}}\n");
+  const size_t nm = sc.measurement.dofs.size();
+  sc.measurement.sigma_q.assign(nm, 0.005), sc.measurement.sigma_qdot.assign(nm, 0.05), sc.measurement.seed = 4;
+  sim::WalkRecorder fused(sc.model);
+  run_for(sc, 15.0, &fused);
+  EXPECT_FALSE(fused.metrics().fell) << fused.metrics().fall_cause << " at " << fused.metrics().t_fall.value_or(-1);
+  EXPECT_GE(fused.metrics().steps, 15);
+  std::any_cast<control::BipedControllerOptions&>(sc.controller.external).fusion = {};
+  sim::WalkRecorder as_read(sc.model);
+  run_for(sc, 8.0, &as_read);
+  EXPECT_TRUE(as_read.metrics().fell);
+}
+
 TEST(BipedScenario, VelocityScheduleAndItsErrors) {
-  const std::string head = "version: 1\nmodel: " + kExamples + "/biped/biped.yaml\nduration: 1\nsampling_period: 0.01\n"
-                           "measurement: {dofs: [hip_r, knee_r, ankle_r, hip_l, knee_l, ankle_l, shoulder_1, elbow_1, shoulder_2, elbow_2]}\n";
+  const std::string& head = kBipedHead;
   const sim::Scenario sc = control::load_scenario_string(head + "controller: {type: biped_hierarchical, velocity: [[0, 0], [2, 0.5]]}\n");
   const auto& o = std::any_cast<const control::BipedControllerOptions&>(sc.controller.external);
   ASSERT_EQ(o.velocity.size(), 2u);
   EXPECT_EQ(o.velocity[1].second, 0.5);
-  try {
-    control::load_scenario_string(head + "controller: {type: biped_hierarchical, velocity: [[1, 0], [0, 0.5]]}\n", "walk.yaml");
-    FAIL() << "a decreasing schedule must be rejected";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("walk.yaml:6"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("velocity"), std::string::npos) << e.what();
-  }
+  const std::string e = load_error(head + "controller: {type: biped_hierarchical, velocity: [[1, 0], [0, 0.5]]}\n");
+  EXPECT_NE(e.find("walk.yaml:6"), std::string::npos) << e;  // a decreasing schedule
+  EXPECT_NE(e.find("velocity"), std::string::npos) << e;
   try {
     control::load_scenario_string(head.substr(0, head.find("measurement")) + "measurement: {dofs: [hip_r]}\n"
                                   "controller: {type: biped_hierarchical}\n", "walk.yaml");

@@ -18,12 +18,15 @@
 
 #include "dyadic/control/biped_parts.hpp"
 #include "dyadic/control/graph.hpp"
+#include "dyadic/control/update_extrapolation.hpp"
 #include "dyadic/model/model.hpp"
 
 namespace dyadic::control {
 
 struct BipedControllerOptions {
   double period = 0.01;  ///< [s] sampling period = extrapolation horizon of (6.6)
+  /// The sensor fusion of (6.6) per measured dof; empty: the thesis' p = 1 (the measurement as read).
+  FusionGains fusion;
   /// The demanded horizontal torso velocity Xdot_d1_1 [m/s]: (t, v) points, piecewise linear in t,
   /// constant before the first and after the last.
   std::vector<std::pair<double, double>> velocity{{0.0, 0.5}};

@@ -45,6 +45,62 @@ CartpoleLaws::Weight read_weight(const Reader& r, const Field& f, CartpoleLaws::
   return w;
 }
 
+// `fusion:` of a controller built on Update & Extrapolation (6.6): p, one number for every measured
+// coordinate and rate, or {q: [...], qdot: [...]}, or {steady_state: {sigma_q, sigma_qdot,
+// sigma_a}} (a steady-state Kalman gain per measured dof, steady_state_fusion.hpp).
+FusionGains read_fusion(const Reader& r, const Field& ff, const sim::Scenario& sc) {
+  FusionGains g;
+  const size_t nm = sc.measurement.dofs.size();
+  auto per_dof = [&](const Field& pf) {
+    std::vector<double> p;
+    if (pf.node.IsSequence()) {
+      for (const Field& x : r.list(pf)) p.push_back(r.number(x));
+      if (p.size() != nm) r.fail(pf, fmt::format("expected {} values (one per measured dof), got {}", nm, p.size()));
+    } else {
+      p.assign(nm, r.number(pf));
+    }
+    for (double x : p)
+      if (!(x >= 0 && x <= 1)) r.fail(pf, fmt::format("p of (6.6) must lie in [0, 1], got {}", x));
+    return p;
+  };
+  if (ff.node.IsMap()) {
+    const Map fm(r, ff, "the sensor fusion", {"q", "qdot", "steady_state"});
+    if (auto v = fm.optional("q")) g.p_q = per_dof(*v);
+    if (auto v = fm.optional("qdot")) g.p_qdot = per_dof(*v);
+    if (auto kf = fm.optional("steady_state")) {
+      // A steady-state Kalman gain per measured dof (steady_state_fusion.hpp) instead of p.
+      if (fm.optional("q") || fm.optional("qdot")) r.fail(*kf, "steady_state replaces q and qdot: give one or the other");
+      const Map km(r, *kf, "the steady-state fusion", {"sigma_q", "sigma_qdot", "sigma_a"});
+      auto values = [&](const char* key) {
+        auto f = km.optional(key);
+        if (!f) r.fail(*kf, fmt::format("steady_state needs {} (one value per measured dof, or one for all)", key));
+        std::vector<double> v;
+        if (f->node.IsSequence()) {
+          for (const Field& x : r.list(*f)) v.push_back(r.nonnegative(x));
+          if (v.size() != nm) r.fail(*f, fmt::format("expected {} values (one per measured dof), got {}", nm, v.size()));
+        } else {
+          v.assign(nm, r.nonnegative(*f));
+        }
+        return std::make_pair(*f, v);
+      };
+      const auto [fq, sq] = values("sigma_q");
+      const auto [fv, sv] = values("sigma_qdot");
+      const auto [fa, sa] = values("sigma_a");
+      g.p_q.resize(nm), g.p_qdot.resize(nm), g.k_q_qdot.resize(nm), g.k_qdot_q.resize(nm);
+      for (size_t i = 0; i < nm; ++i) {
+        if (!(sq[i] > 0)) r.fail(fq, "sigma_q must be > 0 (a measurement without noise needs no fusion: p = 1)");
+        if (!(sv[i] > 0)) r.fail(fv, "sigma_qdot must be > 0 (a measurement without noise needs no fusion: p = 1)");
+        if (!(sa[i] > 0)) r.fail(fa, "sigma_a must be > 0 (the prediction's acceleration error; with none the gain decays to 0)");
+        const FusionGain k = steady_state_gain(sc.sampling_period, sq[i], sv[i], sa[i]);
+        g.p_q[i] = k.qq, g.k_q_qdot[i] = k.qv, g.k_qdot_q[i] = k.vq, g.p_qdot[i] = k.vv;
+      }
+    }
+  } else {
+    g.p_q = g.p_qdot = per_dof(ff);
+  }
+  return g;
+}
+
 std::any read_cartpole(const Reader& r, const Field& f, const sim::Scenario& sc) {
   const Map m(r, f, "a cartpole_hierarchical controller",
               {"type", "delay", "cart_dof", "pole_dof", "laws", "fusion", "weights", "u_weight", "passive_weight",
@@ -63,55 +119,8 @@ std::any read_cartpole(const Reader& r, const Field& f, const sim::Scenario& sc)
       if (auto v = lm.optional(k)) *dst = r.number(*v);
   }
   if (auto ff = m.optional("fusion")) {
-    // p of (6.6): one number for every measured coordinate and rate, or {q: [...], qdot: [...]}.
-    const size_t nm = sc.measurement.dofs.size();
-    auto per_dof = [&](const Field& pf) {
-      std::vector<double> p;
-      if (pf.node.IsSequence()) {
-        for (const Field& x : r.list(pf)) p.push_back(r.number(x));
-        if (p.size() != nm) r.fail(pf, fmt::format("expected {} values (one per measured dof), got {}", nm, p.size()));
-      } else {
-        p.assign(nm, r.number(pf));
-      }
-      for (double x : p)
-        if (!(x >= 0 && x <= 1)) r.fail(pf, fmt::format("p of (6.6) must lie in [0, 1], got {}", x));
-      return p;
-    };
-    if (ff->node.IsMap()) {
-      const Map fm(r, *ff, "the sensor fusion", {"q", "qdot", "steady_state"});
-      if (auto v = fm.optional("q")) o.p_q = per_dof(*v);
-      if (auto v = fm.optional("qdot")) o.p_qdot = per_dof(*v);
-      if (auto kf = fm.optional("steady_state")) {
-        // A steady-state Kalman gain per measured dof (steady_state_fusion.hpp) instead of p.
-        if (fm.optional("q") || fm.optional("qdot")) r.fail(*kf, "steady_state replaces q and qdot: give one or the other");
-        const Map km(r, *kf, "the steady-state fusion", {"sigma_q", "sigma_qdot", "sigma_a"});
-        auto values = [&](const char* key) {
-          auto f = km.optional(key);
-          if (!f) r.fail(*kf, fmt::format("steady_state needs {} (one value per measured dof, or one for all)", key));
-          std::vector<double> v;
-          if (f->node.IsSequence()) {
-            for (const Field& x : r.list(*f)) v.push_back(r.nonnegative(x));
-            if (v.size() != nm) r.fail(*f, fmt::format("expected {} values (one per measured dof), got {}", nm, v.size()));
-          } else {
-            v.assign(nm, r.nonnegative(*f));
-          }
-          return std::make_pair(*f, v);
-        };
-        const auto [fq, sq] = values("sigma_q");
-        const auto [fv, sv] = values("sigma_qdot");
-        const auto [fa, sa] = values("sigma_a");
-        o.p_q.resize(nm), o.p_qdot.resize(nm), o.k_q_qdot.resize(nm), o.k_qdot_q.resize(nm);
-        for (size_t i = 0; i < nm; ++i) {
-          if (!(sq[i] > 0)) r.fail(fq, "sigma_q must be > 0 (a measurement without noise needs no fusion: p = 1)");
-          if (!(sv[i] > 0)) r.fail(fv, "sigma_qdot must be > 0 (a measurement without noise needs no fusion: p = 1)");
-          if (!(sa[i] > 0)) r.fail(fa, "sigma_a must be > 0 (the prediction's acceleration error; with none the gain decays to 0)");
-          const FusionGain k = steady_state_gain(sc.sampling_period, sq[i], sv[i], sa[i]);
-          o.p_q[i] = k.qq, o.k_q_qdot[i] = k.qv, o.k_qdot_q[i] = k.vq, o.p_qdot[i] = k.vv;
-        }
-      }
-    } else {
-      o.p_q = o.p_qdot = per_dof(*ff);
-    }
+    const FusionGains g = read_fusion(r, *ff, sc);
+    o.p_q = g.p_q, o.p_qdot = g.p_qdot, o.k_q_qdot = g.k_q_qdot, o.k_qdot_q = g.k_qdot_q;
   }
   if (auto wf = m.optional("weights")) {
     const Map wm(r, *wf, "the weights of the demands", {"cart", "rotation", "tip_x", "tip_y"});
@@ -158,7 +167,7 @@ std::any read_biped(const Reader& r, const Field& f, const sim::Scenario& sc) {
                                                             "dynamics_d1", "foot_level_k", "friction_margin", "static_speed", "knee_flex", "release_force", "is_hysteresis", "mean_gain", "mean_tau",
                                                             "balance_gain", "balance_one_sided", "hold_off_contacts", "ball_damping", "ball_weight", "heel_off_latch", "toe_off", "heel_roll", "is_mirrored",
                                                             "backward_heel_share", "backward_heel_weight", "backward_heel_down", "backward_start", "backward_end", "heel_down_forward",
-                                                            "backward_lead", "backward_knee_bend", "backward_knee_width"});
+                                                            "backward_lead", "backward_knee_bend", "backward_knee_width", "fusion"});
   BipedControllerOptions o;
   o.period = sc.sampling_period;
   if (auto v = m.optional("velocity")) {
@@ -169,6 +178,7 @@ std::any read_biped(const Reader& r, const Field& f, const sim::Scenario& sc) {
       o.velocity = {{0.0, r.number(*v)}};
     }
   }
+  if (auto v = m.optional("fusion")) o.fusion = read_fusion(r, *v, sc);
   if (auto v = m.optional("height")) o.height = r.number(*v);
   if (auto v = m.optional("lead")) o.lead = r.nonnegative(*v);
   if (auto v = m.optional("step_height")) o.step_height = r.nonnegative(*v);

@@ -50,6 +50,7 @@ UpdateExtrapolation::UpdateExtrapolation(const model::Model& model, UpdateExtrap
     contact_normal_ = model.contact_dofs();
     for (int n : contact_normal_) contact_tangent_.push_back(model.friction_dof(n));
     inputs_.push_back({o_.contact, static_cast<int>(contact_normal_.size()), "contact switches (6.19)"});
+    was_on_.assign(contact_normal_.size(), 0);
   }
   outputs_ = {{o_.output, sv_.size(), "state extrapolated to t + dt (6.6)"}};
 }
@@ -136,6 +137,13 @@ void UpdateExtrapolation::evaluate(Signals& sig) {
       make_consistent(contact_.valid() ? sig[contact_] : std::span<const double>{});
   } else {
     sv_.unpack(sig[est_], s_);
+    // Ours: a contact that came on since the last cycle is an impact, which the predicted rates
+    // know nothing of, so this cycle takes the measured rates as read (with p = 1 a no-op).
+    bool impact = false;
+    if (contact_.valid()) {
+      const auto c = sig[contact_];
+      for (size_t k = 0; k < c.size(); ++k) impact |= c[k] > 0.5 && !was_on_[k];
+    }
     // Update: the measured variables move towards their measurements by p (6.6), and by the cross
     // gains of a steady-state fusion towards the other one's (steady_state_fusion.hpp).
     for (size_t i = 0; i < o_.measured.size(); ++i) {
@@ -146,16 +154,20 @@ void UpdateExtrapolation::evaluate(Signals& sig) {
         double& rate = s_.theta[dof.index_in_kind];
         const double dq = std::remainder(q[i] - phi, 2.0 * M_PI), dv = qdot[i] - rate;
         s_.link_spinor[link_of_dof_[d]] = ga::from_axis_angle(dof.axis, phi + o_.p_q[i] * dq + o_.k_q_qdot[i] * dv);
-        rate += o_.p_qdot[i] * dv + o_.k_qdot_q[i] * dq;
+        rate += impact ? dv : o_.p_qdot[i] * dv + o_.k_qdot_q[i] * dq;
       } else {
         double &s = s_.s[dof.index_in_kind], &rate = s_.sdot[dof.index_in_kind];
         const double dq = q[i] - s, dv = qdot[i] - rate;
         s += o_.p_q[i] * dq + o_.k_q_qdot[i] * dv;
-        rate += o_.p_qdot[i] * dv + o_.k_qdot_q[i] * dq;
+        rate += impact ? dv : o_.p_qdot[i] * dv + o_.k_qdot_q[i] * dq;
       }
     }
   }
-  if (contact_.valid()) apply_contacts(sig[contact_]);
+  if (contact_.valid()) {
+    const auto c = sig[contact_];
+    apply_contacts(c);
+    for (size_t k = 0; k < c.size(); ++k) was_on_[k] = c[k] > 0.5;
+  }
   // Extrapolation to t + dt: positions with the rates, rates with the predicted accelerations.
   const double dt = o_.dt;
   const auto acc = sig[acc_];

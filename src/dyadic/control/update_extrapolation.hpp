@@ -7,7 +7,9 @@
 //
 // Optionally (k_q_qdot, k_qdot_q) a measured dof's coordinate and rate are corrected by both of
 // its innovations, q^ += p_q dq + k_q_qdot dv, v^ += k_qdot_q dq + p_qdot dv: the steady-state
-// Kalman gain of steady_state_fusion.hpp, of which (6.6) is the diagonal.
+// Kalman gain of steady_state_fusion.hpp, of which (6.6) is the diagonal. Ours: in a cycle in which
+// a contact switch has come on (an impact, which the predicted rates do not contain) the rates
+// are taken as measured whatever p; with p = 1 (the thesis) this changes nothing.
 //
 // Positions are extrapolated with the (corrected) rates, rates with the accelerations the
 // dynamical constraints predicted in the previous cycle; body and link spinors by (3.47). On the
@@ -43,6 +45,12 @@
 
 namespace dyadic::control {
 
+/// The sensor fusion of (6.6) per measured dof: p of the coordinate and of the rate, and the
+/// cross gains of a steady-state Kalman gain (steady_state_fusion.hpp); empty: p = 1, no cross gain.
+struct FusionGains {
+  std::vector<double> p_q, p_qdot, k_q_qdot, k_qdot_q;
+};
+
 struct UpdateExtrapolationOptions {
   std::vector<int> measured;            ///< Model::dofs indices, the order of the measurement signals
   std::vector<double> p_q, p_qdot;      ///< (6.6) per measured dof, in [0, 1]; empty: all 1
@@ -77,6 +85,7 @@ class UpdateExtrapolation final : public Node {
   LsqTask pos_lsq_, vel_lsq_;
   std::vector<int> link_of_dof_;  ///< pin dofs: Link::spinor of their link, else -1
   std::vector<int> contact_normal_, contact_tangent_;  ///< per switch: its normal dof, its tangential dof or -1
+  std::vector<char> was_on_;  ///< per switch: on in the previous cycle
   SignalId q_, qdot_, est_, acc_, out_, contact_;
   bool initialized_ = false;
 };
