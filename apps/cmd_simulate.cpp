@@ -95,7 +95,7 @@ int run_simulate(const SimulateOptions& o) {
   // (controller_model); say so, also with --quiet.
   for (const std::string& d : sim::limit_differences(sc)) fmt::print(stderr, "simulate: actuator limits differ: {}\n", d);
   // --plant over a plant the scenario names is the user's choice; say so, also with --quiet.
-  const std::string& plant = sc.plant_backend(o.plant);
+  const std::string plant = sc.plant_backend(o.plant);
   if (sc.backend && *sc.backend != plant)
     fmt::print(stderr, "simulate: --plant {} instead of the scenario's plant.backend {}\n", plant, *sc.backend);
   ProgressBar bar(!o.quiet);

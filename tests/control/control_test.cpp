@@ -152,7 +152,7 @@ TEST(UpdateExtrapolation, FusesMeasurementsAndExtrapolatesEachVariable) {
   const model::Model m = cartpole();
   const int x = dof(m, "x"), phi = dof(m, "phi");
   control::UpdateExtrapolationOptions o;
-  o.measured = {x, phi}, o.p_q = {0.5, 0.5}, o.p_qdot = {0.25, 0.25}, o.dt = 0.01;
+  o.measured = {x, phi}, o.fusion.p_q = {0.5, 0.5}, o.fusion.p_qdot = {0.25, 0.25}, o.dt = 0.01;
   Graph g;
   g.input("meas.q", 2), g.input("meas.qdot", 2), g.input("estimate", mechanics::StateVector(m).size()),
       g.input("accelerations", control::accelerations_width(m));

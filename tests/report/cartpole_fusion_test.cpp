@@ -64,11 +64,11 @@ TEST(SteadyStateFusion, TheScenarioBlockSetsTheGainAndRejectsBadInput) {
       head + "  fusion: {steady_state: {sigma_q: [0.1, 0.1*pi], sigma_qdot: [0.1, 0.1*pi], sigma_a: [0.5, 4]}}\n");
   const auto& o = std::any_cast<const control::CartpoleControllerOptions&>(sc.controller.external);
   const control::FusionGain k = control::steady_state_gain(0.01, 0.1 * M_PI, 0.1 * M_PI, 4.0);
-  ASSERT_EQ(o.p_q.size(), 2u);
-  EXPECT_DOUBLE_EQ(o.p_q[1], k.qq);
-  EXPECT_DOUBLE_EQ(o.p_qdot[1], k.vv);
-  EXPECT_DOUBLE_EQ(o.k_q_qdot[1], k.qv);
-  EXPECT_DOUBLE_EQ(o.k_qdot_q[1], k.vq);
+  ASSERT_EQ(o.fusion.p_q.size(), 2u);
+  EXPECT_DOUBLE_EQ(o.fusion.p_q[1], k.qq);
+  EXPECT_DOUBLE_EQ(o.fusion.p_qdot[1], k.vv);
+  EXPECT_DOUBLE_EQ(o.fusion.k_q_qdot[1], k.qv);
+  EXPECT_DOUBLE_EQ(o.fusion.k_qdot_q[1], k.vq);
   const auto error_of = [&](const std::string& fusion) {
     try {
       control::load_scenario_string(head + fusion, "t.yaml");

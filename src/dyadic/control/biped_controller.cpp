@@ -36,7 +36,7 @@ std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::
   // ---- information processing -------------------------------------------------------------
   UpdateExtrapolationOptions ue;
   ue.measured = measured, ue.dt = o.period, ue.contact = "meas.contact";
-  ue.p_q = o.fusion.p_q, ue.p_qdot = o.fusion.p_qdot, ue.k_q_qdot = o.fusion.k_q_qdot, ue.k_qdot_q = o.fusion.k_qdot_q;
+  ue.fusion = o.fusion;
   g->add(std::make_unique<UpdateExtrapolation>(m, ue));
   const auto body_name = [&](int b) { return m.bodies[b].name; };
   ConstraintFitOptions pos, vel;  // Tables G.1, G.2

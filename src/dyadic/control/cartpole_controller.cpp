@@ -46,8 +46,7 @@ std::unique_ptr<Graph> build_cartpole_controller(const model::Model& m, const st
 
   // Information processing.
   UpdateExtrapolationOptions ue;
-  ue.measured = measured, ue.p_q = o.p_q, ue.p_qdot = o.p_qdot, ue.dt = o.period;
-  ue.k_q_qdot = o.k_q_qdot, ue.k_qdot_q = o.k_qdot_q;
+  ue.measured = measured, ue.fusion = o.fusion, ue.dt = o.period;
   g->add(std::make_unique<UpdateExtrapolation>(m, ue));
   auto coordination = std::make_unique<CartpoleCoordination>(m, cart_dof, pole_dof, o.laws);
   const std::string cart = m.bodies[coordination->cart_body()].name, pole = m.bodies[coordination->pole_body()].name;

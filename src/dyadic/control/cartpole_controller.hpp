@@ -14,6 +14,7 @@
 
 #include "dyadic/control/cartpole_coordination.hpp"
 #include "dyadic/control/graph.hpp"
+#include "dyadic/control/steady_state_fusion.hpp"
 #include "dyadic/model/model.hpp"
 
 namespace dyadic::control {
@@ -21,10 +22,7 @@ namespace dyadic::control {
 struct CartpoleControllerOptions {
   std::string cart_dof = "x", pole_dof = "phi";
   double period = 0.01;             ///< [s] sampling period = extrapolation horizon of (6.6)
-  std::vector<double> p_q, p_qdot;  ///< sensor fusion (6.6) per measured dof; empty: 1
-  /// Cross gains of a steady-state fusion (steady_state_fusion.hpp) per measured dof: the rate's
-  /// innovation into the coordinate, the coordinate's into the rate; empty: 0, (6.6) as printed.
-  std::vector<double> k_q_qdot, k_qdot_q;
+  FusionGains fusion;               ///< sensor fusion of (6.6) per measured dof; empty: p = 1, (6.6) as printed
   CartpoleLaws laws = default_laws();
   double u_weight = 1.6e-6;         ///< D0 of u (z_d = 0): "too large a control force is avoided"
   double passive_weight = 1e-9;     ///< D0 of hinge forces, torques, thetadot' (z_d = 0): "as low as possible"

@@ -86,14 +86,12 @@ FusionGains read_fusion(const Reader& r, const Field& ff, const sim::Scenario& s
       const auto [fq, sq] = values("sigma_q");
       const auto [fv, sv] = values("sigma_qdot");
       const auto [fa, sa] = values("sigma_a");
-      g.p_q.resize(nm), g.p_qdot.resize(nm), g.k_q_qdot.resize(nm), g.k_qdot_q.resize(nm);
       for (size_t i = 0; i < nm; ++i) {
         if (!(sq[i] > 0)) r.fail(fq, "sigma_q must be > 0 (a measurement without noise needs no fusion: p = 1)");
         if (!(sv[i] > 0)) r.fail(fv, "sigma_qdot must be > 0 (a measurement without noise needs no fusion: p = 1)");
         if (!(sa[i] > 0)) r.fail(fa, "sigma_a must be > 0 (the prediction's acceleration error; with none the gain decays to 0)");
-        const FusionGain k = steady_state_gain(sc.sampling_period, sq[i], sv[i], sa[i]);
-        g.p_q[i] = k.qq, g.k_q_qdot[i] = k.qv, g.k_qdot_q[i] = k.vq, g.p_qdot[i] = k.vv;
       }
+      g = steady_state_gains(sc.sampling_period, sq, sv, sa);
     }
   } else {
     g.p_q = g.p_qdot = per_dof(ff);
@@ -118,10 +116,7 @@ std::any read_cartpole(const Reader& r, const Field& f, const sim::Scenario& sc)
     for (const auto& [k, dst] : keys)
       if (auto v = lm.optional(k)) *dst = r.number(*v);
   }
-  if (auto ff = m.optional("fusion")) {
-    const FusionGains g = read_fusion(r, *ff, sc);
-    o.p_q = g.p_q, o.p_qdot = g.p_qdot, o.k_q_qdot = g.k_q_qdot, o.k_qdot_q = g.k_qdot_q;
-  }
+  if (auto ff = m.optional("fusion")) o.fusion = read_fusion(r, *ff, sc);
   if (auto wf = m.optional("weights")) {
     const Map wm(r, *wf, "the weights of the demands", {"cart", "rotation", "tip_x", "tip_y"});
     if (auto v = wm.optional("cart")) o.laws.w_cart = read_weight(r, *v, o.laws.w_cart);

@@ -43,4 +43,18 @@ FusionGain steady_state_gain(double dt, double sigma_q, double sigma_v, double s
   throw std::runtime_error("steady-state fusion: the Riccati iteration did not converge");
 }
 
+FusionGains steady_state_gains(double dt, std::span<const double> sigma_q, std::span<const double> sigma_v,
+                               std::span<const double> sigma_a) {
+  const size_t n = sigma_q.size();
+  if (sigma_v.size() != n || sigma_a.size() != n)
+    throw std::invalid_argument("steady-state fusion: needs sigma_q, sigma_qdot and sigma_a for every measured dof");
+  FusionGains g;
+  g.p_q.resize(n), g.p_qdot.resize(n), g.k_q_qdot.resize(n), g.k_qdot_q.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const FusionGain k = steady_state_gain(dt, sigma_q[i], sigma_v[i], sigma_a[i]);
+    g.p_q[i] = k.qq, g.k_q_qdot[i] = k.qv, g.k_qdot_q[i] = k.vq, g.p_qdot[i] = k.vv;
+  }
+  return g;
+}
+
 }  // namespace dyadic::control

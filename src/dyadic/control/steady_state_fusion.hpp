@@ -15,6 +15,9 @@
 // (6.6) is K_qq = p_q, K_vv = p_qdot and K_qv = K_vq = 0.
 #pragma once
 
+#include <span>
+#include <vector>
+
 namespace dyadic::control {
 
 struct FusionGain {
@@ -25,5 +28,15 @@ struct FusionGain {
 /// and the prediction's acceleration error sigma_a > 0 (with none the gain decays to 0). Throws
 /// std::invalid_argument otherwise, std::runtime_error if the iteration does not converge.
 FusionGain steady_state_gain(double dt, double sigma_q, double sigma_v, double sigma_a);
+
+/// The sensor fusion of Update & Extrapolation per measured dof: p of the coordinate and of the
+/// rate ((6.6)) and the cross gains of a steady-state gain; empty: p = 1, no cross gain.
+struct FusionGains {
+  std::vector<double> p_q, p_qdot, k_q_qdot, k_qdot_q;
+};
+
+/// steady_state_gain of every measured dof i (the three spans of equal size).
+FusionGains steady_state_gains(double dt, std::span<const double> sigma_q, std::span<const double> sigma_v,
+                               std::span<const double> sigma_a);
 
 }  // namespace dyadic::control

@@ -24,17 +24,17 @@ UpdateExtrapolation::UpdateExtrapolation(const model::Model& model, UpdateExtrap
       vel_lsq_(vel_task_.pattern()),
       link_of_dof_(pin_spinors(model)) {
   const size_t nm = o_.measured.size();
-  if (o_.p_q.empty()) o_.p_q.assign(nm, 1.0);
-  if (o_.p_qdot.empty()) o_.p_qdot.assign(nm, 1.0);
-  if (o_.k_q_qdot.empty()) o_.k_q_qdot.assign(nm, 0.0);
-  if (o_.k_qdot_q.empty()) o_.k_qdot_q.assign(nm, 0.0);
-  if (o_.p_q.size() != nm || o_.p_qdot.size() != nm || o_.k_q_qdot.size() != nm || o_.k_qdot_q.size() != nm)
+  if (o_.fusion.p_q.empty()) o_.fusion.p_q.assign(nm, 1.0);
+  if (o_.fusion.p_qdot.empty()) o_.fusion.p_qdot.assign(nm, 1.0);
+  if (o_.fusion.k_q_qdot.empty()) o_.fusion.k_q_qdot.assign(nm, 0.0);
+  if (o_.fusion.k_qdot_q.empty()) o_.fusion.k_qdot_q.assign(nm, 0.0);
+  if (o_.fusion.p_q.size() != nm || o_.fusion.p_qdot.size() != nm || o_.fusion.k_q_qdot.size() != nm || o_.fusion.k_qdot_q.size() != nm)
     throw std::invalid_argument(this->name() + ": p_q, p_qdot and the cross gains need one value per measured dof");
   for (size_t i = 0; i < nm; ++i)
-    if (!std::isfinite(o_.k_q_qdot[i]) || !std::isfinite(o_.k_qdot_q[i]))
+    if (!std::isfinite(o_.fusion.k_q_qdot[i]) || !std::isfinite(o_.fusion.k_qdot_q[i]))
       throw std::invalid_argument(this->name() + ": the cross gains must be finite");
   for (size_t i = 0; i < nm; ++i) {
-    if (!(o_.p_q[i] >= 0 && o_.p_q[i] <= 1 && o_.p_qdot[i] >= 0 && o_.p_qdot[i] <= 1))
+    if (!(o_.fusion.p_q[i] >= 0 && o_.fusion.p_q[i] <= 1 && o_.fusion.p_qdot[i] >= 0 && o_.fusion.p_qdot[i] <= 1))
       throw std::invalid_argument(this->name() + ": p of (6.6) must lie in [0, 1]");
     const int d = o_.measured[i];
     if (d < 0 || d >= static_cast<int>(model.dofs.size())) throw std::invalid_argument(this->name() + ": measured dof out of range");
@@ -153,13 +153,13 @@ void UpdateExtrapolation::evaluate(Signals& sig) {
         const double phi = sim::dof_coordinate(m_, s_, d);  // the sensors' angle of the pin
         double& rate = s_.theta[dof.index_in_kind];
         const double dq = std::remainder(q[i] - phi, 2.0 * M_PI), dv = qdot[i] - rate;
-        s_.link_spinor[link_of_dof_[d]] = ga::from_axis_angle(dof.axis, phi + o_.p_q[i] * dq + o_.k_q_qdot[i] * dv);
-        rate += impact ? dv : o_.p_qdot[i] * dv + o_.k_qdot_q[i] * dq;
+        s_.link_spinor[link_of_dof_[d]] = ga::from_axis_angle(dof.axis, phi + o_.fusion.p_q[i] * dq + o_.fusion.k_q_qdot[i] * dv);
+        rate += impact ? dv : o_.fusion.p_qdot[i] * dv + o_.fusion.k_qdot_q[i] * dq;
       } else {
         double &s = s_.s[dof.index_in_kind], &rate = s_.sdot[dof.index_in_kind];
         const double dq = q[i] - s, dv = qdot[i] - rate;
-        s += o_.p_q[i] * dq + o_.k_q_qdot[i] * dv;
-        rate += impact ? dv : o_.p_qdot[i] * dv + o_.k_qdot_q[i] * dq;
+        s += o_.fusion.p_q[i] * dq + o_.fusion.k_q_qdot[i] * dv;
+        rate += impact ? dv : o_.fusion.p_qdot[i] * dv + o_.fusion.k_qdot_q[i] * dq;
       }
     }
   }

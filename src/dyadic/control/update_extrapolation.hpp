@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "dyadic/control/node.hpp"
+#include "dyadic/control/steady_state_fusion.hpp"
 #include "dyadic/mechanics/forward_kinematics.hpp"
 #include "dyadic/mechanics/state_vector.hpp"
 #include "dyadic/mechanics/task.hpp"
@@ -45,18 +46,11 @@
 
 namespace dyadic::control {
 
-/// The sensor fusion of (6.6) per measured dof: p of the coordinate and of the rate, and the
-/// cross gains of a steady-state Kalman gain (steady_state_fusion.hpp); empty: p = 1, no cross gain.
-struct FusionGains {
-  std::vector<double> p_q, p_qdot, k_q_qdot, k_qdot_q;
-};
-
 struct UpdateExtrapolationOptions {
   std::vector<int> measured;            ///< Model::dofs indices, the order of the measurement signals
-  std::vector<double> p_q, p_qdot;      ///< (6.6) per measured dof, in [0, 1]; empty: all 1
-  /// Cross gains per measured dof (a steady-state Kalman gain, steady_state_fusion.hpp): the rate's
-  /// innovation added to the coordinate, the coordinate's to the rate; empty: all 0 ((6.6)).
-  std::vector<double> k_q_qdot, k_qdot_q;
+  /// (6.6)'s p per measured dof, in [0, 1], and the cross gains of a steady-state Kalman gain (the
+  /// rate's innovation added to the coordinate, the coordinate's to the rate); empty: p 1, gains 0.
+  FusionGains fusion;
   double dt = 0.01;                     ///< extrapolation horizon [s] (the sampling period)
   std::string q = "meas.q", qdot = "meas.qdot";
   std::string contact;                  ///< the contact switches' signal (one per contact normal dof), or none

@@ -234,7 +234,7 @@ json run_report(const ReportOptions& o) {
   for (const ReportRun& c : all) {
     ++i;
     sim::Scenario sc = load_case(dir, c.scenario);
-    const std::string& plant = sc.plant_backend(c.plant);
+    const std::string plant = sc.plant_backend(c.plant);
     if (plant == "mujoco" && !sim::plant_available("mujoco")) {
       progress(i, static_cast<int>(all.size()), c.name, plant, "skipped: the MuJoCo plant is not part of this build");
       continue;

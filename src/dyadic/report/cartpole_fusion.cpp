@@ -236,16 +236,12 @@ FusionRun run_fusion(const sim::Scenario& base, const FusionVariant& v, std::uin
   sc.measurement.seed = seed;
   auto o = std::any_cast<control::CartpoleControllerOptions>(sc.controller.external);
   const size_t nm = sc.measurement.dofs.size();
-  o.p_q.assign(nm, v.p_q), o.p_qdot.assign(nm, v.p_qdot);
-  o.k_q_qdot.clear(), o.k_qdot_q.clear();
+  o.fusion = {};
+  o.fusion.p_q.assign(nm, v.p_q), o.fusion.p_qdot.assign(nm, v.p_qdot);
   if (!v.sigma_a.empty()) {
     if (v.sigma_a.size() != nm || sc.measurement.sigma_q.size() != nm || sc.measurement.sigma_qdot.size() != nm)
       throw std::invalid_argument("fusion experiment: the steady-state variant needs the noise and sigma_a of every measured dof");
-    o.k_q_qdot.resize(nm), o.k_qdot_q.resize(nm);
-    for (size_t i = 0; i < nm; ++i) {
-      const control::FusionGain k = control::steady_state_gain(sc.sampling_period, sc.measurement.sigma_q[i], sc.measurement.sigma_qdot[i], v.sigma_a[i]);
-      o.p_q[i] = k.qq, o.k_q_qdot[i] = k.qv, o.k_qdot_q[i] = k.vq, o.p_qdot[i] = k.vv;
-    }
+    o.fusion = control::steady_state_gains(sc.sampling_period, sc.measurement.sigma_q, sc.measurement.sigma_qdot, v.sigma_a);
   }
   const std::unique_ptr<sim::Plant> plant = sim::make_plant("native", sc);
   auto inner = std::make_unique<control::GraphController>(control::build_cartpole_controller(sc.controller_model(), sc.measurement.dofs, o));
@@ -340,11 +336,7 @@ sim::Scenario with_steady_state(const sim::Scenario& base, const std::vector<dou
     throw std::invalid_argument("steady-state fusion: needs sigma_q, sigma_qdot and sigma_a for every measured dof");
   sim::Scenario sc = base;
   auto o = std::any_cast<control::CartpoleControllerOptions>(sc.controller.external);
-  o.p_q.resize(nm), o.p_qdot.resize(nm), o.k_q_qdot.resize(nm), o.k_qdot_q.resize(nm);
-  for (size_t i = 0; i < nm; ++i) {
-    const control::FusionGain k = control::steady_state_gain(sc.sampling_period, sigma_q[i], sigma_qdot[i], sigma_a[i]);
-    o.p_q[i] = k.qq, o.k_q_qdot[i] = k.qv, o.k_qdot_q[i] = k.vq, o.p_qdot[i] = k.vv;
-  }
+  o.fusion = control::steady_state_gains(sc.sampling_period, sigma_q, sigma_qdot, sigma_a);
   sc.controller.external = o;
   // The builder of the scenario's controller reads these options (scenario_controllers.cpp).
   return sc;

@@ -160,7 +160,7 @@ json run_report(const ReportOptions& o) {
     ++i;
     const std::string file = (fs::path(cases_dir) / (c.scenario + ".yaml")).string();
     const sim::Scenario sc = load_case(cases_dir, c.scenario);
-    const std::string& plant = sc.plant_backend(c.plant);
+    const std::string plant = sc.plant_backend(c.plant);
     if (plant == "mujoco" && !sim::plant_available("mujoco")) continue;
     const sim::ReportInfo& info = report_info(list, c, sc);
     const RunFiles files{out / "cases" / c.name, o.build};

@@ -32,9 +32,10 @@ const std::string& controller_name(const ControllerSpec& c) {
   return c.type == ControllerSpec::Type::external ? c.external_type : builtin[static_cast<int>(c.type)];
 }
 
-const std::string& Scenario::plant_backend(const std::string& chosen) const {
-  static const std::string native = "native";
-  return !chosen.empty() ? chosen : backend ? *backend : native;
+std::string Scenario::plant_backend(const std::string& chosen) const {
+  // By value: `chosen` may be a temporary.
+  if (!chosen.empty()) return chosen;
+  return backend ? *backend : "native";
 }
 
 namespace {

@@ -99,7 +99,7 @@ struct Scenario {
   std::optional<std::string> backend;
   /// The plant to run: `chosen` (a caller's `--plant`, a report run's `plant`) unless empty, else
   /// `backend`, else native.
-  const std::string& plant_backend(const std::string& chosen = {}) const;
+  std::string plant_backend(const std::string& chosen = {}) const;
   NativePlantOptions plant;               ///< `plant:` (the native plant's integrator)
   MujocoSpec mujoco;                      ///< `plant.mujoco:`
   std::vector<double> u_lower, u_upper;   ///< per actuator: the model's limits, `actuator_limits` applied
