@@ -42,6 +42,7 @@ constexpr const char* kFooter =
     "A plant that fails during the run (e.g. the native plant's integration after a fall) ends it at the\n"
     "last sample: the files are written up to there, summary.json says \"completed\": false and \"ended\"\n"
     "(t, reason), one line on stderr says so, and the exit status is 0 (a bad input file is exit 1).\n"
+    "A scenario's stop_after_fall: S ends a legged run S s after the robot fell (\"stopped\": true).\n"
     "A progress bar appears on stderr (if it is a terminal) once the run takes more than a second.";
 
 struct SimulateOptions {
@@ -108,7 +109,10 @@ int run_simulate(const SimulateOptions& o) {
   bar.finish();
   // A plant that fails (e.g. the native plant's integration after the robot fell) ends the run:
   // an outcome, not an error. One line on stderr (also with --quiet), exit status 0.
-  if (!r.completed)
+  if (r.stopped)
+    fmt::print(stderr, "simulate: the run stopped at t = {:.6g} s of {:.6g} s: {}\n", r.t_end,
+               static_cast<double>(sc.periods) * sc.sampling_period, r.ended_reason);
+  else if (!r.completed)
     fmt::print(stderr, "simulate: the run ended at t = {:.6g} s of {:.6g} s (last sample {:.6g} s): {}; {}/summary.json has "
                        "\"completed\": false\n",
                r.ended_t, static_cast<double>(sc.periods) * sc.sampling_period, r.t_end, one_line(r.ended_reason), o.out);

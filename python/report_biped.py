@@ -614,15 +614,23 @@ def comparison_blocks(report):
             worse.append(f"velocity range {so} against {sb}")
         if vo[1] < vb[1]:
             worse.append(f"top speed {fmt(vo[1], 2)} m/s against {fmt(vb[1], 2)}")
+    def reach(r):  # how far from the nominal value the threshold lies
+        return abs(r["passed"] - r["nominal"]) if r.get("failed") is not None else abs(r["limit"] - r["nominal"])
     for what in ("push backward", "push forward", "sampling period", "robot's masses up", "robot's masses down", "joint noise"):
         a, b = to.get(what), tb.get(what)
         if a is None or b is None:
             continue
         rows.append([what, bracket(a), bracket(b)])
         if a.get("nominal_passes") and b.get("nominal_passes"):
-            reach = lambda r: abs(r["passed"] - r["nominal"]) if r.get("failed") is not None else abs(r["limit"] - r["nominal"])
             if reach(a) < reach(b):
                 worse.append(f"{what}: {bracket(a)} against {bracket(b)}")
+    fused = to.get("joint noise, with the fusion")
+    if fused is not None:
+        rows.append(["joint noise, ours with its `fusion:` option (the noise's steady-state gain)", bracket(fused), "—"])
+        b = tb.get("joint noise")
+        if b is not None and fused.get("nominal_passes") and b.get("nominal_passes"):
+            if reach(fused) < reach(b):
+                worse.append(f"joint noise with the fusion: {bracket(fused)} against {bracket(b)}")
     def long_run(col):
         r = col.get("long_run")
         if not isinstance(r, dict):

@@ -188,14 +188,17 @@ TEST_F(ControlCli, ReportBipedQuickHasEveryCaseAndReportsTheFall) {
   EXPECT_EQ(by["walk_0.5"]["demanded_velocity"], nlohmann::json::parse("[[0.0, 0.5]]"));
   EXPECT_EQ(by["schedule"]["demanded_velocity"].size(), 7u);
 
-  // Without torques the biped collapses: a fall with its time and cause, the run itself complete.
+  // Without torques the biped collapses: a fall with its time and cause; the case file's
+  // stop_after_fall ends the run 0.5 s later, a stop and no failure.
   const auto& p = by["passive"];
   EXPECT_EQ(p["walk"]["fell"], true);
   ASSERT_TRUE(p["walk"]["t_fall"].is_number());
   EXPECT_GT(p["walk"]["t_fall"].get<double>(), 0.1);
   EXPECT_LT(p["walk"]["t_fall"].get<double>(), 1.0);
   EXPECT_FALSE(p["walk"]["fall_cause"].get<std::string>().empty());
-  EXPECT_EQ(p["completed"], true);
+  EXPECT_EQ(p["completed"], false);
+  EXPECT_EQ(p["stopped"], true);
+  EXPECT_NEAR(p["ended"]["t"].get<double>(), p["walk"]["t_fall"].get<double>() + 0.5, 1e-9);
   EXPECT_EQ(p["before_fall"]["t"], p["walk"]["t_fall"]);
   EXPECT_EQ(p["ours"].get<std::string>().rfind("fell at t = ", 0), 0u) << p["ours"];
   EXPECT_EQ(p["max_abs_u"]["u1"]["applied"], 0.0);
@@ -235,6 +238,7 @@ TEST_F(ControlCli, ReportBipedCompareHasBothControllersAndEveryThreshold) {
     std::vector<std::string> want = c == 0 ? std::vector<std::string>{"demanded velocity up", "demanded velocity down"}
                                            : std::vector<std::string>{"torso lean up", "torso lean down"};
     want.insert(want.end(), common.begin(), common.end());
+    if (c == 0) want.push_back("joint noise, with the fusion");  // ours' fusion option, its own row
     EXPECT_EQ(whats, want) << c;
     EXPECT_TRUE(cols[c]["long_run"].is_null());
     for (const char* t : {"step_up_3cm", "step_down_3cm", "slope_up_5pct", "slope_down_5pct"})

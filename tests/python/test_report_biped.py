@@ -87,7 +87,9 @@ COMPARISON = {
          "thresholds": [threshold("demanded velocity up", "m/s", 0.5, 0.65, 0.675, 2.0, {"mean_velocity": 0.67}),
                         threshold("demanded velocity down", "m/s", 0.5, 0.075, 0.05, -0.5, {"mean_velocity": 0.08}),
                         threshold("push backward", "N s", 0.0, -85.0, -87.5, -400.0),
-                        threshold("push forward", "N s", 0.0, 42.5, 45.0, 400.0)],
+                        threshold("push forward", "N s", 0.0, 42.5, 45.0, 400.0),
+                        threshold("joint noise", "rad", 0.0, 0.0035, 0.004, 0.1),
+                        threshold("joint noise, with the fusion", "rad", 0.0, 0.0065, 0.007, 0.1)],
          "long_run": {"duration": 1380, "steps": 1104, "fell": False, "t_fall": None},
          "terrain": {"slope_up_5pct": {"fell": False, "t_fall": None, "distance": 2.4, "duration": 30, "steps": 4},
                      "step_up_3cm": {"fell": False, "t_fall": None, "distance": 13.2, "duration": 30, "steps": 20}}},
@@ -96,7 +98,8 @@ COMPARISON = {
          "thresholds": [threshold("torso lean up", "rad", 0.0, 0.125, 0.13125, 0.5, {"mean_velocity": 1.12}),
                         threshold("torso lean down", "rad", 0.0, -0.08125, -0.0875, -0.5, {"mean_velocity": 0.79}),
                         threshold("push backward", "N s", 0.0, -120.0, -122.5, -400.0),
-                        threshold("push forward", "N s", 0.0, 35.0, 37.5, 400.0)],
+                        threshold("push forward", "N s", 0.0, 35.0, 37.5, 400.0),
+                        threshold("joint noise", "rad", 0.0, 0.0175, 0.018, 0.1)],
          "long_run": {"duration": 410, "steps": 1123, "fell": False, "t_fall": None},
          "terrain": {"slope_up_5pct": {"fell": False, "t_fall": None, "distance": 23.0, "duration": 30, "steps": 90},
                      "step_up_3cm": {"fell": True, "t_fall": 3.83, "distance": 2.7, "duration": 30, "steps": 5}}}]}
@@ -167,6 +170,9 @@ class ReportBipedTest(unittest.TestCase):
             self.assertIn("slope up 5 %: no fall, 2.4 m in 30 s", worse, name)  # stopped at the slope's foot
             self.assertNotIn("step up", worse, name)                   # SIMBICON trips there
             self.assertIn("fell at 3.83 s, 2.7 m in 30 s", text, name)
+            # The fusion's noise row: ours only, and worse than SIMBICON's noise threshold too.
+            self.assertIn("joint noise, ours with its `fusion:` option", text.replace("<code>fusion:</code>", "`fusion:`"), name)
+            self.assertIn("joint noise with the fusion:", worse, name)
         with open(os.path.join(self.dir, "report.html")) as f:
             page = f.read()
         self.assertIn('<img src="figures/sticks_walk_0.5.png"', page)

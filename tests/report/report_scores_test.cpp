@@ -119,6 +119,10 @@ TEST(BipedEnding, FallOrFailedRunFailsAndHalfTheDemandSucceeds) {
   sim::RunSummary ended = done;
   ended.completed = false, ended.ended_t = 7.5, ended.t_end = 7.5;
   EXPECT_TRUE(rbp::ending(walked(0.5), ended, 0.5).failed);
+  sim::RunSummary stopped = ended;  // stop_after_fall: the fall decides, not the early end
+  stopped.stopped = true;
+  EXPECT_TRUE(rbp::ending(fell, stopped, 0.5).failed);
+  EXPECT_FALSE(rbp::ending(walked(0.5), stopped, 0.5).failed);
   // Standing (demanded 0) without a mean velocity: no success.
   sim::WalkMetrics stood;
   EXPECT_FALSE(rbp::ending(stood, done, 0.0).succeeded);
@@ -139,6 +143,9 @@ TEST(BipedStatement, SaysHowTheRunEnded) {
   ended.completed = false, ended.ended_t = 7.5;
   EXPECT_EQ(rbp::statement(stood, ended, 10.0),
             "did not fall, but the run ended at t = 7.50 s; the plant failed at t = 7.50 s of 10 s");
+  sim::RunSummary stopped = ended;  // stop_after_fall: 0.5 s after a fall at 3.2 s
+  stopped.stopped = true, stopped.ended_t = stopped.t_end = 3.7;
+  EXPECT_EQ(rbp::statement(fell, stopped, 10.0), "fell at t = 3.20 s (torso low) after 1 step; the run stopped at t = 3.70 s of 10 s");
 }
 
 TEST(ReportCases, ListOfAnotherBenchmarkIsAnError) {

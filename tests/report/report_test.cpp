@@ -10,6 +10,8 @@
 #include "dyadic/report/agreement.hpp"
 #include "dyadic/report/rows.hpp"
 #include "dyadic/report/run_list.hpp"
+#include "dyadic/report/scenario_run.hpp"
+#include "dyadic/sim/run.hpp"
 #include "dyadic/sim/scenario.hpp"
 
 namespace {
@@ -150,6 +152,33 @@ TEST(ReportList, ARunsPlantIsItsOwnElseTheCaseFilesElseNative) {
   // The MuJoCo case file names its plant, so `dyadic simulate` runs it there without --plant.
   const sim::Scenario m = control::load_scenario_file(kExamples + "/biped/cases/walk_0.5_mujoco.yaml");
   EXPECT_EQ(m.plant_backend(), "mujoco");
+}
+
+// stop_after_fall ends a legged run that long after the walk metrics' fall, and changes none of
+// them. walk_back_0.4_mujoco falls at 2.84 s; run on, the controller's torques on the robot lying
+// through MuJoCo's ground grow to 4.7e10 N m and MuJoCo stops the run at 3.45 s on a bad control.
+TEST(ScenarioRun, StopAfterFallEndsTheRunThatLongAfterTheFallAndKeepsTheWalksMetrics) {
+  if (!sim::plant_available("mujoco")) GTEST_SKIP() << "the MuJoCo plant is not part of this build";
+  sim::Scenario sc = control::load_scenario_file(kExamples + "/biped/cases/walk_back_0.4_mujoco.yaml");
+  ASSERT_EQ(sc.stop_after_fall, 0.5);
+  const report::ScenarioRun stopped = report::run_scenario(sc, sc.plant_backend(), nullptr);
+  sc.stop_after_fall.reset();
+  const report::ScenarioRun on = report::run_scenario(sc, sc.plant_backend(), nullptr);
+  ASSERT_TRUE(stopped.walk && on.walk);
+  ASSERT_TRUE(stopped.walk->fell);
+  EXPECT_TRUE(stopped.summary.stopped);
+  EXPECT_FALSE(stopped.summary.completed);
+  EXPECT_NEAR(stopped.summary.t_end, *stopped.walk->t_fall + 0.5, 1e-9);
+  EXPECT_LT(stopped.summary.max_abs_u_applied, 1e4);
+  EXPECT_EQ(stopped.walk->t_fall, on.walk->t_fall);
+  EXPECT_EQ(stopped.walk->fall_cause, on.walk->fall_cause);
+  EXPECT_EQ(stopped.walk->steps, on.walk->steps);
+  EXPECT_EQ(stopped.walk->distance, on.walk->distance);
+  EXPECT_EQ(stopped.walk->cost_of_transport, on.walk->cost_of_transport);
+  // Run on, the same case ends on MuJoCo's bad control instead (a plant failure, not a stop).
+  EXPECT_FALSE(on.summary.stopped);
+  EXPECT_FALSE(on.summary.completed);
+  EXPECT_GT(on.summary.max_abs_u_applied, 1e6);
 }
 
 TEST(ReportList, Errors) {

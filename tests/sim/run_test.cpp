@@ -736,6 +736,39 @@ TEST(Run, PlantFailureEndsTheRunAtTheLastSample) {
   EXPECT_EQ(jo["ended"]["t"], 1.0);
 }
 
+// RunSetup::stop ends the run at the sample where it first answers: the samples up to it stand, the
+// final state is that sample's, and the summary says stopped (not completed, no failure) and why.
+TEST(Run, AStopAnswerEndsTheRunAtThatSample) {
+  const Scenario sc = scenario("model: pendulum.yaml\nduration: 1\nsampling_period: 0.1\n");
+  FakePlant plant(sc.model, 1e-3);
+  Sensors sensors(sc.model, sc.measurement);
+  ZeroController ctrl;
+  Keep keep;
+  RunSetup setup = run_setup(sc);
+  std::vector<double> asked;
+  setup.stop = [&](double t) -> std::string {
+    asked.push_back(t);
+    return t > 0.25 ? "enough" : "";
+  };
+  const RunSummary r = run(plant, ctrl, sensors, initial_state(sc), setup, &keep);
+  EXPECT_FALSE(r.completed);
+  EXPECT_TRUE(r.stopped);
+  EXPECT_EQ(r.samples, 4);
+  ASSERT_EQ(keep.rows.size(), 4u);  // t = 0 .. 0.3: the sample that stopped it is part of the run
+  ASSERT_EQ(asked.size(), 4u);
+  EXPECT_DOUBLE_EQ(r.t_end, asked.back());
+  EXPECT_EQ(r.ended_t, r.t_end);
+  EXPECT_EQ(r.ended_reason, "enough");
+  EXPECT_EQ(r.final_q[0], keep.rows.back().q[0]);
+  const auto j = nlohmann::ordered_json::parse(summary_json(sc, r));
+  EXPECT_EQ(j["completed"], false);
+  EXPECT_EQ(j["stopped"], true);
+  EXPECT_EQ(j["ended"]["reason"], "enough");
+  EXPECT_EQ(j["ended"]["t"], r.t_end);
+  FakePlant fine(sc.model, 1e-3);
+  EXPECT_EQ(nlohmann::ordered_json::parse(summary_json(sc, run(fine, ctrl, sensors, initial_state(sc), run_setup(sc))))["stopped"], false);
+}
+
 // End to end through the C++ API on the fake plant: the cart-pole pushed into its +5 m stop. The
 // CSV has the documented columns, one row per csv_every samples and the last, the stop's event,
 // and the summary names everything.
@@ -977,22 +1010,39 @@ TEST(SimulateCli, AFallIsAnOutcomeInTheSummary) {
   {
     std::string yaml = read_text(kExamples + "/biped/cases/passive.yaml");
     yaml.replace(yaml.find("model: ../biped.yaml"), 20, "model: " + kExamples + "/biped/biped.yaml");
-    yaml.replace(yaml.find("duration: 3 "), 12, "duration: 1 ");
+    yaml.replace(yaml.find("duration: 3 "), 12, "duration: 0.8 ");
     std::ofstream(dir + "/passive.yaml") << yaml;
+    // The same with the case file's stop_after_fall of 0.5 s at 0.1 s instead.
+    yaml.replace(yaml.find("stop_after_fall: 0.5 "), 21, "stop_after_fall: 0.1 ");
+    std::ofstream(dir + "/passive_stop.yaml") << yaml;
   }
   const Result r = run_cli("simulate '" + dir + "/passive.yaml' --out '" + dir + "/out' --quiet");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.err, "");
   std::ifstream in(dir + "/out/summary.json");
   const auto j = nlohmann::json::parse(in);
-  EXPECT_EQ(j["completed"], true);
+  EXPECT_EQ(j["completed"], true);  // the fall + 0.5 s lies beyond the duration
+  EXPECT_EQ(j["stopped"], false);
   EXPECT_EQ(j["ended"]["reason"], "duration reached");
-  EXPECT_EQ(j["ended"]["t"], 1.0);
+  EXPECT_EQ(j["ended"]["t"], 0.8);
   EXPECT_EQ(j["walk"]["fell"], true);
   ASSERT_TRUE(j["walk"]["t_fall"].is_number());
-  EXPECT_GT(j["walk"]["t_fall"].get<double>(), 0.1);
-  EXPECT_LT(j["walk"]["t_fall"].get<double>(), 0.8);
+  const double t_fall = j["walk"]["t_fall"].get<double>();  // measured 0.42 s
+  EXPECT_GT(t_fall, 0.3);
+  EXPECT_LT(t_fall, 0.6);
   EXPECT_FALSE(j["walk"]["fall_cause"].get<std::string>().empty());
+
+  // Stopped 0.1 s after the fall: one line on stderr (also with --quiet), the same fall.
+  const Result s = run_cli("simulate '" + dir + "/passive_stop.yaml' --out '" + dir + "/stop' --quiet");
+  ASSERT_EQ(s.code, 0) << s.err;
+  EXPECT_EQ(s.err.rfind("simulate: the run stopped at t = ", 0), 0u) << s.err;
+  std::ifstream sin(dir + "/stop/summary.json");
+  const auto js = nlohmann::json::parse(sin);
+  EXPECT_EQ(js["completed"], false);
+  EXPECT_EQ(js["stopped"], true);
+  EXPECT_NEAR(js["ended"]["t"].get<double>(), t_fall + 0.1, 1e-9);
+  EXPECT_EQ(js["ended"]["reason"].get<std::string>().rfind("stop_after_fall: 0.1 s after the fall at t = ", 0), 0u);
+  EXPECT_EQ(js["walk"]["t_fall"], t_fall);
 }
 
 }  // namespace

@@ -180,6 +180,10 @@ cases:
 
   # Disturbances (the base has bodies cart and pole, duration 2)
   # Ground
+  - {append: "stop_after_fall: 1\n",
+     line: 14, field: "stop_after_fall", message: "needs a legged model (contact normal dofs)"}
+  - {text: "model: biped/biped.yaml\nduration: 2\nsampling_period: 0.01\nstop_after_fall: -0.5\n",
+     line: 4, field: "stop_after_fall", message: "must be >= 0, got -0.5"}
   - {append: "ground: [[0, 0], [1, 0.1]]\n",
      line: 14, field: "ground", message: "expected a ground (keys: profile)"}
   - {append: "ground: {}\n",

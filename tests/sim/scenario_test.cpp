@@ -204,6 +204,13 @@ TEST(Scenario, ActuatorLimitsChangeWhatTheControllerBelievesUnlessItHasItsOwnMod
   EXPECT_NE(d[0].find("[-inf, inf]"), std::string::npos) << d[0];
 }
 
+TEST(Scenario, StopAfterFallIsSecondsOfALeggedRun) {
+  const std::string head = "model: biped/biped.yaml\nduration: 2\nsampling_period: 0.01\n";
+  EXPECT_EQ(load(head + "stop_after_fall: 0.25\n").stop_after_fall, 0.25);
+  EXPECT_EQ(load(head + "stop_after_fall: 0\n").stop_after_fall, 0.0);  // at the fall's own sample
+  EXPECT_FALSE(load(head).stop_after_fall.has_value());                  // run to the duration
+}
+
 TEST(Scenario, PlantLimitsOutputAndConstantInputs) {
   const Scenario s = load(R"(model: double_pendulum.yaml
 duration: 1

@@ -8,6 +8,7 @@ model: ../biped.yaml
 
 duration: 30                        # [s]
 sampling_period: 0.01               # [s] 100 Hz (section 6.2.1)
+stop_after_fall: 0.5                # [s] a fall ends the run 0.5 s later (what a fallen robot does is no walk)
 
 initial:
   ball_r.2.t1: 0.2                  # foot centres at x = 0

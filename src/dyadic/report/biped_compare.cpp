@@ -5,11 +5,13 @@
 #include <future>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <fmt/core.h>
 
 #include "dyadic/control/biped_controller.hpp"
 #include "dyadic/control/simbicon.hpp"
+#include "dyadic/control/steady_state_fusion.hpp"
 #include "dyadic/report/biped_report.hpp"
 #include "dyadic/report/cases.hpp"
 #include "dyadic/report/rows.hpp"
@@ -23,6 +25,7 @@ namespace {
 constexpr double kWalkDuration = 30.0;  // s: a threshold run
 constexpr int kMinSteps = 5;            // strikes for a run that walks (not standing in place)
 constexpr double kPushAt = 5.0, kPushFor = 0.1, kPushAfter = 5.0;  // s
+constexpr double kFusionSigmaA = 10.0;  // rad/s^2: the fusion's prediction error (docs/biped.md)
 
 struct Column {
   std::string name, scenario;
@@ -114,6 +117,19 @@ json column(const Column& c, const std::string& dir, bool quick) {
   rows.push_back(threshold_row(c, base, "robot's masses up", "e", {0.0, 0.05, 0.9, 0.01 * tol_scale}, mass));
   rows.push_back(threshold_row(c, base, "robot's masses down", "e", {0.0, -0.05, -0.6, 0.01 * tol_scale}, mass));
   rows.push_back(threshold_row(c, base, "joint noise", "rad", {0.0, 0.001, 0.1, 0.0005 * tol_scale}, set_joint_noise));
+  if (!c.simbicon) {
+    // Ours with its `fusion:` option: the steady-state gain of the noise the sensors have, with the
+    // prediction's sigma_a = 10 of docs/biped.md (chosen on walk_0.5 at sigma 0.01, seeds 1-40).
+    const auto fused = [](sim::Scenario& sc, double sigma) {
+      set_joint_noise(sc, sigma);
+      auto& o = std::any_cast<control::BipedControllerOptions&>(sc.controller.external);
+      o.fusion = {};
+      if (sigma > 0)
+        o.fusion = control::steady_state_gains(sc.sampling_period, sc.measurement.sigma_q, sc.measurement.sigma_qdot,
+                                               std::vector<double>(sc.measurement.sigma_q.size(), kFusionSigmaA));
+    };
+    rows.push_back(threshold_row(c, base, "joint noise, with the fusion", "rad", {0.0, 0.001, 0.1, 0.0005 * tol_scale}, fused));
+  }
   col["thresholds"] = rows;
   // The terrain cases (the ground profile from x = 2 m; the controller is told nothing).
   json terrain = json::object();

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "dyadic/control/graph_controller.hpp"
 #include "dyadic/control/scenario_controllers.hpp"
 #include "dyadic/control/signal_trace.hpp"
@@ -72,10 +74,16 @@ ScenarioRun run_scenario(const sim::Scenario& sc, const std::string& backend, co
   }
   sim::RunSetup setup = sim::run_setup(sc);
   setup.progress = std::move(progress);
+  if (walk && sc.stop_after_fall)
+    setup.stop = [&walk, after = *sc.stop_after_fall, T = sc.sampling_period](double t) -> std::string {
+      const std::optional<double> tf = walk->t_fall();
+      if (!tf || t < *tf + after - 1e-9 * T) return {};
+      return fmt::format("stop_after_fall: {} s after the fall at t = {} s", after, *tf);
+    };
   ScenarioRun out;
   out.summary = sim::run(*plant, *controller, sensors, sim::initial_state(sc), setup, &observers);
   const sim::RunSummary& r = out.summary;
-  if (walk && !r.completed) walk->plant_failed(r.ended_t);
+  if (walk && !r.completed && !r.stopped) walk->plant_failed(r.ended_t);
   if (walk) out.walk = walk->metrics();
   if (dir) {
     close_written(ts, *dir / "timeseries.csv"), close_written(ev, *dir / "events.csv");

@@ -148,6 +148,13 @@ RunSummary run(Plant& plant, Controller& controller, Sensors& sensors, const mod
     }
     if (setup.progress) setup.progress(k, K);
     if (k == K) break;
+    if (setup.stop) {
+      std::string why = setup.stop(t);
+      if (!why.empty()) {
+        sum.completed = false, sum.stopped = true, sum.ended_reason = std::move(why);
+        break;
+      }
+    }
 
     const double t_next = static_cast<double>(k + 1) * setup.period;
     at_sample = plant.state();
@@ -174,10 +181,10 @@ RunSummary run(Plant& plant, Controller& controller, Sensors& sensors, const mod
 
   sum.t_end = static_cast<double>(k_last) * setup.period;
   sum.samples = k_last + 1;
-  if (sum.completed) sum.ended_t = sum.t_end;
+  if (sum.completed || sum.stopped) sum.ended_t = sum.t_end;
   sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   sum.real_time_factor = sum.wall_seconds > 0.0 ? sum.t_end / sum.wall_seconds : 0.0;
-  if (sum.completed)
+  if (sum.completed || sum.stopped)
     sum.final_state = plant.state();
   else
     sum.final_state = std::move(at_sample);
@@ -379,6 +386,7 @@ std::string summary_json(const Scenario& sc, const RunSummary& r, const nlohmann
   j["sampling_period"] = sc.sampling_period;
   j["samples"] = r.samples;
   j["completed"] = r.completed;
+  j["stopped"] = r.stopped;
   j["ended"] = {{"t", r.completed ? r.t_end : r.ended_t},
                 {"reason", r.completed ? std::string("duration reached") : r.ended_reason}};
   j["seed"] = sc.measurement.seed;

@@ -12,7 +12,8 @@
 //      with times in [t_k, t_k+1) split it: advance to the time, then plant.apply_impulse or
 //      plant.set_external_force (a force's start and end are such times), so they need not fall
 //      on sampling instants; one at t_k acts after the measurement of t_k
-// The run starts with plant.reset(initial, 0) and ends at t_K after step 5 (completed), or, if the
+// The run starts with plant.reset(initial, 0) and ends at t_K after step 5 (completed), at t_k
+// after step 5 if RunSetup::stop says so (stopped, e.g. after a fall), or, if the
 // plant fails in step 6 (throws std::runtime_error, e.g. the native plant's "integration failed"
 // after the robot fell, or stops short of t_k+1), at t_k: the samples up to t_k stand, and the
 // summary says completed = false, when and why (RunSetup::stop_at_plant_failure).
@@ -70,15 +71,19 @@ struct RunSetup {
   /// A plant that fails between two samples ends the run at the last sample (RunSummary::completed
   /// false, ended_t, ended_reason); false: run() rethrows the plant's error.
   bool stop_at_plant_failure = true;
+  /// Asked after every sample (step 5) with its time; a non-empty answer ends the run there, the
+  /// answer its reason (RunSummary::stopped). May be empty.
+  std::function<std::string(double t)> stop;
 };
 
 struct RunSummary {
   std::string plant;            ///< Plant::name
   double t_end = 0.0;           ///< the last sample's time: K T, or t_k of a run the plant ended [s]
   long long samples = 0;        ///< K + 1 (k + 1)
-  bool completed = true;        ///< reached K T; false: the plant failed after the last sample
-  double ended_t = 0.0;         ///< completed: t_end; else the plant's time when it failed [s]
-  std::string ended_reason;     ///< completed: empty; else the plant's error message
+  bool completed = true;        ///< reached K T; false: stopped, or the plant failed after the last sample
+  bool stopped = false;         ///< RunSetup::stop ended the run at its last sample (no failure)
+  double ended_t = 0.0;         ///< completed or stopped: t_end; else the plant's time when it failed [s]
+  std::string ended_reason;     ///< completed: empty; else RunSetup::stop's answer or the plant's error message
   double wall_seconds = 0.0;    ///< of the whole loop
   double real_time_factor = 0.0;  ///< t_end / wall_seconds (simulated seconds per second)
   double energy_start = 0.0, energy_end = 0.0;

@@ -18,6 +18,7 @@
 #include "dyadic/mechanics/kinematics.hpp"
 #include "dyadic/model/load_model.hpp"
 #include "dyadic/model/yaml_fields.hpp"
+#include "dyadic/sim/walk_metrics.hpp"
 
 namespace dyadic::sim {
 
@@ -51,7 +52,7 @@ constexpr long long kMaxPeriods = 100'000'000;
 const std::vector<std::string> kTopKeys = {"name",    "version",         "model",   "controller_model",
                                            "duration", "sampling_period", "initial", "plant",
                                            "actuator_limits", "measurement", "controller", "disturbances", "ground",
-                                           "output", "report"};
+                                           "stop_after_fall", "output", "report"};
 const std::vector<std::string> kInitialKeys = {"position", "rate"};
 const std::vector<std::string> kPlantKeys = {"backend", "method",   "rtol",           "atol",  "max_step",
                                              "rk4_step", "projection_tol", "mujoco"};
@@ -195,6 +196,11 @@ Scenario ScenarioLoader::load(const YAML::Node& root) {
   if (auto f = top.optional("disturbances")) read_disturbances(*f);
   if (auto f = top.optional("ground")) read_ground(*f);
   sc_.measurement.ground = sc_.ground;  // the contact switches touch the real ground
+  if (auto f = top.optional("stop_after_fall")) {
+    if (!WalkRecorder::applies(sc_.model))
+      fail(*f, "needs a legged model (contact normal dofs): the fall is that of the walk metrics");
+    sc_.stop_after_fall = nonnegative(*f);
+  }
   if (auto f = top.optional("output")) read_output(*f);
   if (auto f = top.optional("report")) sc_.report = read_report_info(*this, *f);
   return std::move(sc_);

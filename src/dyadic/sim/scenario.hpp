@@ -111,6 +111,10 @@ struct Scenario {
   /// switches of `measurement`; the walk metrics). Flat (empty) by default; the controller is told
   /// nothing of it.
   model::GroundProfile ground;
+  /// `stop_after_fall`: a legged run ends this long [s] after the walk metrics' fall (what a fallen
+  /// robot does next is no walk, and on a plant whose bodies pass through the ground it may
+  /// diverge); absent: the run goes on to its duration.
+  std::optional<double> stop_after_fall;
   int csv_every = 1;                      ///< `output.csv_every`: a time-series row every N samples
   std::optional<ReportInfo> report;       ///< `report:` (for `dyadic report`; absent: none)
 };

@@ -73,6 +73,8 @@ class WalkRecorder final : public RunObserver {
   /// The plant ended the run early at t (it failed): a robot not yet fallen counts as fallen there,
   /// cause "plant failed" (a run that cannot go on is not a walk that kept going).
   void plant_failed(double t);
+  /// When the robot fell (a sample time), if it has.
+  std::optional<double> t_fall() const { return t_fall_; }
 
   WalkMetrics metrics() const;
   /// The object "walk" of summary.json: fell, t_fall, fall_cause, steps, distance, mean_velocity,
