@@ -54,6 +54,17 @@ TEST(SteadyStateFusion, TheGainSolvesTheRiccatiEquation) {
     EXPECT_THROW(control::steady_state_gain(dt, sq, bad, sa), std::invalid_argument);
     EXPECT_THROW(control::steady_state_gain(dt, sq, sv, bad), std::invalid_argument);
   }
+  // Per measured dof: each dof's own gain, in FusionGains' four vectors; sizes must agree.
+  const std::vector<double> q2{sq, 2 * sq}, v2{sv, sv}, a2{sa, 30.0};
+  const control::FusionGains g = control::steady_state_gains(dt, q2, v2, a2);
+  ASSERT_EQ(g.p_q.size(), 2u);
+  const control::FusionGain k1 = control::steady_state_gain(dt, 2 * sq, sv, 30.0);
+  EXPECT_EQ(g.p_q[0], k.qq);
+  EXPECT_EQ(g.p_q[1], k1.qq);
+  EXPECT_EQ(g.k_q_qdot[1], k1.qv);
+  EXPECT_EQ(g.k_qdot_q[1], k1.vq);
+  EXPECT_EQ(g.p_qdot[1], k1.vv);
+  EXPECT_THROW(control::steady_state_gains(dt, q2, v2, std::vector<double>{sa}), std::invalid_argument);
 }
 
 TEST(SteadyStateFusion, TheScenarioBlockSetsTheGainAndRejectsBadInput) {
