@@ -14,10 +14,15 @@ other:
   random    --runs N conditions drawn with --seed S (neither grid's points): the demanded velocity
             uniform in [0.1, 1.1] m/s (--velocities LO HI), the knees uniform in [0.03, 0.2] rad, the ankles at minus the
             knee minus [0.03, 0.1], the hips in [0, 0.1] (both legs alike); the share that walks
-            comes with its 95 % (Wilson) interval, so that two variants can be told apart from noise
+            comes with its 95 % (Wilson) interval, so that two variants can be told apart from noise;
+            with --schedule K the demand of each run changes K times instead: it holds the drawn
+            velocity for the first 6 s, then every (duration - 6) / K s ramps linearly over 4 s
+            (at most a third of that interval) to a new velocity drawn from the same range and holds
+            it (a smooth change of the demand, as the issue asks: `velocity: [[t, v], ...]`)
 
   python3 python/biped_grid.py --grid holdout --duration 12 knee_flex=0 release_force=0
   python3 python/biped_grid.py --grid random --runs 60 --duration 30 --plant mujoco
+  python3 python/biped_grid.py --grid random --runs 40 --duration 40 --schedule 3 --velocities -0.5 1.0
 Writes the results as JSON with --json FILE. Runs two simulations at a time.
 """
 import argparse
@@ -51,6 +56,28 @@ def random_points(runs, seed, velocities=(0.1, 1.1)):
         hip = round(rng.uniform(0.0, 0.1), 3)
         points.append((v, {'knee_r': knee, 'knee_l': knee, 'ankle_r': ankle, 'ankle_l': ankle, 'hip_r': hip, 'hip_l': hip}))
     return points
+
+
+SCHEDULE_HOLD = 6.0  # [s] the first demand holds this long
+SCHEDULE_RAMP = 4.0  # [s] each change ramps over this long (at most a third of the interval)
+
+
+def random_schedules(points, changes, duration, seed, velocities):
+    """Per random point a piecewise-linear demand [[t, v], ...]: its drawn velocity until
+    SCHEDULE_HOLD, then `changes` ramps to new velocities from the same range, reproducible by seed
+    (a stream of its own, so that the points themselves are those of random_points)."""
+    rng = random.Random(f'schedule {seed}')
+    every = (duration - SCHEDULE_HOLD) / changes
+    ramp = min(SCHEDULE_RAMP, every / 3.0)
+    out = []
+    for v0, _ in points:
+        knots, v, t = [[0.0, v0]], v0, SCHEDULE_HOLD
+        for _ in range(changes):
+            nv = round(rng.uniform(*velocities), 3)
+            knots += [[round(t, 3), v], [round(t + ramp, 3), nv]]
+            v, t = nv, t + every
+        out.append(knots)
+    return out
 
 
 def wilson(k, n, z=1.96):
@@ -105,7 +132,7 @@ def with_controller_keys(text, keys, path):
 
 
 def run_point(dyadic, work, base, duration, plant, velocity, k, posture, keys):
-    tag = f'{velocity}_{k}'
+    tag = f'{velocity}_{k}' if not isinstance(velocity, list) else f'schedule_{k}'
     case = os.path.join(work, tag + '.yaml')
     with open(case, 'w') as f:
         f.write(scenario_text(base, duration, velocity, posture, keys))
@@ -134,6 +161,8 @@ def main():
     ap.add_argument('--seed', type=int, default=1, help='--grid random: the seed of the draws')
     ap.add_argument('--velocities', type=float, nargs=2, default=[0.1, 1.1], metavar=('LO', 'HI'),
                     help='--grid random: the range of the demanded velocity [m/s] (e.g. -0.5 -0.1 backwards)')
+    ap.add_argument('--schedule', type=int, default=0, metavar='K',
+                    help='--grid random: each run\'s demand changes K times (smooth ramps, see above)')
     ap.add_argument('--plant', choices=['native', 'mujoco'], help="the plant (default: the scenario's)")
     ap.add_argument('--dyadic', default=os.path.join(ROOT, 'build/apps/dyadic'))
     ap.add_argument('--json', help='write the results to this file')
@@ -141,21 +170,30 @@ def main():
     keys = parse_keys(ap, a.keys)
     if a.runs < 1:
         ap.error('--runs must be >= 1')
+    if a.schedule < 0 or (a.schedule and a.grid != 'random'):
+        ap.error('--schedule K needs --grid random and K >= 0')
+    if a.schedule and a.duration <= SCHEDULE_HOLD:
+        ap.error(f'--schedule needs a --duration above {SCHEDULE_HOLD} s')
     if a.grid == 'random':
-        points = [(v, k, p) for k, (v, p) in enumerate(random_points(a.runs, a.seed, a.velocities))]
+        drawn = random_points(a.runs, a.seed, a.velocities)
+        demands = random_schedules(drawn, a.schedule, a.duration, a.seed, a.velocities) if a.schedule else [v for v, _ in drawn]
+        points = [(d, k, p) for k, (d, (_, p)) in enumerate(zip(demands, drawn))]
     else:
         velocities, postures = GRIDS[a.grid]
         points = [(v, k, p) for k, p in enumerate(postures) for v in velocities]
     with tempfile.TemporaryDirectory() as work, ThreadPoolExecutor(2) as ex:
         results = list(ex.map(lambda x: run_point(a.dyadic, work, a.scenario, a.duration, a.plant, *x, keys), points))
-    drawn = f' ({a.runs} runs, seed {a.seed})' if a.grid == 'random' else ''
+    drawn = f' ({a.runs} runs, seed {a.seed}{f", {a.schedule} changes of the demand" if a.schedule else ""})' if a.grid == 'random' else ''
     print(f'grid {a.grid}{drawn}, scenario '
           f'{os.path.relpath(a.scenario, ROOT)}, plant {a.plant or "of the scenario"}, {a.duration} s, keys {dict(keys) or "(defaults)"}')
     if a.grid == 'random':
-        print('velocity  knee   ankle  hip   | time to the fall or the end [s] / strikes')
+        print('knee   ankle  hip   | ' + ('demanded velocities [m/s]         ' if a.schedule else 'velocity ') +
+              '| time to the fall or the end [s] / strikes')
         for r in results:
             i = r['initial']
-            print(f"{r['velocity']:8.3f} {i['knee_r']:5.3f} {i['ankle_r']:6.3f} {i['hip_r']:5.3f} | "
+            v = r['velocity']
+            demand = f'{v:8.3f}' if not isinstance(v, list) else ' -> '.join(f'{x:5.2f}' for x in [v[0][1]] + [k[1] for k in v[2::2]])
+            print(f"{i['knee_r']:5.3f} {i['ankle_r']:6.3f} {i['hip_r']:5.3f} | {demand} | "
                   f"{r['t_fall_or_end']:5.1f}/{r['steps'] or 0:<3d}{' fell' if r['fell'] else ''}")
     else:
         print('posture | ' + ' '.join(f'{v:>9}' for v in velocities) + '   (time to the fall or the end [s] / strikes)')

@@ -3,6 +3,7 @@
     /usr/bin/python3 -m unittest tests/python/test_biped_grid.py
 """
 import os
+import subprocess
 import sys
 import unittest
 
@@ -25,6 +26,35 @@ class RandomPoints(unittest.TestCase):
             self.assertTrue(0.0 <= p["hip_r"] <= 0.1)
             self.assertEqual((p["knee_r"], p["ankle_r"], p["hip_r"]), (p["knee_l"], p["ankle_l"], p["hip_l"]))
         self.assertLess(sum(v in fixed for v, _ in grid.random_points(200, 1)), 5)
+
+
+class RandomSchedules(unittest.TestCase):
+    def test_each_run_holds_its_drawn_velocity_then_ramps_to_new_ones(self):
+        points = grid.random_points(30, 2, (-0.5, 1.0))
+        schedules = grid.random_schedules(points, 3, 40.0, 2, (-0.5, 1.0))
+        self.assertEqual(schedules, grid.random_schedules(points, 3, 40.0, 2, (-0.5, 1.0)))
+        self.assertNotEqual(schedules, grid.random_schedules(points, 3, 40.0, 3, (-0.5, 1.0)))
+        self.assertEqual(points, grid.random_points(30, 2, (-0.5, 1.0)))  # the points are not disturbed
+        every = (40.0 - grid.SCHEDULE_HOLD) / 3
+        for (v0, _), knots in zip(points, schedules):
+            self.assertEqual(len(knots), 1 + 2 * 3)
+            self.assertEqual(knots[0], [0.0, v0])
+            self.assertEqual(knots[1], [grid.SCHEDULE_HOLD, v0])
+            times = [t for t, _ in knots]
+            self.assertEqual(times, sorted(times))
+            for k in range(3):
+                start, end = knots[1 + 2 * k], knots[2 + 2 * k]
+                self.assertAlmostEqual(end[0] - start[0], min(grid.SCHEDULE_RAMP, every / 3), places=2)  # a smooth ramp
+                self.assertAlmostEqual(start[0], grid.SCHEDULE_HOLD + k * every, places=2)
+                self.assertTrue(-0.5 <= end[1] <= 1.0)
+                self.assertEqual(start[1], knots[2 * k][1])  # holds the last demand until the next ramp
+            self.assertLess(times[-1], 40.0)
+
+    def test_schedule_needs_the_random_grid(self):
+        p = subprocess.run([sys.executable, os.path.join(ROOT, "python/biped_grid.py"), "--grid", "tuning", "--schedule", "2"],
+                           capture_output=True, text=True)
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("--schedule K needs --grid random", p.stderr)
 
 
 class Wilson(unittest.TestCase):

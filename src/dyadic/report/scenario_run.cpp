@@ -78,7 +78,7 @@ ScenarioRun run_scenario(const sim::Scenario& sc, const std::string& backend, co
     setup.stop = [&walk, after = *sc.stop_after_fall, T = sc.sampling_period](double t) -> std::string {
       const std::optional<double> tf = walk->t_fall();
       if (!tf || t < *tf + after - 1e-9 * T) return {};
-      return fmt::format("stop_after_fall: {} s after the fall at t = {} s", after, *tf);
+      return fmt::format("stop_after_fall: {} s after the fall at t = {:.6g} s", after, *tf);
     };
   ScenarioRun out;
   out.summary = sim::run(*plant, *controller, sensors, sim::initial_state(sc), setup, &observers);
