@@ -7,16 +7,20 @@
 #include <any>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include <fmt/format.h>
 
 #include "dyadic/control/biped_contact_forces.hpp"
 #include "dyadic/control/biped_controller.hpp"
 #include "dyadic/control/biped_demanded_accelerations.hpp"
 #include "dyadic/control/biped_feet_coordination.hpp"
 #include "dyadic/control/biped_state_detection.hpp"
+#include "dyadic/control/biped_velocity_demand.hpp"
 #include "dyadic/control/boundary_test.hpp"
 #include "dyadic/control/dynamical_constraints.hpp"
 #include "dyadic/control/graph_controller.hpp"
@@ -885,6 +889,28 @@ TEST(BipedScenario, FusionIsTheSteadyStateGainOfItsSigmas) {
   EXPECT_NE(e.find("must lie in [0, 1]"), std::string::npos) << e;
 }
 
+TEST(BipedScenario, BackwardMotionIsAThresholdAndATimeConstantOrOff) {
+  const std::string& head = kBipedHead;
+  const auto options = [&](const std::string& keys) {
+    return std::any_cast<const control::BipedControllerOptions&>(
+        control::load_scenario_string(head + "controller: {type: biped_hierarchical" + keys + "}\n").controller.external);
+  };
+  EXPECT_EQ(options("").backward_below, -0.05);  // the default
+  EXPECT_EQ(options("").backward_tau, 0.3);
+  const control::BipedControllerOptions set = options(", backward_motion: {below: -0.1, tau: 0.5}");
+  EXPECT_EQ(set.backward_below, -0.1);
+  EXPECT_EQ(set.backward_tau, 0.5);
+  EXPECT_EQ(options(", backward_motion: false").backward_below, -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(options(", backward_motion: true").backward_below, -0.05);
+  const std::string above = load_error(head + "controller: {type: biped_hierarchical, backward_motion: {below: 0.1}}\n");
+  EXPECT_NE(above.find("walk.yaml:6"), std::string::npos) << above;
+  EXPECT_NE(above.find("must be <= 0 m/s"), std::string::npos) << above;
+  const std::string tau = load_error(head + "controller: {type: biped_hierarchical, backward_motion: {tau: 0}}\n");
+  EXPECT_NE(tau.find("must be > 0"), std::string::npos) << tau;
+  const std::string key = load_error(head + "controller: {type: biped_hierarchical, backward_motion: {below: -0.1, tua: 1}}\n");
+  EXPECT_NE(key.find("tua"), std::string::npos) << key;
+}
+
 TEST(BipedEstimate, AContactThatIsOffCanBeHeldOnTheSurface) {
   // hold_off_contacts (ours, off by default): the whole robot estimated 1 cm low while every switch
   // is off (the extrapolation clamps the contact slides to the surface). The thesis' weights
@@ -1032,6 +1058,83 @@ TEST(BipedController, WalksTenStepsAtHalfAMeterPerSecondOnTheNativePlant) {
   ASSERT_TRUE(w.mean_velocity.has_value());
   EXPECT_GT(*w.mean_velocity, 0.3);
   EXPECT_LT(*w.mean_velocity, 0.9);
+}
+
+TEST(BipedVelocityDemand, WalksBackwardsUnderADemandBelowZeroOrWhileTheMeanVelocityIsBelowTheThreshold) {
+  // Ours (`backwards`): 1 while v_d < 0, or while the torso's velocity low-passed with tau is
+  // below `below`. With T = 0.01, tau = 0.3 and the estimate moving at -1 m/s from rest, the
+  // low-pass is -(1 - (1 - T / tau)^k) after k cycles: -0.033 after one, -0.066 after two, so
+  // with below = -0.05 the signal turns on in the second cycle; one cycle at +1 m/s lifts the
+  // low-pass to -0.066 + (1 + 0.066) / 30 = -0.031: off again.
+  const model::Model m = model::load_model_file(kExamples + "/biped/biped.yaml");
+  const control::BipedParts parts(m);
+  const auto graph = [&](double demand) {
+    auto est = std::make_shared<control::EstimateKinematics>(m);
+    control::VelocityDemandOptions o;
+    o.velocity = {{0.0, demand}}, o.period = 0.01, o.backwards = "backwards", o.backward_below = -0.05, o.backward_tau = 0.3;
+    auto g = std::make_unique<control::Graph>();
+    g->input("time", 1), g->input("estimate", mechanics::StateVector(m).size());
+    g->add(std::make_unique<control::EstimateKinematicsNode>(est));
+    g->add(std::make_unique<control::VelocityDemand>(parts, est, o));
+    g->finalize();
+    g->reset();
+    return g;
+  };
+  model::State s(m);
+  mechanics::Kinematics kin(m);
+  mechanics::complete_state(m, mechanics::spanning_tree(m), s, kin);
+  const mechanics::StateVector sv(m);
+  const auto step = [&](control::Graph& g, double vx) {
+    control::Signals& sig = g.signals();
+    s.Xdot[parts.torso].x = vx;
+    sv.pack(s, sig[sig.id("estimate")]);
+    g.cycle();
+    return sig.scalar(sig.id("backwards"));
+  };
+  const auto forward = graph(0.3);
+  EXPECT_EQ(step(*forward, -1.0), 0.0);  // low-pass -0.033
+  EXPECT_EQ(step(*forward, -1.0), 1.0);  // -0.066
+  EXPECT_EQ(step(*forward, 1.0), 0.0);   // -0.031
+  const auto backward = graph(-0.2);     // a demand < 0 walks backwards whatever the motion
+  EXPECT_EQ(step(*backward, 1.0), 1.0);
+  control::VelocityDemandOptions bad;
+  bad.backwards = "backwards", bad.backward_tau = 0.0;
+  EXPECT_THROW(control::VelocityDemand(parts, std::make_shared<control::EstimateKinematics>(m), bad), std::invalid_argument);
+}
+
+TEST(BipedController, TurnsFromWalkingBackwardsToForwardsAsABackwardWalkerUntilItHasTurned) {
+  // One of the random velocity schedules (python/biped_grid.py --grid random --seed 1 --schedule
+  // 3 --velocities -0.5 1.0, run 4): from a bent start backwards at -0.157 m/s, then from 6 s to
+  // 9.8 s a ramp to +0.107. Measured: with `backward_motion` (the default) it walks the schedule's
+  // 40 s; with only the demand's sign deciding (`backward_motion: false`) the feet's lead, the
+  // step's start and end and the heels' share switch to the forward walk while the robot still
+  // walks backwards, and it falls at 10.17 s.
+  std::ifstream in(kExamples + "/biped/cases/walk_0.5.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const std::size_t at = yaml.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    yaml.replace(at, from.size(), to);
+  };
+  replace("  velocity: 0.5 ", "  velocity: [[0, -0.157], [6, -0.157], [9.778, 0.107]] ");
+  for (const char* leg : {"r", "l"}) {
+    replace(fmt::format("  knee_{}: 0.1\n", leg), fmt::format("  knee_{}: 0.191\n", leg));
+    replace(fmt::format("  ankle_{}: -0.15\n", leg), fmt::format("  ankle_{}: -0.284\n", leg));
+    replace(fmt::format("  hip_{}: 0.05\n", leg), fmt::format("  hip_{}: 0.003\n", leg));
+  }
+  const auto walk = [&](const std::string& key) {
+    std::string y = yaml;
+    y.insert(y.find('\n', y.find("\n  velocity: ") + 1), key);
+    return walk_for(control::load_scenario_string(y, "walk_0.5.yaml", kExamples + "/biped/cases"), 14.0);
+  };
+  const sim::WalkMetrics turned = walk("");
+  EXPECT_FALSE(turned.fell) << turned.fall_cause << " at " << turned.t_fall.value_or(-1);
+  EXPECT_GE(turned.steps, 4);  // measured 5 in 14 s (slow: -0.157, then +0.107 m/s)
+  const sim::WalkMetrics by_sign = walk("\n  backward_motion: false");
+  EXPECT_TRUE(by_sign.fell);
+  EXPECT_GT(by_sign.t_fall.value_or(0.0), 9.0);  // in the turn, not before it
 }
 
 TEST(BipedController, TheMeanVelocityIsTheDemandNotTheMinimum) {

@@ -70,15 +70,19 @@ struct BipedControllerOptions {
   /// Ours: moving backwards with no forward walk demanded, IS mirrors the forward case
   /// (StateDetectionOptions::is_mirrored).
   bool is_mirrored = true;
-  /// Ours, only while the demanded velocity is < 0 (docs/biped.md "Stopping and walking backwards"):
+  /// Ours, only while walking backwards (backward_below; docs/biped.md "Stopping and walking backwards"):
   /// the kept heel's share of its foot's load and that force's least weight
   /// (ContactForcesOptions::backward_heel_share, backward_heel_weight), the heel
   /// of a foot on its ball alone rolled down [rad/s] (DemandedAccelerationsOptions::heel_down), a
   /// step called and ended earlier [m] (StateDetectionOptions::backward_start, backward_end).
   double backward_heel_share = 0.2, backward_heel_weight = 1e-7, backward_heel_down = 1.5, backward_start = 0.03,
          backward_end = 0.05;
-  /// Ours [s], only while the demanded velocity is < 0: rule 7's lead (FeetCoordinationOptions::backward_lead).
+  /// Ours [s], only while walking backwards: rule 7's lead (FeetCoordinationOptions::backward_lead).
   double backward_lead = 1.0;
+  /// Ours: the robot walks backwards (the backward_* above, the mirrored IS) while the demand is < 0
+  /// and also while its torso's velocity, low-passed with backward_tau [s], is below backward_below
+  /// [m/s] (-inf: the demand alone; VelocityDemandOptions::backwards).
+  double backward_below = -0.05, backward_tau = 0.3;
   /// Ours, only while the demanded velocity is < 0: the rear stance knee bent in a wide stance the
   /// torso is held in [rad per m of width beyond backward_knee_width m]
   /// (DemandedAccelerationsOptions::knee_bend, knee_width); 0 = off.

@@ -47,6 +47,7 @@ namespace dyadic::control {
 struct DemandedAccelerationsOptions {
   std::string fuzzy = "fuzzy", feet = "feet demand", forces = "contact force demand", contact = "meas.contact";
   std::string velocity = "velocity demand";  ///< [1] its sign: walking backwards (heel_down)
+  std::string backwards{};  ///< [1] > 0.5: walking backwards (VelocityDemandOptions::backwards); empty: the demand < 0
   std::string demand = "acceleration demand", weights = "acceleration weights", contact_weights = "contact weights";
   /// Ours: the stepping foot's vertical demand (Table 6.14) is weighted 1e-4 SR (1 - TB_d_ball)(1 - TB_d_heel)
   /// also while it still touches (Table 6.15 weights it only in the air), so its last contact lifts.
@@ -113,7 +114,7 @@ class DemandedAccelerations final : public Node {
   DemandedAccelerationsOptions o_;
   std::vector<std::string> columns_;
   std::vector<int> limbs_;  ///< the bodies other than the torso, in Model::bodies order
-  SignalId fuzzy_, feet_, forces_, contact_, vel_, demand_, weights_, cw_;
+  SignalId fuzzy_, feet_, forces_, contact_, vel_, backwards_, demand_, weights_, cw_;
   std::array<bool, 2> heel_was_down_{true, true};  ///< per foot: its heel touched since it was last in the air
 };
 

@@ -15,12 +15,12 @@
 // 10) are one row with the summed weight and the weighted mean of their demands, which has the
 // same minimiser. Rules 7, 8 are the implicit rows A z + b = 0 with D1 = their weights.
 // Remark 6.1: for uneven terrain the step height would become X^_0_2 + 0.14.
-// Ours (`backward_lead`, only while the demanded velocity is < 0): rule 7 with its own lead, so a
-// backward step lands farther behind the torso (1.0 s against 0.8: docs/biped.md, "Stopping and
-// walking backwards").
+// Ours (`backward_lead`, only while walking backwards: the `backwards` signal of the demanded
+// velocity node): rule 7 with its own lead, so a backward step lands farther behind the torso
+// (1.0 s against 0.8: docs/biped.md, "Stopping and walking backwards").
 //
-// Inputs: `fuzzy` (state detection), the velocity demand [1] if `velocity` is named; the estimate
-// through a shared EstimateKinematics.
+// Inputs: `fuzzy` (state detection), `backwards` [1] if named; the estimate through a shared
+// EstimateKinematics.
 // Output: `feet demand` [6] = z.
 #pragma once
 
@@ -39,7 +39,7 @@ struct FeetCoordinationOptions {
   double press = -0.02;         ///< [m] rules 2, 4: a standing foot's demanded height
   double backward_lead = -1.0;  ///< [s] rule 7's lead while the demanded velocity is < 0 (< 0: `lead`)
   std::string fuzzy = "fuzzy", output = "feet demand";
-  std::string velocity{};       ///< the velocity demand [1]; read only for backward_lead
+  std::string backwards{};      ///< [1] > 0.5: walking backwards (VelocityDemandOptions::backwards); read only for backward_lead
 };
 
 class FeetCoordination final : public Node {
@@ -51,7 +51,7 @@ class FeetCoordination final : public Node {
   std::optional<ImplicitInfo> implicit() const override { return lsq_.info(); }
 
   /// Fills the task for the torso's x1, v1, the feet's x4, x7 and the fuzzy variables, solves it
-  /// and writes z (6); `backward`: the demanded velocity is < 0 (backward_lead). Tested on Example 6.8.
+  /// and writes z (6); `backward`: walking backwards (backward_lead). Tested on Example 6.8.
   void solve(double x1, double v1, double x4, double x7, std::span<const double> fuzzy, std::span<double> z,
              bool backward = false);
 
@@ -60,7 +60,7 @@ class FeetCoordination final : public Node {
   std::shared_ptr<const EstimateKinematics> est_;
   FeetCoordinationOptions o_;
   LsqTask lsq_;
-  SignalId fuzzy_, out_, vel_;
+  SignalId fuzzy_, out_, backwards_;
 };
 
 }  // namespace dyadic::control

@@ -10,7 +10,14 @@
 // at the demand and its mean 25-40 % above (docs/biped.md). The correction makes the mean velocity,
 // not the minimum, the demand's. With v_d = 0 the clip makes it 0: standing is the thesis'.
 //
-// Inputs: `time`, the estimate through a shared EstimateKinematics. Output: `velocity demand` [1].
+// Ours (`backwards`, one place for the nodes that walk backwards differently): 1 while v_d < 0,
+// and also while the torso's velocity, low-passed with backward_tau, is below backward_below —
+// so a robot still walking backwards under a demand that has turned forwards (or pushed
+// backwards) keeps stepping as a backward walker until it has turned (docs/biped.md, "Stopping
+// and walking backwards"); else 0.
+//
+// Inputs: `time`, the estimate through a shared EstimateKinematics. Outputs: `velocity demand` [1],
+// `backwards` [1] if named.
 #pragma once
 
 #include <memory>
@@ -32,6 +39,11 @@ struct VelocityDemandOptions {
   double mean_gain = 0.0;      ///< [1/s] k (0: the thesis' feed-forward v_d alone)
   double mean_tau = 1.0;       ///< [s] tau of the mean velocity's low-pass
   double max_fraction = 0.6;   ///< |c| <= max_fraction |v_d|
+  std::string backwards{};     ///< the output `backwards` [1]; empty: none
+  /// [m/s] the low-passed torso velocity below which the robot walks backwards under any demand;
+  /// -inf: only a demand < 0 makes it walk backwards.
+  double backward_below = -0.05;
+  double backward_tau = 0.3;   ///< [s] tau of that low-pass
 };
 
 class VelocityDemand final : public Node {
@@ -40,15 +52,15 @@ class VelocityDemand final : public Node {
                  std::string name = "demanded velocity");
   void bind(const Signals& signals) override;
   void evaluate(Signals& signals) override;
-  void reset() override { mean_ = correction_ = 0.0; }
+  void reset() override { mean_ = correction_ = moving_ = 0.0; }
 
  private:
   int torso_;
   std::shared_ptr<const EstimateKinematics> est_;
   VelocityDemandOptions o_;
   Interp demand_;
-  double mean_ = 0.0, correction_ = 0.0;
-  SignalId time_, out_;
+  double mean_ = 0.0, correction_ = 0.0, moving_ = 0.0;
+  SignalId time_, out_, backwards_;
 };
 
 }  // namespace dyadic::control

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <limits>
 #include <stdexcept>
 
 #include "dyadic/control/astrom_furuta.hpp"
@@ -162,7 +163,7 @@ std::any read_biped(const Reader& r, const Field& f, const sim::Scenario& sc) {
                                                             "dynamics_d1", "foot_level_k", "friction_margin", "static_speed", "knee_flex", "release_force", "is_hysteresis", "mean_gain", "mean_tau",
                                                             "balance_gain", "balance_one_sided", "hold_off_contacts", "ball_damping", "ball_weight", "heel_off_latch", "toe_off", "heel_roll", "is_mirrored",
                                                             "backward_heel_share", "backward_heel_weight", "backward_heel_down", "backward_start", "backward_end", "heel_down_forward",
-                                                            "backward_lead", "backward_knee_bend", "backward_knee_width", "fusion"});
+                                                            "backward_lead", "backward_knee_bend", "backward_knee_width", "backward_motion", "fusion"});
   BipedControllerOptions o;
   o.period = sc.sampling_period;
   if (auto v = m.optional("velocity")) {
@@ -203,6 +204,20 @@ std::any read_biped(const Reader& r, const Field& f, const sim::Scenario& sc) {
   if (auto v = m.optional("backward_end")) o.backward_end = r.nonnegative(*v);
   if (auto v = m.optional("heel_down_forward")) o.heel_down_forward = r.boolean(*v);
   if (auto v = m.optional("backward_lead")) o.backward_lead = r.nonnegative(*v);
+  if (auto bf = m.optional("backward_motion")) {
+    // Ours: walking backwards also while the torso's low-passed velocity is below `below` (false:
+    // only under a demand < 0).
+    if (!bf->node.IsMap()) {
+      if (!r.boolean(*bf)) o.backward_below = -std::numeric_limits<double>::infinity();
+    } else {
+      const Map bm(r, *bf, "the backward motion", {"below", "tau"});
+      if (auto v = bm.optional("below")) {
+        o.backward_below = r.number(*v);
+        if (!(o.backward_below <= 0)) r.fail(*v, fmt::format("must be <= 0 m/s (a velocity backwards), got {}", o.backward_below));
+      }
+      if (auto v = bm.optional("tau")) o.backward_tau = r.positive(*v);
+    }
+  }
   if (auto v = m.optional("backward_knee_bend")) o.backward_knee_bend = r.nonnegative(*v);
   if (auto v = m.optional("backward_knee_width")) o.backward_knee_width = r.nonnegative(*v);
   try {
