@@ -295,7 +295,7 @@ StandingForces standing_forces(const control::ContactForcesOptions& o) {
   fuzzy[fz::CR] = fuzzy[fz::CL] = 1.0;
   for (int i = 0; i < 4; ++i) fuzzy[fz::TB_d4 + i] = 1.0;
   StandingForces r;
-  node.compute(s, fuzzy, 0.5, r.torso, r.torso_w, r.f, r.fw);
+  node.compute(s, fuzzy, 0.5, r.torso, r.torso_w, r.f, r.fw, false);
   r.z.assign(node.z().begin(), node.z().end());
   return r;
 }
@@ -362,7 +362,7 @@ TEST(BipedContactForces, TheBalanceTermNeverHoldsTheRobotBackAgainstTheDemandedV
     control::DemandedContactForces node(m, parts, est, o);
     std::array<double, 3> torso{}, torso_w{};
     std::array<double, 8> f{}, fw{};
-    node.compute(s, fuzzy, velocity, torso, torso_w, f, fw);
+    node.compute(s, fuzzy, velocity, torso, torso_w, f, fw, velocity < 0);
     return node.z()[1];  // Xddot_1_1 of the solve: the balances allow it with both feet down
   };
   EXPECT_GT(lean, 0.035);
@@ -395,7 +395,7 @@ TEST(BipedContactForces, WalkingBackwardsTheKeptHeelsCarryTheirShareWithTheirWei
     control::DemandedContactForces node(m, parts, est, o);
     std::array<double, 3> torso{}, torso_w{};
     Out r;
-    node.compute(s, fuzzy, velocity, torso, torso_w, r.f, r.fw);
+    node.compute(s, fuzzy, velocity, torso, torso_w, r.f, r.fw, velocity < 0);
     r.z.assign(node.z().begin(), node.z().end());
     return r;
   };
@@ -443,7 +443,7 @@ TEST(BipedDemandedAccelerations, WalkingBackwardsAFootOnItsBallAloneIsRolledHeel
   const auto demand = [&](double velocity) {
     control::Graph g;
     g.input("fuzzy", fz::count), g.input("feet demand", 6), g.input("contact force demand", 8);
-    g.input("meas.contact", parts.num_switches), g.input("velocity demand", 1);
+    g.input("meas.contact", parts.num_switches), g.input("velocity demand", 1), g.input("backwards", 1);
     control::DemandedAccelerationsOptions o;
     o.ball_damping = 10.0, o.heel_down = 1.5;
     auto& node = g.add(std::make_unique<control::DemandedAccelerations>(m, parts, est, o));
@@ -452,6 +452,7 @@ TEST(BipedDemandedAccelerations, WalkingBackwardsAFootOnItsBallAloneIsRolledHeel
     auto sw = sig[sig.id("meas.contact")];
     for (int c = 0; c < 4; ++c) sw[parts.contacts[c].switch_index] = c == 1 ? 0.0 : 1.0;  // heel_r off
     sig[sig.id("velocity demand")][0] = velocity;
+    sig[sig.id("backwards")][0] = velocity < 0 ? 1.0 : 0.0;
     g.cycle();
     return right_foot_roll(m, parts, sig, node);
   };
@@ -490,7 +491,7 @@ TEST(BipedDemandedAccelerations, WalkingForwardsAStanceHeelLiftedUnderTheTorsoIs
     EXPECT_GT(x1, heel + 0.05);
     control::Graph g;
     g.input("fuzzy", fz::count), g.input("feet demand", 6), g.input("contact force demand", 8);
-    g.input("meas.contact", parts.num_switches), g.input("velocity demand", 1);
+    g.input("meas.contact", parts.num_switches), g.input("velocity demand", 1), g.input("backwards", 1);
     control::DemandedAccelerationsOptions o;
     o.ball_damping = 10.0, o.heel_down = 1.5, o.heel_down_forward = c.on;
     auto& node = g.add(std::make_unique<control::DemandedAccelerations>(m, parts, est, o));
@@ -1071,7 +1072,7 @@ TEST(BipedVelocityDemand, WalksBackwardsUnderADemandBelowZeroOrWhileTheMeanVeloc
   const auto graph = [&](double demand) {
     auto est = std::make_shared<control::EstimateKinematics>(m);
     control::VelocityDemandOptions o;
-    o.velocity = {{0.0, demand}}, o.period = 0.01, o.backwards = "backwards", o.backward_below = -0.05, o.backward_tau = 0.3;
+    o.velocity = {{0.0, demand}}, o.period = 0.01, o.backward_below = -0.05, o.backward_tau = 0.3;
     auto g = std::make_unique<control::Graph>();
     g->input("time", 1), g->input("estimate", mechanics::StateVector(m).size());
     g->add(std::make_unique<control::EstimateKinematicsNode>(est));
@@ -1098,7 +1099,7 @@ TEST(BipedVelocityDemand, WalksBackwardsUnderADemandBelowZeroOrWhileTheMeanVeloc
   const auto backward = graph(-0.2);     // a demand < 0 walks backwards whatever the motion
   EXPECT_EQ(step(*backward, 1.0), 1.0);
   control::VelocityDemandOptions bad;
-  bad.backwards = "backwards", bad.backward_tau = 0.0;
+  bad.backward_tau = 0.0;
   EXPECT_THROW(control::VelocityDemand(parts, std::make_shared<control::EstimateKinematics>(m), bad), std::invalid_argument);
 }
 

@@ -31,7 +31,7 @@ DemandedContactForces::DemandedContactForces(const model::Model& model, const Bi
                                              std::string name)
     : Node(std::move(name), Level::coordination), m_(model), p_(parts), est_(std::move(estimate)), o_(std::move(o)), lsq_(forces_pattern()) {
   inputs_ = {{o_.fuzzy, fuzzy::count, "state detection"}, {o_.velocity, 1, "Xdot_d1_1 (feed-forward)"}};
-  if (!o_.backwards.empty()) inputs_.push_back({o_.backwards, 1, "1: walking backwards"});
+  inputs_.push_back({o_.backwards, 1, "1: walking backwards"});
   outputs_ = {{o_.torso_demand, 3, "realisable omegadot_d1_3, Xddot_d1_1, Xddot_d1_2"},
               {o_.torso_weights, 3, "Table 6.13: d_omegadot3, d_xddot1, d_xddot2"},
               {o_.force_demand, 8, "(6.32), (6.33): f_da1, f_da2 of ball_r, heel_r, ball_l, heel_l"},
@@ -44,13 +44,13 @@ DemandedContactForces::DemandedContactForces(const model::Model& model, const Bi
 
 void DemandedContactForces::bind(const Signals& s) {
   fuzzy_ = s.id(o_.fuzzy), vel_ = s.id(o_.velocity);
-  if (!o_.backwards.empty()) backwards_ = s.id(o_.backwards);
+  backwards_ = s.id(o_.backwards);
   td_ = s.id(o_.torso_demand), tw_ = s.id(o_.torso_weights), fd_ = s.id(o_.force_demand), fw_ = s.id(o_.force_weights);
 }
 
 void DemandedContactForces::compute(const model::State& s, std::span<const double> f, double velocity, std::span<double> torso,
                                     std::span<double> torso_w, std::span<double> force, std::span<double> force_w,
-                                    std::optional<bool> backwards) {
+                                    bool backwards) {
   using namespace fuzzy;
   const int t = p_.torso;
   const double g = -m_.gravity.y, m1 = m_.bodies[t].mass, I1 = m_.bodies[t].inertia.z;
@@ -100,7 +100,7 @@ void DemandedContactForces::compute(const model::State& s, std::span<const doubl
     std::array<bool, 4> held{};
     std::array<double, 4> floors{};
     for (int c = 0; c < 4; ++c) floors[c] = o_.min_normal * f[TB_d4 + c];
-    if (o_.backward_heel_share > 0 && backwards.value_or(velocity < 0))  // ours: backward_heel_share
+    if (o_.backward_heel_share > 0 && backwards)  // ours: backward_heel_share
       for (int foot = 0; foot < 2; ++foot) {
         const int ball = 2 * foot, heel = 2 * foot + 1;
         if (f[TB_d4 + ball] < 0.5 || f[TB_d4 + heel] < 0.5) continue;
@@ -140,8 +140,7 @@ void DemandedContactForces::compute(const model::State& s, std::span<const doubl
 }
 
 void DemandedContactForces::evaluate(Signals& sig) {
-  const std::optional<bool> backwards = o_.backwards.empty() ? std::nullopt : std::optional<bool>(sig.scalar(backwards_) > 0.5);
-  compute(est_->state(), sig[fuzzy_], sig.scalar(vel_), sig[td_], sig[tw_], sig[fd_], sig[fw_], backwards);
+  compute(est_->state(), sig[fuzzy_], sig.scalar(vel_), sig[td_], sig[tw_], sig[fd_], sig[fw_], sig.scalar(backwards_) > 0.5);
 }
 
 }  // namespace dyadic::control

@@ -48,7 +48,7 @@ struct ContactForcesOptions {
   /// contact points to keep (TB_d >= 0.5), x_com the whole robot's; 0 = the thesis' (6.29).
   double balance_gain = 5.0;
   bool balance_one_sided = true;  ///< ours: the balance term does not oppose a demanded velocity
-  /// Ours (0: off), only while walking backwards (`backwards`, else a demand < 0): in the realisable re-solve the heel of
+  /// Ours (0: off), only while walking backwards (`backwards`): in the realisable re-solve the heel of
   /// a foot whose ball and heel are both kept is held at least at this share of the foot's load
   /// (the first solve's f^_ball_2 + f^_heel_2). Walking backwards the demands put the centre of
   /// pressure on the balls (the heels at 4 N), the ankle stands over the heel, and a heel lifted
@@ -58,7 +58,7 @@ struct ContactForcesOptions {
   /// weight (Table 6.13's d_fa2 is about 3e-9 at 170 N: the plan lifted the heel regardless).
   double backward_heel_weight = 0.0;
   std::string fuzzy = "fuzzy", velocity = "velocity demand";
-  std::string backwards{};  ///< [1] > 0.5: walking backwards (VelocityDemandOptions::backwards); empty: the demand < 0
+  std::string backwards = "backwards";  ///< [1] > 0.5: walking backwards (VelocityDemandOptions::backwards)
   std::string torso_demand = "torso demand", torso_weights = "torso weights";
   std::string force_demand = "contact force demand", force_weights = "contact force weights";
 };
@@ -72,10 +72,10 @@ class DemandedContactForces final : public Node {
   std::optional<ImplicitInfo> implicit() const override { return lsq_.info(); }
 
   /// The subtask for a state, the fuzzy variables and the demanded velocity; writes the four outputs.
-  /// `backwards`: walking backwards (backward_heel_share); default: the demand < 0.
+  /// `backwards`: walking backwards (backward_heel_share).
   void compute(const model::State& s, std::span<const double> fuzzy, double velocity, std::span<double> torso,
                std::span<double> torso_w, std::span<double> force, std::span<double> force_w,
-               std::optional<bool> backwards = std::nullopt);
+               bool backwards);
   /// z of the last solve (11), before post-processing.
   std::span<const double> z() const { return lsq_.z(); }
 

@@ -64,7 +64,7 @@ std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::
   g->add(std::make_unique<EstimateKinematicsNode>(est));
   VelocityDemandOptions vdo;
   vdo.velocity = o.velocity, vdo.period = o.period, vdo.mean_gain = o.mean_gain, vdo.mean_tau = o.mean_tau;
-  vdo.backwards = "backwards", vdo.backward_below = o.backward_below, vdo.backward_tau = o.backward_tau;
+  vdo.backward_below = o.backward_below, vdo.backward_tau = o.backward_tau;
   g->add(std::make_unique<VelocityDemand>(p, est, vdo));
   BoundaryTestOptions bt;
   bt.dofs = {p.knee_r, p.ankle_r, p.knee_l, p.ankle_l, p.arm_dofs[1], p.arm_dofs[3]};
@@ -77,24 +77,24 @@ std::unique_ptr<Graph> build_biped_controller(const model::Model& m, const std::
   sd.boundary_width = static_cast<int>(bounded.size());
   sd.is_hysteresis = o.is_hysteresis;
   sd.heel_off_latch = o.heel_off_latch, sd.toe_off = o.toe_off, sd.is_mirrored = o.is_mirrored;
-  sd.backward_start = o.backward_start, sd.backward_end = o.backward_end, sd.backwards = "backwards";
+  sd.backward_start = o.backward_start, sd.backward_end = o.backward_end;
   for (int i = 0; i < 4; ++i)
     sd.tb_index[i] = static_cast<int>(std::find(bounded.begin(), bounded.end(), p.contacts[i].normal) - bounded.begin());
   g->add(std::make_unique<StateDetection>(p, est, sd));
   FeetCoordinationOptions fc;
   fc.lead = o.lead, fc.step_height = o.step_height;
-  fc.backward_lead = o.backward_lead, fc.backwards = "backwards";
+  fc.backward_lead = o.backward_lead;
   g->add(std::make_unique<FeetCoordination>(p, est, fc));
   ContactForcesOptions cf;
   cf.height = o.height, cf.mu0 = m.dofs[p.contacts[0].tangent].friction;
   cf.balance_gain = o.balance_gain, cf.balance_one_sided = o.balance_one_sided;
-  cf.backward_heel_share = o.backward_heel_share, cf.backward_heel_weight = o.backward_heel_weight, cf.backwards = "backwards";
+  cf.backward_heel_share = o.backward_heel_share, cf.backward_heel_weight = o.backward_heel_weight;
   g->add(std::make_unique<DemandedContactForces>(m, p, est, cf));
   DemandedAccelerationsOptions da;
   da.swing_lift = o.swing_lift, da.foot_level_k = o.foot_level_k, da.knee_flex = o.knee_flex;
   da.ball_damping = o.ball_damping, da.ball_weight = o.ball_weight, da.heel_roll = o.heel_roll;
   da.heel_down = o.backward_heel_down, da.heel_down_forward = o.heel_down_forward;
-  da.knee_bend = o.backward_knee_bend, da.knee_width = o.backward_knee_width, da.backwards = "backwards";
+  da.knee_bend = o.backward_knee_bend, da.knee_width = o.backward_knee_width;
   auto& acc = g->add(std::make_unique<DemandedAccelerations>(m, p, est, da));
 
   // ---- execution ----------------------------------------------------------------------------

@@ -47,7 +47,7 @@ namespace dyadic::control {
 struct DemandedAccelerationsOptions {
   std::string fuzzy = "fuzzy", feet = "feet demand", forces = "contact force demand", contact = "meas.contact";
   std::string velocity = "velocity demand";  ///< [1] its sign: walking backwards (heel_down)
-  std::string backwards{};  ///< [1] > 0.5: walking backwards (VelocityDemandOptions::backwards); empty: the demand < 0
+  std::string backwards = "backwards";  ///< [1] > 0.5: walking backwards (VelocityDemandOptions::backwards)
   std::string demand = "acceleration demand", weights = "acceleration weights", contact_weights = "contact weights";
   /// Ours: the stepping foot's vertical demand (Table 6.14) is weighted 1e-4 SR (1 - TB_d_ball)(1 - TB_d_heel)
   /// also while it still touches (Table 6.15 weights it only in the air), so its last contact lifts.

@@ -19,14 +19,14 @@ FeetCoordination::FeetCoordination(const BipedParts& parts, std::shared_ptr<cons
                                    FeetCoordinationOptions o, std::string name)
     : Node(std::move(name), Level::coordination), p_(parts), est_(std::move(estimate)), o_(std::move(o)), lsq_(feet_pattern()) {
   inputs_ = {{o_.fuzzy, fuzzy::count, "state detection"}};
-  if (!o_.backwards.empty()) inputs_.push_back({o_.backwards, 1, "1: walking backwards"});
+  inputs_.push_back({o_.backwards, 1, "1: walking backwards"});
   outputs_ = {{o_.output, 6, "X_d4_1 X_d4_2 X_d7_1 X_d7_2 Xdot_d4_1 Xdot_d7_1 (6.23)"}};
   std::fill(lsq_.values().a.begin(), lsq_.values().a.end(), -1.0);
 }
 
 void FeetCoordination::bind(const Signals& s) {
   fuzzy_ = s.id(o_.fuzzy), out_ = s.id(o_.output);
-  if (!o_.backwards.empty()) backwards_ = s.id(o_.backwards);
+  backwards_ = s.id(o_.backwards);
 }
 
 void FeetCoordination::solve(double x1, double v1, double x4, double x7, std::span<const double> f, std::span<double> z,
@@ -55,7 +55,7 @@ void FeetCoordination::solve(double x1, double v1, double x4, double x7, std::sp
 
 void FeetCoordination::evaluate(Signals& sig) {
   const model::State& s = est_->state();
-  const bool backward = !o_.backwards.empty() && sig[backwards_][0] > 0.5;
+  const bool backward = sig[backwards_][0] > 0.5;
   solve(s.X[p_.torso].x, s.Xdot[p_.torso].x, s.X[p_.foot_r].x, s.X[p_.foot_l].x, sig[fuzzy_], sig[out_], backward);
 }
 

@@ -39,7 +39,7 @@ struct FeetCoordinationOptions {
   double press = -0.02;         ///< [m] rules 2, 4: a standing foot's demanded height
   double backward_lead = -1.0;  ///< [s] rule 7's lead while the demanded velocity is < 0 (< 0: `lead`)
   std::string fuzzy = "fuzzy", output = "feet demand";
-  std::string backwards{};      ///< [1] > 0.5: walking backwards (VelocityDemandOptions::backwards); read only for backward_lead
+  std::string backwards = "backwards";  ///< [1] > 0.5: walking backwards (VelocityDemandOptions::backwards); read for backward_lead
 };
 
 class FeetCoordination final : public Node {

@@ -24,7 +24,7 @@ StateDetection::StateDetection(const BipedParts& parts, std::shared_ptr<const Es
              {o_.boundary_active, o_.boundary_width, "boundary flags TB_a2 (previous cycle)"},
              {o_.output, fuzzy::count, "TB_d of the previous cycle (Table 6.10)"},
              {o_.velocity, 1, "Xdot_d1_1 (its sign: the walking direction, toe_off)"}};
-  if (!o_.backwards.empty()) inputs_.push_back({o_.backwards, 1, "1: walking backwards"});
+  inputs_.push_back({o_.backwards, 1, "1: walking backwards"});
   outputs_ = {{o_.output, fuzzy::count, "IS RL ER EL CR CL ST BP SR_d SL_d SR SL TB_d4_2 TB_d5_2 TB_d9_2 TB_d10_2"},
               {o_.kept, 4, "TB_d4_2 TB_d5_2 TB_d9_2 TB_d10_2: the contacts to keep"}};
 }
@@ -32,7 +32,7 @@ StateDetection::StateDetection(const BipedParts& parts, std::shared_ptr<const Es
 void StateDetection::bind(const Signals& s) {
   contact_ = s.id(o_.contact), tb_ = s.id(o_.boundary_active), out_ = s.id(o_.output), kept_ = s.id(o_.kept);
   vel_ = s.id(o_.velocity);
-  if (!o_.backwards.empty()) backwards_ = s.id(o_.backwards);
+  backwards_ = s.id(o_.backwards);
 }
 
 void StateDetection::compute(double x1, double v1, double v1y, double x4, double v4, double x7, double v7,
@@ -99,7 +99,7 @@ void StateDetection::evaluate(Signals& sig) {
   }
   Ours ours;
   ours.rl = o_.rl_hysteresis > 0 ? (right_ ? 1.0 : 0.0) : -1.0, ours.is_band = o_.is_hysteresis, ours.is_prev = is_prev;
-  const bool backwards = o_.backwards.empty() ? sig[vel_][0] < 0.0 : sig[backwards_][0] > 0.5;
+  const bool backwards = sig[backwards_][0] > 0.5;
   ours.is_mirrored = o_.is_mirrored && (sig[vel_][0] <= 0.0 || backwards);  // only where no forward walk is demanded or made
   ours.flat = {heel_left_[0] ? 0.0 : 1.0, heel_left_[1] ? 0.0 : 1.0};
   if (backwards) ours.backward_start = o_.backward_start, ours.backward_end = o_.backward_end;

@@ -81,7 +81,7 @@ struct StateDetectionOptions {
   double backward_start = 0.0;        ///< [m] walking backwards (demand < 0), a step called this much earlier
   double backward_end = 0.0;          ///< [m] walking backwards (demand < 0), a step ended this much earlier
   std::string velocity = "velocity demand";  ///< [1] its sign is the walking direction (toe_off, is_mirrored)
-  std::string backwards{};  ///< [1] > 0.5: walking backwards (VelocityDemandOptions::backwards); empty: the demand < 0
+  std::string backwards = "backwards";  ///< [1] > 0.5: walking backwards (VelocityDemandOptions::backwards)
 };
 
 /// Our additions to Tables 6.8-6.10, as compute() takes them (each neutral by default).

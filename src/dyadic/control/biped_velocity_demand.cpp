@@ -9,17 +9,14 @@ VelocityDemand::VelocityDemand(const BipedParts& parts, std::shared_ptr<const Es
                                VelocityDemandOptions o, std::string name)
     : Node(std::move(name), Level::coordination), torso_(parts.torso), est_(std::move(estimate)), o_(std::move(o)), demand_(o_.velocity) {
   inputs_ = {{o_.time, 1, "t [s]"}};
-  outputs_ = {{o_.output, 1, "Xdot_d1_1 [m/s]"}};
-  if (!o_.backwards.empty()) {
-    if (!(o_.backward_tau > 0) || !(o_.backward_below <= 0))
-      throw std::invalid_argument(this->name() + ": backward_tau must be > 0 and backward_below <= 0");
-    outputs_.push_back({o_.backwards, 1, "1: walking backwards (v_d < 0, or the torso's mean velocity below backward_below)"});
-  }
+  if (!(o_.backward_tau > 0) || !(o_.backward_below <= 0))
+    throw std::invalid_argument(this->name() + ": backward_tau must be > 0 and backward_below <= 0");
+  outputs_ = {{o_.output, 1, "Xdot_d1_1 [m/s]"},
+              {o_.backwards, 1, "1: walking backwards (v_d < 0, or the torso's mean velocity below backward_below)"}};
 }
 
 void VelocityDemand::bind(const Signals& s) {
-  time_ = s.id(o_.time), out_ = s.id(o_.output);
-  if (!o_.backwards.empty()) backwards_ = s.id(o_.backwards);
+  time_ = s.id(o_.time), out_ = s.id(o_.output), backwards_ = s.id(o_.backwards);
 }
 
 void VelocityDemand::evaluate(Signals& sig) {
@@ -33,10 +30,8 @@ void VelocityDemand::evaluate(Signals& sig) {
     correction_ = vd >= 0 ? limit(-bound, 0.0, c) : limit(0.0, -bound, c);
   }
   sig.scalar(out_) = vd + correction_;
-  if (!o_.backwards.empty()) {
-    moving_ += o_.period / o_.backward_tau * (est_->state().Xdot[torso_].x - moving_);
-    sig.scalar(backwards_) = vd < 0.0 || moving_ < o_.backward_below ? 1.0 : 0.0;
-  }
+  moving_ += o_.period / o_.backward_tau * (est_->state().Xdot[torso_].x - moving_);
+  sig.scalar(backwards_) = vd < 0.0 || moving_ < o_.backward_below ? 1.0 : 0.0;
 }
 
 }  // namespace dyadic::control

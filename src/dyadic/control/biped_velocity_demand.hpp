@@ -39,7 +39,7 @@ struct VelocityDemandOptions {
   double mean_gain = 0.0;      ///< [1/s] k (0: the thesis' feed-forward v_d alone)
   double mean_tau = 1.0;       ///< [s] tau of the mean velocity's low-pass
   double max_fraction = 0.6;   ///< |c| <= max_fraction |v_d|
-  std::string backwards{};     ///< the output `backwards` [1]; empty: none
+  std::string backwards = "backwards";  ///< the output [1]: 1 while walking backwards
   /// [m/s] the low-passed torso velocity below which the robot walks backwards under any demand;
   /// -inf: only a demand < 0 makes it walk backwards.
   double backward_below = -0.05;
