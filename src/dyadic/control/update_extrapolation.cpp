@@ -24,17 +24,18 @@ UpdateExtrapolation::UpdateExtrapolation(const model::Model& model, UpdateExtrap
       vel_lsq_(vel_task_.pattern()),
       link_of_dof_(pin_spinors(model)) {
   const size_t nm = o_.measured.size();
-  if (o_.fusion.p_q.empty()) o_.fusion.p_q.assign(nm, 1.0);
-  if (o_.fusion.p_qdot.empty()) o_.fusion.p_qdot.assign(nm, 1.0);
-  if (o_.fusion.k_q_qdot.empty()) o_.fusion.k_q_qdot.assign(nm, 0.0);
-  if (o_.fusion.k_qdot_q.empty()) o_.fusion.k_qdot_q.assign(nm, 0.0);
-  if (o_.fusion.p_q.size() != nm || o_.fusion.p_qdot.size() != nm || o_.fusion.k_q_qdot.size() != nm || o_.fusion.k_qdot_q.size() != nm)
+  FusionGains& f = o_.fusion;
+  if (f.p_q.empty()) f.p_q.assign(nm, 1.0);
+  if (f.p_qdot.empty()) f.p_qdot.assign(nm, 1.0);
+  if (f.k_q_qdot.empty()) f.k_q_qdot.assign(nm, 0.0);
+  if (f.k_qdot_q.empty()) f.k_qdot_q.assign(nm, 0.0);
+  if (f.p_q.size() != nm || f.p_qdot.size() != nm || f.k_q_qdot.size() != nm || f.k_qdot_q.size() != nm)
     throw std::invalid_argument(this->name() + ": p_q, p_qdot and the cross gains need one value per measured dof");
   for (size_t i = 0; i < nm; ++i)
-    if (!std::isfinite(o_.fusion.k_q_qdot[i]) || !std::isfinite(o_.fusion.k_qdot_q[i]))
+    if (!std::isfinite(f.k_q_qdot[i]) || !std::isfinite(f.k_qdot_q[i]))
       throw std::invalid_argument(this->name() + ": the cross gains must be finite");
   for (size_t i = 0; i < nm; ++i) {
-    if (!(o_.fusion.p_q[i] >= 0 && o_.fusion.p_q[i] <= 1 && o_.fusion.p_qdot[i] >= 0 && o_.fusion.p_qdot[i] <= 1))
+    if (!(f.p_q[i] >= 0 && f.p_q[i] <= 1 && f.p_qdot[i] >= 0 && f.p_qdot[i] <= 1))
       throw std::invalid_argument(this->name() + ": p of (6.6) must lie in [0, 1]");
     const int d = o_.measured[i];
     if (d < 0 || d >= static_cast<int>(model.dofs.size())) throw std::invalid_argument(this->name() + ": measured dof out of range");
@@ -42,7 +43,8 @@ UpdateExtrapolation::UpdateExtrapolation(const model::Model& model, UpdateExtrap
   if (!(o_.dt > 0)) throw std::invalid_argument(this->name() + ": dt must be > 0");
   for (int d : o_.measured)
     if (model.dofs[d].kind == model::DofKind::rotation && link_of_dof_[d] < 0)
-      throw std::invalid_argument(this->name() + ": measured dof '" + model.dofs[d].name + "' is part of a ball joint (only pins and slides can be measured)");
+      throw std::invalid_argument(this->name() + ": measured dof '" + model.dofs[d].name +
+                                  "' is part of a ball joint (only pins and slides can be measured)");
   const int nmi = static_cast<int>(nm);
   inputs_ = {{o_.q, nmi, "measured coordinates"}, {o_.qdot, nmi, "measured rates"},
              {o_.estimate, sv_.size(), "estimate at t"}, {o_.accelerations, accelerations_width(model), "predicted accelerations"}};
@@ -146,6 +148,7 @@ void UpdateExtrapolation::evaluate(Signals& sig) {
     }
     // Update: the measured variables move towards their measurements by p (6.6), and by the cross
     // gains of a steady-state fusion towards the other one's (steady_state_fusion.hpp).
+    const FusionGains& f = o_.fusion;
     for (size_t i = 0; i < o_.measured.size(); ++i) {
       const int d = o_.measured[i];
       const model::Dof& dof = m_.dofs[d];
@@ -153,13 +156,13 @@ void UpdateExtrapolation::evaluate(Signals& sig) {
         const double phi = sim::dof_coordinate(m_, s_, d);  // the sensors' angle of the pin
         double& rate = s_.theta[dof.index_in_kind];
         const double dq = std::remainder(q[i] - phi, 2.0 * M_PI), dv = qdot[i] - rate;
-        s_.link_spinor[link_of_dof_[d]] = ga::from_axis_angle(dof.axis, phi + o_.fusion.p_q[i] * dq + o_.fusion.k_q_qdot[i] * dv);
-        rate += impact ? dv : o_.fusion.p_qdot[i] * dv + o_.fusion.k_qdot_q[i] * dq;
+        s_.link_spinor[link_of_dof_[d]] = ga::from_axis_angle(dof.axis, phi + f.p_q[i] * dq + f.k_q_qdot[i] * dv);
+        rate += impact ? dv : f.p_qdot[i] * dv + f.k_qdot_q[i] * dq;
       } else {
         double &s = s_.s[dof.index_in_kind], &rate = s_.sdot[dof.index_in_kind];
         const double dq = q[i] - s, dv = qdot[i] - rate;
-        s += o_.fusion.p_q[i] * dq + o_.fusion.k_q_qdot[i] * dv;
-        rate += impact ? dv : o_.fusion.p_qdot[i] * dv + o_.fusion.k_qdot_q[i] * dq;
+        s += f.p_q[i] * dq + f.k_q_qdot[i] * dv;
+        rate += impact ? dv : f.p_qdot[i] * dv + f.k_qdot_q[i] * dq;
       }
     }
   }
