@@ -109,10 +109,10 @@ int run_simulate(const SimulateOptions& o) {
   bar.finish();
   // A plant that fails (e.g. the native plant's integration after the robot fell) ends the run:
   // an outcome, not an error. One line on stderr (also with --quiet), exit status 0.
-  if (r.stopped)
+  if (r.stopped())
     fmt::print(stderr, "simulate: the run stopped at t = {:.6g} s of {:.6g} s: {}\n", r.t_end,
                static_cast<double>(sc.periods) * sc.sampling_period, r.ended_reason);
-  else if (!r.completed)
+  else if (r.plant_failed())
     fmt::print(stderr, "simulate: the run ended at t = {:.6g} s of {:.6g} s (last sample {:.6g} s): {}; {}/summary.json has "
                        "\"completed\": false\n",
                r.ended_t, static_cast<double>(sc.periods) * sc.sampling_period, r.t_end, one_line(r.ended_reason), o.out);

@@ -175,7 +175,7 @@ TEST(Simbicon, WalksThroughATwentyNewtonSecondPushOnBothPlantsButNotFourHundred)
       sim::Sensors sensors(sc.model, sc.measurement);
       sim::WalkRecorder walk(sc.model);
       const sim::RunSummary r = sim::run(*plant, *c, sensors, sim::initial_state(sc), sim::run_setup(sc), &walk);
-      if (!r.completed) walk.plant_failed(r.ended_t);
+      if (r.plant_failed()) walk.plant_failed(r.ended_t);
       ASSERT_EQ(r.disturbances.size(), 1u) << backend;
       const sim::WalkMetrics w = walk.metrics();
       if (p == -20.0) {

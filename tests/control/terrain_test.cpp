@@ -37,7 +37,7 @@ Walked walk_scenario(sim::Scenario sc, double seconds, const std::string& plant_
   o.ground = sc.ground;
   sim::WalkRecorder walk(sc.model, o);
   Walked w{{}, sim::run(*plant, *c, sensors, sim::initial_state(sc), sim::run_setup(sc), &walk)};
-  if (!w.run.completed) walk.plant_failed(w.run.ended_t);
+  if (w.run.plant_failed()) walk.plant_failed(w.run.ended_t);
   w.walk = walk.metrics();
   return w;
 }
@@ -72,7 +72,7 @@ Feet feet(const sim::Scenario& sc, const sim::RunSummary& r) {
 // mean_gain 0, it did not catch: 19.9 m, 29 strikes).
 TEST(BipedTerrain, AStepUpOfThreeCentimetresIsWalkedOver) {
   const Walked w = walk_case("step_up_3cm", 20.0);
-  EXPECT_TRUE(w.run.completed);
+  EXPECT_TRUE(w.run.completed());
   EXPECT_FALSE(w.walk.fell) << w.walk.fall_cause << " at " << w.walk.t_fall.value_or(-1);
   EXPECT_GE(w.walk.steps, 8);
   const Feet f = feet(load_case("step_up_3cm"), w.run);
@@ -93,7 +93,7 @@ TEST(BipedTerrain, AStepUpOfThreeCentimetresIsWalkedOverOnTheMujocoPlant) {
   ASSERT_EQ(as_mujoco.contact_debounce_off, 2);
   sc.measurement.contact_debounce_on = 1, sc.measurement.contact_debounce_off = 2;
   const Walked w = walk_scenario(sc, 20.0, "mujoco");
-  EXPECT_TRUE(w.run.completed);
+  EXPECT_TRUE(w.run.completed());
   EXPECT_FALSE(w.walk.fell) << w.walk.fall_cause << " at " << w.walk.t_fall.value_or(-1);
   EXPECT_GE(w.walk.steps, 8);
   const Feet f = feet(sc, w.run);
@@ -119,7 +119,7 @@ TEST(BipedTerrain, AStepDownOfThreeCentimetresIsWalkedOver) {
 TEST(BipedTerrain, TheSimbiconBaselineWalksUpAndDownAFivePercentSlope) {
   for (const char* c : {"simbicon_slope_up_5pct", "simbicon_slope_down_5pct"}) {
     const Walked w = walk_case(c, 10.0);
-    EXPECT_TRUE(w.run.completed) << c;
+    EXPECT_TRUE(w.run.completed()) << c;
     EXPECT_FALSE(w.walk.fell) << c << ": " << w.walk.fall_cause << " at " << w.walk.t_fall.value_or(-1);
     EXPECT_GT(w.walk.distance, 5.0) << c;  // 3 m and more on the slope
     EXPECT_LT(w.walk.max_penetration, 1e-9) << c;

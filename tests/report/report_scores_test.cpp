@@ -117,10 +117,10 @@ TEST(BipedEnding, FallOrFailedRunFailsAndHalfTheDemandSucceeds) {
   EXPECT_TRUE(rbp::ending(fell, done, 0.5).failed);
   EXPECT_FALSE(rbp::ending(fell, done, 0.5).succeeded);
   sim::RunSummary ended = done;
-  ended.completed = false, ended.ended_t = 7.5, ended.t_end = 7.5;
+  ended.ending = sim::RunEnding::plant_failed, ended.ended_t = 7.5, ended.t_end = 7.5;
   EXPECT_TRUE(rbp::ending(walked(0.5), ended, 0.5).failed);
   sim::RunSummary stopped = ended;  // stop_after_fall: the fall decides, not the early end
-  stopped.stopped = true;
+  stopped.ending = sim::RunEnding::stopped;
   EXPECT_TRUE(rbp::ending(fell, stopped, 0.5).failed);
   EXPECT_FALSE(rbp::ending(walked(0.5), stopped, 0.5).failed);
   // Standing (demanded 0) without a mean velocity: no success.
@@ -140,11 +140,11 @@ TEST(BipedStatement, SaysHowTheRunEnded) {
   stood.distance = 0.004;
   EXPECT_EQ(rbp::statement(stood, done, 10.0), "stood 10 s without a step, torso moved 0.00 m");
   sim::RunSummary ended = done;
-  ended.completed = false, ended.ended_t = 7.5;
+  ended.ending = sim::RunEnding::plant_failed, ended.ended_t = 7.5;
   EXPECT_EQ(rbp::statement(stood, ended, 10.0),
             "did not fall, but the run ended at t = 7.50 s; the plant failed at t = 7.50 s of 10 s");
   sim::RunSummary stopped = ended;  // stop_after_fall: 0.5 s after a fall at 3.2 s
-  stopped.stopped = true, stopped.ended_t = stopped.t_end = 3.7;
+  stopped.ending = sim::RunEnding::stopped, stopped.ended_t = stopped.t_end = 3.7;
   EXPECT_EQ(rbp::statement(fell, stopped, 10.0), "fell at t = 3.20 s (torso low) after 1 step; the run stopped at t = 3.70 s of 10 s");
 }
 

@@ -166,8 +166,8 @@ TEST(ScenarioRun, StopAfterFallEndsTheRunThatLongAfterTheFallAndKeepsTheWalksMet
   const report::ScenarioRun on = report::run_scenario(sc, sc.plant_backend(), nullptr);
   ASSERT_TRUE(stopped.walk && on.walk);
   ASSERT_TRUE(stopped.walk->fell);
-  EXPECT_TRUE(stopped.summary.stopped);
-  EXPECT_FALSE(stopped.summary.completed);
+  EXPECT_TRUE(stopped.summary.stopped());
+  EXPECT_FALSE(stopped.summary.completed());
   EXPECT_NEAR(stopped.summary.t_end, *stopped.walk->t_fall + 0.5, 1e-9);
   EXPECT_LT(stopped.summary.max_abs_u_applied, 1e4);
   EXPECT_EQ(stopped.walk->t_fall, on.walk->t_fall);
@@ -176,8 +176,8 @@ TEST(ScenarioRun, StopAfterFallEndsTheRunThatLongAfterTheFallAndKeepsTheWalksMet
   EXPECT_EQ(stopped.walk->distance, on.walk->distance);
   EXPECT_EQ(stopped.walk->cost_of_transport, on.walk->cost_of_transport);
   // Run on, the same case ends on MuJoCo's bad control instead (a plant failure, not a stop).
-  EXPECT_FALSE(on.summary.stopped);
-  EXPECT_FALSE(on.summary.completed);
+  EXPECT_FALSE(on.summary.stopped());
+  EXPECT_FALSE(on.summary.completed());
   EXPECT_GT(on.summary.max_abs_u_applied, 1e6);
 }
 

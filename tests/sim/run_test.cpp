@@ -532,7 +532,7 @@ TEST(Run, DisturbancesSplitTheAdvanceAtTheirTimes) {
   FakePlant failing(sc.model, 1e-3);
   failing.fail_at = 0.3;
   const RunSummary f = run(failing, ctrl, sensors, initial_state(sc), run_setup(sc));
-  EXPECT_FALSE(f.completed);
+  EXPECT_FALSE(f.completed());
   EXPECT_EQ(f.disturbances.size(), 2u);
   EXPECT_EQ(nlohmann::json::parse(summary_json(sc, f))["disturbances"].size(), 2u);
   // Without disturbances: an empty list.
@@ -702,7 +702,7 @@ TEST(Run, PlantFailureEndsTheRunAtTheLastSample) {
   ZeroController ctrl;
   Keep keep;
   const RunSummary r = run(plant, ctrl, sensors, initial_state(sc), run_setup(sc), &keep);
-  EXPECT_FALSE(r.completed);
+  EXPECT_FALSE(r.completed());
   ASSERT_EQ(keep.rows.size(), 6u);  // t = 0, 0.1, ..., 0.5; the advance to 0.6 failed
   EXPECT_EQ(r.samples, 6);
   EXPECT_DOUBLE_EQ(r.t_end, 0.5);
@@ -728,7 +728,7 @@ TEST(Run, PlantFailureEndsTheRunAtTheLastSample) {
 
   FakePlant fine(sc.model, 1e-3);
   const RunSummary ok = run(fine, ctrl, sensors, initial_state(sc), run_setup(sc));
-  EXPECT_TRUE(ok.completed);
+  EXPECT_TRUE(ok.completed());
   EXPECT_EQ(ok.ended_t, ok.t_end);
   const auto jo = nlohmann::ordered_json::parse(summary_json(sc, ok));
   EXPECT_EQ(jo["completed"], true);
@@ -751,8 +751,8 @@ TEST(Run, AStopAnswerEndsTheRunAtThatSample) {
     return t > 0.25 ? "enough" : "";
   };
   const RunSummary r = run(plant, ctrl, sensors, initial_state(sc), setup, &keep);
-  EXPECT_FALSE(r.completed);
-  EXPECT_TRUE(r.stopped);
+  EXPECT_FALSE(r.completed());
+  EXPECT_TRUE(r.stopped());
   EXPECT_EQ(r.samples, 4);
   ASSERT_EQ(keep.rows.size(), 4u);  // t = 0 .. 0.3: the sample that stopped it is part of the run
   ASSERT_EQ(asked.size(), 4u);

@@ -46,7 +46,7 @@ std::string statement(const sim::WalkMetrics& w, const sim::RunSummary& r, doubl
   std::string s;
   if (w.fell) {
     s = fmt::format("fell at t = {:.2f} s ({}) after {} step{}", *w.t_fall, w.fall_cause, w.steps, w.steps == 1 ? "" : "s");
-  } else if (!r.completed) {
+  } else if (!r.completed()) {
     s = fmt::format("did not fall, but the run ended at t = {:.2f} s", r.ended_t);  // not stopped: no fall
   } else if (w.steps == 0) {
     s = fmt::format("stood {:.3g} s without a step, torso moved {:.2f} m", r.t_end, w.distance);
@@ -54,13 +54,13 @@ std::string statement(const sim::WalkMetrics& w, const sim::RunSummary& r, doubl
     s = fmt::format("up for {:.3g} s: {} step{}, torso moved {:.2f} m, mean velocity after 5 s {} m/s", r.t_end,
                     w.steps, w.steps == 1 ? "" : "s", w.distance, fmt_opt(w.mean_velocity, "{:.2f}"));
   }
-  if (r.stopped) s += fmt::format("; the run stopped at t = {:.2f} s of {:.3g} s", r.ended_t, scheduled);
-  else if (!r.completed) s += fmt::format("; the plant failed at t = {:.2f} s of {:.3g} s", r.ended_t, scheduled);
+  if (r.stopped()) s += fmt::format("; the run stopped at t = {:.2f} s of {:.3g} s", r.ended_t, scheduled);
+  else if (r.plant_failed()) s += fmt::format("; the plant failed at t = {:.2f} s of {:.3g} s", r.ended_t, scheduled);
   return s;
 }
 
 Ending ending(const sim::WalkMetrics& w, const sim::RunSummary& r, double demanded) {
-  const bool failed = w.fell || (!r.completed && !r.stopped);
+  const bool failed = w.fell || r.plant_failed();
   return {.succeeded = !failed && w.mean_velocity && *w.mean_velocity >= 0.5 * demanded, .failed = failed};
 }
 

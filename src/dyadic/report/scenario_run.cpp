@@ -83,7 +83,7 @@ ScenarioRun run_scenario(const sim::Scenario& sc, const std::string& backend, co
   ScenarioRun out;
   out.summary = sim::run(*plant, *controller, sensors, sim::initial_state(sc), setup, &observers);
   const sim::RunSummary& r = out.summary;
-  if (walk && !r.completed && !r.stopped) walk->plant_failed(r.ended_t);
+  if (walk && r.plant_failed()) walk->plant_failed(r.ended_t);
   if (walk) out.walk = walk->metrics();
   if (dir) {
     close_written(ts, *dir / "timeseries.csv"), close_written(ev, *dir / "events.csv");

@@ -40,7 +40,7 @@ struct ScenarioRun {
 /// dir/timeseries.csv, events.csv and summary.json (dir is created; the walk scores under "walk",
 /// files->build under "build"); `extra` (may be null) also observes the run; `progress` as
 /// RunSetup::progress; `trace` the controller graph's signals to write to dir/controller.csv. A
-/// plant failure ends the run (summary.completed false) and is no error: the files are written all
+/// plant failure ends the run (summary.ending plant_failed) and is no error: the files are written all
 /// the same.
 ScenarioRun run_scenario(const sim::Scenario& scenario, const std::string& backend, const RunFiles* files,
                          sim::RunObserver* extra = nullptr, std::function<void(long long, long long)> progress = {},

@@ -151,7 +151,7 @@ RunSummary run(Plant& plant, Controller& controller, Sensors& sensors, const mod
     if (setup.stop) {
       std::string why = setup.stop(t);
       if (!why.empty()) {
-        sum.completed = false, sum.stopped = true, sum.ended_reason = std::move(why);
+        sum.ending = RunEnding::stopped, sum.ended_reason = std::move(why);
         break;
       }
     }
@@ -169,7 +169,7 @@ RunSummary run(Plant& plant, Controller& controller, Sensors& sensors, const mod
                                              plant.name(), plant.time(), t_next));
     } catch (const std::runtime_error& e) {
       if (!setup.stop_at_plant_failure) throw;
-      sum.completed = false;
+      sum.ending = RunEnding::plant_failed;
       sum.ended_reason = e.what();
       const double tp = plant.time();
       sum.ended_t = std::isfinite(tp) && tp >= t && tp <= t_next ? tp : t;
@@ -181,10 +181,10 @@ RunSummary run(Plant& plant, Controller& controller, Sensors& sensors, const mod
 
   sum.t_end = static_cast<double>(k_last) * setup.period;
   sum.samples = k_last + 1;
-  if (sum.completed || sum.stopped) sum.ended_t = sum.t_end;
+  if (!sum.plant_failed()) sum.ended_t = sum.t_end;
   sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   sum.real_time_factor = sum.wall_seconds > 0.0 ? sum.t_end / sum.wall_seconds : 0.0;
-  if (sum.completed || sum.stopped)
+  if (!sum.plant_failed())
     sum.final_state = plant.state();
   else
     sum.final_state = std::move(at_sample);
@@ -385,10 +385,10 @@ std::string summary_json(const Scenario& sc, const RunSummary& r, const nlohmann
   j["duration"] = r.t_end;
   j["sampling_period"] = sc.sampling_period;
   j["samples"] = r.samples;
-  j["completed"] = r.completed;
-  j["stopped"] = r.stopped;
-  j["ended"] = {{"t", r.completed ? r.t_end : r.ended_t},
-                {"reason", r.completed ? std::string("duration reached") : r.ended_reason}};
+  j["completed"] = r.completed();
+  j["stopped"] = r.stopped();
+  j["ended"] = {{"t", r.completed() ? r.t_end : r.ended_t},
+                {"reason", r.completed() ? std::string("duration reached") : r.ended_reason}};
   j["seed"] = sc.measurement.seed;
   j["wall_time"] = r.wall_seconds;
   j["real_time_factor"] = r.real_time_factor;

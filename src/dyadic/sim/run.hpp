@@ -16,7 +16,7 @@
 // after step 5 if RunSetup::stop says so (stopped, e.g. after a fall), or, if the
 // plant fails in step 6 (throws std::runtime_error, e.g. the native plant's "integration failed"
 // after the robot fell, or stops short of t_k+1), at t_k: the samples up to t_k stand, and the
-// summary says completed = false, when and why (RunSetup::stop_at_plant_failure).
+// summary says it ended with plant_failed, when and why (RunSetup::stop_at_plant_failure).
 #pragma once
 
 #include <nlohmann/json_fwd.hpp>
@@ -68,20 +68,26 @@ struct RunSetup {
   std::function<void(long long k, long long periods)> progress;
   /// Applied to the plant at their times (step 6); the controller is told nothing of them.
   std::vector<Disturbance> disturbances;
-  /// A plant that fails between two samples ends the run at the last sample (RunSummary::completed
+  /// A plant that fails between two samples ends the run at the last sample (RunSummary::ending
   /// false, ended_t, ended_reason); false: run() rethrows the plant's error.
   bool stop_at_plant_failure = true;
   /// Asked after every sample (step 5) with its time; a non-empty answer ends the run there, the
-  /// answer its reason (RunSummary::stopped). May be empty.
+  /// answer its reason (RunEnding::stopped). May be empty.
   std::function<std::string(double t)> stop;
 };
+
+/// How a run ended: it reached K T; RunSetup::stop ended it at its last sample (no failure); or the
+/// plant failed after its last sample (RunSetup::stop_at_plant_failure).
+enum class RunEnding { completed, stopped, plant_failed };
 
 struct RunSummary {
   std::string plant;            ///< Plant::name
   double t_end = 0.0;           ///< the last sample's time: K T, or t_k of a run the plant ended [s]
   long long samples = 0;        ///< K + 1 (k + 1)
-  bool completed = true;        ///< reached K T; false: stopped, or the plant failed after the last sample
-  bool stopped = false;         ///< RunSetup::stop ended the run at its last sample (no failure)
+  RunEnding ending = RunEnding::completed;
+  bool completed() const { return ending == RunEnding::completed; }
+  bool stopped() const { return ending == RunEnding::stopped; }
+  bool plant_failed() const { return ending == RunEnding::plant_failed; }
   double ended_t = 0.0;         ///< completed or stopped: t_end; else the plant's time when it failed [s]
   std::string ended_reason;     ///< completed: empty; else RunSetup::stop's answer or the plant's error message
   double wall_seconds = 0.0;    ///< of the whole loop
