@@ -30,8 +30,8 @@ DemandedContactForces::DemandedContactForces(const model::Model& model, const Bi
                                              std::shared_ptr<const EstimateKinematics> estimate, ContactForcesOptions o,
                                              std::string name)
     : Node(std::move(name), Level::coordination), m_(model), p_(parts), est_(std::move(estimate)), o_(std::move(o)), lsq_(forces_pattern()) {
-  inputs_ = {{o_.fuzzy, fuzzy::count, "state detection"}, {o_.velocity, 1, "Xdot_d1_1 (feed-forward)"}};
-  inputs_.push_back({o_.backwards, 1, "1: walking backwards"});
+  inputs_ = {{o_.fuzzy, fuzzy::count, "state detection"}, {o_.velocity, 1, "Xdot_d1_1 (feed-forward)"},
+             {o_.backwards, 1, "1: walking backwards"}};
   outputs_ = {{o_.torso_demand, 3, "realisable omegadot_d1_3, Xddot_d1_1, Xddot_d1_2"},
               {o_.torso_weights, 3, "Table 6.13: d_omegadot3, d_xddot1, d_xddot2"},
               {o_.force_demand, 8, "(6.32), (6.33): f_da1, f_da2 of ball_r, heel_r, ball_l, heel_l"},
@@ -43,8 +43,7 @@ DemandedContactForces::DemandedContactForces(const model::Model& model, const Bi
 }
 
 void DemandedContactForces::bind(const Signals& s) {
-  fuzzy_ = s.id(o_.fuzzy), vel_ = s.id(o_.velocity);
-  backwards_ = s.id(o_.backwards);
+  fuzzy_ = s.id(o_.fuzzy), vel_ = s.id(o_.velocity), backwards_ = s.id(o_.backwards);
   td_ = s.id(o_.torso_demand), tw_ = s.id(o_.torso_weights), fd_ = s.id(o_.force_demand), fw_ = s.id(o_.force_weights);
 }
 

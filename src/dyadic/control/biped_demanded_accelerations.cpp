@@ -41,8 +41,8 @@ DemandedAccelerations::DemandedAccelerations(const model::Model& model, const Bi
              {o_.feet, 6, "feet coordination (6.23)"},
              {o_.forces, 8, "demanded contact forces (6.32), (6.33)"},
              {o_.contact, p_.num_switches, "contact switches (6.19)"},
-             {o_.velocity, 1, "Xdot_d1_1 (its sign: walking backwards, heel_down)"}};
-  inputs_.push_back({o_.backwards, 1, "1: walking backwards"});
+             {o_.velocity, 1, "Xdot_d1_1 (its sign: knee_bend)"},
+             {o_.backwards, 1, "1: walking backwards"}};
   outputs_ = {{o_.demand, COUNT, "Table 6.14"}, {o_.weights, COUNT, "Table 6.15, G.3"},
               {o_.contact_weights, 4, "Table 6.15: d_sddot' of the contacts"}};
 }
@@ -60,8 +60,7 @@ void DemandedAccelerations::evaluate(Signals& sig) {
   auto dem = sig[demand_], w = sig[weights_], cw = sig[cw_];
   const double c4 = sw[p_.contacts[0].switch_index], c5 = sw[p_.contacts[1].switch_index];
   const double c9 = sw[p_.contacts[2].switch_index], c10 = sw[p_.contacts[3].switch_index];
-  const bool walking_back = sig[backwards_][0] > 0.5;
-  const bool backward = walking_back && s.Xdot[p_.torso].x < 0.0;  // walking and moving backwards
+  const bool backward = sig[backwards_][0] > 0.5 && s.Xdot[p_.torso].x < 0.0;  // walking and moving backwards
   const double air_r = 1.0 - limit(0.0, 1.0, c4 + c5), air_l = 1.0 - limit(0.0, 1.0, c9 + c10);
   // A standing foot (not stepping) on its ball alone, on its heel alone: right, left.
   const double ball_only[2] = {c4 * (1.0 - c5) * (1.0 - f[SR]), c9 * (1.0 - c10) * (1.0 - f[SL])};

@@ -46,7 +46,7 @@ namespace dyadic::control {
 
 struct DemandedAccelerationsOptions {
   std::string fuzzy = "fuzzy", feet = "feet demand", forces = "contact force demand", contact = "meas.contact";
-  std::string velocity = "velocity demand";  ///< [1] its sign: walking backwards (heel_down)
+  std::string velocity = "velocity demand";  ///< [1] the demand: knee_bend acts while it is < 0
   std::string backwards = "backwards";  ///< [1] > 0.5: walking backwards (VelocityDemandOptions::backwards)
   std::string demand = "acceleration demand", weights = "acceleration weights", contact_weights = "contact weights";
   /// Ours: the stepping foot's vertical demand (Table 6.14) is weighted 1e-4 SR (1 - TB_d_ball)(1 - TB_d_heel)
@@ -74,7 +74,7 @@ struct DemandedAccelerationsOptions {
   /// where the ground falls away under the ball (a slope down, the start of one up) that held the
   /// ball off the ground and the robot stood on its heel alone until it fell.
   double heel_roll = 0.0;
-  /// Ours [rad/s] (0: off), only while the demanded velocity is < 0 and the torso moves backwards
+  /// Ours [rad/s] (0: off), only while walking backwards (`backwards`) and the torso moves backwards
   /// (estimated): a standing foot on its ball alone is rolled heel-down at this rate, omegadot_d =
   /// 20 (heel_down - omega), weighted `ball_weight`, instead of the ball damping. Walking backwards
   /// a foot lands on its ball; with the damping its heel stayed up and the torso ran backwards over

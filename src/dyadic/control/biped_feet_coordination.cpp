@@ -18,15 +18,13 @@ lsq::Pattern feet_pattern() {
 FeetCoordination::FeetCoordination(const BipedParts& parts, std::shared_ptr<const EstimateKinematics> estimate,
                                    FeetCoordinationOptions o, std::string name)
     : Node(std::move(name), Level::coordination), p_(parts), est_(std::move(estimate)), o_(std::move(o)), lsq_(feet_pattern()) {
-  inputs_ = {{o_.fuzzy, fuzzy::count, "state detection"}};
-  inputs_.push_back({o_.backwards, 1, "1: walking backwards"});
+  inputs_ = {{o_.fuzzy, fuzzy::count, "state detection"}, {o_.backwards, 1, "1: walking backwards"}};
   outputs_ = {{o_.output, 6, "X_d4_1 X_d4_2 X_d7_1 X_d7_2 Xdot_d4_1 Xdot_d7_1 (6.23)"}};
   std::fill(lsq_.values().a.begin(), lsq_.values().a.end(), -1.0);
 }
 
 void FeetCoordination::bind(const Signals& s) {
-  fuzzy_ = s.id(o_.fuzzy), out_ = s.id(o_.output);
-  backwards_ = s.id(o_.backwards);
+  fuzzy_ = s.id(o_.fuzzy), out_ = s.id(o_.output), backwards_ = s.id(o_.backwards);
 }
 
 void FeetCoordination::solve(double x1, double v1, double x4, double x7, std::span<const double> f, std::span<double> z,

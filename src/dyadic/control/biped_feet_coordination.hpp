@@ -19,7 +19,7 @@
 // velocity node): rule 7 with its own lead, so a backward step lands farther behind the torso
 // (1.0 s against 0.8: docs/biped.md, "Stopping and walking backwards").
 //
-// Inputs: `fuzzy` (state detection), `backwards` [1] if named; the estimate through a shared
+// Inputs: `fuzzy` (state detection), `backwards` [1]; the estimate through a shared
 // EstimateKinematics.
 // Output: `feet demand` [6] = z.
 #pragma once
@@ -37,7 +37,7 @@ struct FeetCoordinationOptions {
   double lead = 0.8;            ///< [s] rule 7: the feet's midpoint leads the torso by lead Xdot1_1
   double step_height = 0.14;    ///< [m] rules 9, 10
   double press = -0.02;         ///< [m] rules 2, 4: a standing foot's demanded height
-  double backward_lead = -1.0;  ///< [s] rule 7's lead while the demanded velocity is < 0 (< 0: `lead`)
+  double backward_lead = -1.0;  ///< [s] rule 7's lead while walking backwards (< 0: `lead`)
   std::string fuzzy = "fuzzy", output = "feet demand";
   std::string backwards = "backwards";  ///< [1] > 0.5: walking backwards (VelocityDemandOptions::backwards); read for backward_lead
 };

@@ -23,16 +23,15 @@ StateDetection::StateDetection(const BipedParts& parts, std::shared_ptr<const Es
   inputs_ = {{o_.contact, p_.num_switches, "contact switches (6.19)"},
              {o_.boundary_active, o_.boundary_width, "boundary flags TB_a2 (previous cycle)"},
              {o_.output, fuzzy::count, "TB_d of the previous cycle (Table 6.10)"},
-             {o_.velocity, 1, "Xdot_d1_1 (its sign: the walking direction, toe_off)"}};
-  inputs_.push_back({o_.backwards, 1, "1: walking backwards"});
+             {o_.velocity, 1, "Xdot_d1_1 (its sign: the walking direction, toe_off)"},
+             {o_.backwards, 1, "1: walking backwards"}};
   outputs_ = {{o_.output, fuzzy::count, "IS RL ER EL CR CL ST BP SR_d SL_d SR SL TB_d4_2 TB_d5_2 TB_d9_2 TB_d10_2"},
               {o_.kept, 4, "TB_d4_2 TB_d5_2 TB_d9_2 TB_d10_2: the contacts to keep"}};
 }
 
 void StateDetection::bind(const Signals& s) {
   contact_ = s.id(o_.contact), tb_ = s.id(o_.boundary_active), out_ = s.id(o_.output), kept_ = s.id(o_.kept);
-  vel_ = s.id(o_.velocity);
-  backwards_ = s.id(o_.backwards);
+  vel_ = s.id(o_.velocity), backwards_ = s.id(o_.backwards);
 }
 
 void StateDetection::compute(double x1, double v1, double v1y, double x4, double v4, double x7, double v7,

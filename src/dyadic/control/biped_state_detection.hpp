@@ -33,22 +33,21 @@
 // toe) TB_5_2 + ...), toe = interp{(d, 0), (d + 0.05, 1)}(sgn(v_d) (X1_1 - X4_1)) for the rear foot.
 // The thesis lifts a heel only when a step is demanded or the plan lifts it; a robot heavier than
 // its model kept its rear heel down, its rear leg straight, and stood in a wide stance.
-// Ours (`is_mirrored`): while the demanded velocity is <= 0 (or `backwards` says so) and the torso moves backwards, IS's
-// argument is -(2 (X1_1 + 0.18 Xdot1_1) - (X4_1 + X7_1)) - |X4_1 - X7_1|: a step once the capture
+// Ours (`is_mirrored`): while the demanded velocity is <= 0 or `backwards` is 1, and the torso
+// moves backwards, IS's argument is -(2 (X1_1 + 0.18 Xdot1_1) - (X4_1 + X7_1)) - |X4_1 - X7_1|: a step once the capture
 // point passes behind the rear foot. Table 6.8's form for Xdot1_1 < 0 is positive as soon as the
 // capture point is ahead of the rear foot, so a robot that had stopped and rocked back by a few
 // cm/s was made to step (and fell, 4 of 5 stopping ramps). With a forward demand it is the thesis'.
-// Ours (`backward_start` s, `backward_end` e, only while walking backwards — the demanded velocity
-// is < 0, or with `backwards` named that signal says so — and the torso moves backwards): IS's mirrored argument gains 2 s (a step once the capture point passes s ahead
+// Ours (`backward_start` s, `backward_end` e, only while `backwards` is 1 and the torso moves
+// backwards): IS's mirrored argument gains 2 s (a step once the capture point passes s ahead
 // of the rear foot's centre) and ER's, EL's arguments gain e (the step ends e earlier). The ankle
 // stands over the heel, 0.1 m behind the foot's centre, so a backward single support has no foot
 // behind the ankle to brake on: it must start earlier and be shorter than a forward one.
 //
 // Inputs: the contact switches [model's contacts], the boundary flags [bounded dofs] (TB_a2 at
 // the contacts' normal dofs), its own output (previous cycle), the velocity demand [1] (its sign
-// for toe_off and is_mirrored), `backwards` [1] if named; the estimate through a shared
-// EstimateKinematics. Outputs: `fuzzy`
-// [fuzzy::count], `contacts kept` [4].
+// for toe_off and is_mirrored), `backwards` [1]; the estimate through a shared
+// EstimateKinematics. Outputs: `fuzzy` [fuzzy::count], `contacts kept` [4].
 #pragma once
 
 #include <array>
@@ -78,8 +77,8 @@ struct StateDetectionOptions {
   bool heel_off_latch = true;         ///< a stepping heel that left once does not re-keep its ball
   double toe_off = 0.0;               ///< [m] the rear heel is given up this far behind the torso; 0: off
   bool is_mirrored = false;           ///< at a demand <= 0 moving backwards, IS steps once the capture point passes the rear foot
-  double backward_start = 0.0;        ///< [m] walking backwards (demand < 0), a step called this much earlier
-  double backward_end = 0.0;          ///< [m] walking backwards (demand < 0), a step ended this much earlier
+  double backward_start = 0.0;        ///< [m] walking backwards (`backwards`), a step called this much earlier
+  double backward_end = 0.0;          ///< [m] walking backwards (`backwards`), a step ended this much earlier
   std::string velocity = "velocity demand";  ///< [1] its sign is the walking direction (toe_off, is_mirrored)
   std::string backwards = "backwards";  ///< [1] > 0.5: walking backwards (VelocityDemandOptions::backwards)
 };

@@ -17,7 +17,7 @@
 // and walking backwards"); else 0.
 //
 // Inputs: `time`, the estimate through a shared EstimateKinematics. Outputs: `velocity demand` [1],
-// `backwards` [1] if named.
+// `backwards` [1].
 #pragma once
 
 #include <memory>
