@@ -10,9 +10,7 @@ json optional_number(const std::optional<double>& v) { return v ? json(*v) : jso
 
 json run_fields(const sim::RunSummary& r) {
   json j;
-  j["completed"] = r.completed();
-  j["stopped"] = r.stopped();
-  j["ended"] = {{"t", r.ended_t}, {"reason", r.completed() ? std::string("duration reached") : r.ended_reason}};
+  sim::add_ending(r, j);
   j["t_end"] = r.t_end;
   j["wall_time"] = r.wall_seconds;
   j["max_abs_u_demanded"] = r.max_abs_u_demanded;

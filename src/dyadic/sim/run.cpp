@@ -358,6 +358,13 @@ RunSetup run_setup(const Scenario& sc) {
   return s;
 }
 
+void add_ending(const RunSummary& r, nlohmann::ordered_json& j) {
+  j["completed"] = r.completed();
+  j["stopped"] = r.stopped();
+  j["ended"] = {{"t", r.completed() ? r.t_end : r.ended_t},
+                {"reason", r.completed() ? std::string("duration reached") : r.ended_reason}};
+}
+
 std::string summary_json(const Scenario& sc, const RunSummary& r, const nlohmann::ordered_json* extra) {
   using json = nlohmann::ordered_json;
   const model::Model& m = sc.model;
@@ -385,10 +392,7 @@ std::string summary_json(const Scenario& sc, const RunSummary& r, const nlohmann
   j["duration"] = r.t_end;
   j["sampling_period"] = sc.sampling_period;
   j["samples"] = r.samples;
-  j["completed"] = r.completed();
-  j["stopped"] = r.stopped();
-  j["ended"] = {{"t", r.completed() ? r.t_end : r.ended_t},
-                {"reason", r.completed() ? std::string("duration reached") : r.ended_reason}};
+  add_ending(r, j);
   j["seed"] = sc.measurement.seed;
   j["wall_time"] = r.wall_seconds;
   j["real_time_factor"] = r.real_time_factor;

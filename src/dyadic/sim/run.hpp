@@ -146,4 +146,8 @@ RunSetup run_setup(const Scenario& scenario);
 std::string summary_json(const Scenario& scenario, const RunSummary& summary,
                          const nlohmann::ordered_json* extra = nullptr);
 
+/// How the run ended, as summary.json and the reports' rows write it: sets "completed", "stopped"
+/// and "ended" {t, reason} in j.
+void add_ending(const RunSummary& summary, nlohmann::ordered_json& j);
+
 }  // namespace dyadic::sim
